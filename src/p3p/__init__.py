@@ -1,0 +1,33 @@
+"""p3p: complete Perspective-Three-Point solving that knows how many solutions there are.
+
+Conventions: rows 0, 1, 2 of every (3,3) input are A, B, C; a pose is
+``cam_from_world`` (``lambda_i * x_i = R @ X_i + t``, ``lambda_i > 0``); quaternions
+are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang 2016.
+"""
+
+from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
+from p3p.geometry import (
+    FloatParams,
+    Pose,
+    bearings_from_pixels,
+    exact_params_from_correspondences,
+    exact_poses,
+    params_from_correspondences,
+    poses_from_solutions,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "FloatParams",
+    "OracleResult",
+    "Params",
+    "PhysicalSolution",
+    "Pose",
+    "bearings_from_pixels",
+    "count_physical_solutions",
+    "exact_params_from_correspondences",
+    "exact_poses",
+    "params_from_correspondences",
+    "poses_from_solutions",
+]

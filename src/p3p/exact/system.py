@@ -1,0 +1,166 @@
+"""The P3P system over Q: exact parameters and the two conics p1, p2.
+
+With ``x = |PA|/|PC|`` and ``y = |PB|/|PC|`` the law of cosines in the triangles
+PAB, PBC, PAC, divided by ``|PC|^2`` and by ``|AB|^2``, gives (derived here, not
+transcribed; it matches Gao et al. 2003 eq. (2) and Zhou & Wang 2016 (4.1))::
+
+    p1 = (1-a) y^2 - a x^2 - p y + a r x y + 1
+    p2 = (1-b) x^2 - b y^2 - q x + b r x y + 1
+
+with ``a = |BC|^2/|AB|^2``, ``b = |AC|^2/|AB|^2``, ``p = 2cos(BPC)``,
+``q = 2cos(APC)``, ``r = 2cos(APB)``.
+
+>>> P = Params.of("1", "2", "3/2", "1", "1/2")
+>>> P
+Params(a=1, b=2, p=3/2, q=1, r=1/2)
+>>> P.coplanarity
+-3/2
+>>> p1, p2 = p3p_conics(P)
+>>> p1(0, 0), p2(0, 0)
+(1, 1)
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any, Mapping
+
+from flint import fmpq, fmpz
+
+from p3p.exact.conics import Conic
+
+__all__ = ["Params", "to_rational", "p3p_conics", "coplanarity_term"]
+
+_NAMES = ("a", "b", "p", "q", "r")
+
+
+def to_rational(value: Any, name: str = "value") -> fmpq:
+    """The exact rational value of ``value``.
+
+    Accepts int, :class:`fractions.Fraction`, a decimal or fraction string
+    (``"3/2"``, ``"-0.75"``), :class:`flint.fmpq`/``fmpz`` and finite floats (a float
+    *is* a rational: 0.1 becomes 3602879701896397/36028797018963968).
+
+    >>> to_rational("0.6"), to_rational(0.5), to_rational(Fraction(-7, 4))
+    (3/5, 1/2, -7/4)
+    >>> to_rational(float("nan"), "q")
+    Traceback (most recent call last):
+    ...
+    ValueError: q must be finite, got nan
+    """
+    if isinstance(value, bool):
+        raise TypeError(f"{name} must be a number, got a bool")
+    if isinstance(value, fmpq):
+        return value
+    if isinstance(value, (int, fmpz)):
+        return fmpq(value)
+    if isinstance(value, Fraction):
+        return fmpq(value.numerator, value.denominator)
+    if isinstance(value, str):
+        try:
+            frac = Fraction(value.strip())
+        except (ValueError, ZeroDivisionError):
+            raise ValueError(f"{name} must be a rational like '3/2' or '-0.75', got {value!r}") from None
+        return fmpq(frac.numerator, frac.denominator)
+    if isinstance(value, numbers.Real):
+        f = float(value)
+        if not math.isfinite(f):
+            raise ValueError(f"{name} must be finite, got {f}")
+        n, d = f.as_integer_ratio()
+        return fmpq(n, d)
+    raise TypeError(f"{name} must be an int, Fraction, str, fmpq or float, got {type(value).__name__}")
+
+
+def coplanarity_term(p: fmpq, q: fmpq, r: fmpq) -> fmpq:
+    """``p^2 + q^2 + r^2 - pqr - 4``: zero iff the camera lies in the plane ABC.
+
+    It is ``-4`` times the Gram determinant of the three unit bearings. Erratum:
+    Gao et al. 2003 print ``-1`` instead of ``-4`` (docs/errata.md).
+    """
+    return p * p + q * q + r * r - p * q * r - 4
+
+
+@dataclass(frozen=True)
+class Params:
+    """Exact P3P parameters; ``a, b > 0`` and ``|p|, |q|, |r| <= 2`` are enforced."""
+
+    a: fmpq
+    b: fmpq
+    p: fmpq
+    q: fmpq
+    r: fmpq
+
+    def __post_init__(self):
+        for name in ("a", "b"):
+            v = getattr(self, name)
+            if not v > 0:
+                raise ValueError(f"{name} must be > 0 (a squared length ratio), got {v}")
+        for name in ("p", "q", "r"):
+            v = getattr(self, name)
+            if abs(v) > 2:
+                raise ValueError(f"{name} must lie in [-2, 2] (twice a cosine), got {v}")
+
+    @classmethod
+    def of(cls, *args, **kwargs) -> "Params":
+        """Build from five values, a sequence of five, a mapping with keys a,b,p,q,r, or a Params."""
+        if kwargs:
+            if args:
+                raise TypeError("give the parameters either positionally or by name, not both")
+            return cls.of(kwargs)
+        if len(args) == 1:
+            (obj,) = args
+            if isinstance(obj, Params):
+                return obj
+            if isinstance(obj, Mapping):
+                missing = [k for k in _NAMES if k not in obj]
+                extra = [k for k in obj if k not in _NAMES]
+                if missing or extra:
+                    raise ValueError(f"parameters need exactly the keys a, b, p, q, r; missing {missing}, unknown {extra}")
+                return cls(*(to_rational(obj[k], k) for k in _NAMES))
+            if isinstance(obj, (str, bytes)) or not hasattr(obj, "__len__"):
+                raise TypeError(f"expected five parameters (a, b, p, q, r), got {type(obj).__name__}")
+            args = tuple(obj)
+        if len(args) != 5:
+            raise ValueError(f"expected five parameters (a, b, p, q, r), got {len(args)}")
+        return cls(*(to_rational(v, k) for v, k in zip(args, _NAMES)))
+
+    @property
+    def coplanarity(self) -> fmpq:
+        return coplanarity_term(self.p, self.q, self.r)
+
+    @property
+    def is_coplanar(self) -> bool:
+        return self.coplanarity == 0
+
+    @property
+    def is_geometric(self) -> bool:
+        """Whether a real triangle and a real bearing triple have these parameters.
+
+        Needs a non-degenerate triangle with sides ``sqrt(a), sqrt(b), 1`` (|BC|, |AC|, |AB|
+        in units of |AB|) and a positive semi-definite Gram matrix of unit bearings:
+        ``coplanarity <= 0`` (with ``|p|, |q|, |r| <= 2`` already given). Whether a pose
+        then exists is what the solution count says.
+        """
+        a, b = self.a, self.b
+        # Strict triangle inequality for sides sqrt(a), sqrt(b), 1, squared out exactly:
+        # 2(ab + a + b) - (a^2 + b^2 + 1) > 0 is 16 * area^2 > 0 (Heron).
+        heron = 2 * (a * b + a + b) - (a * a + b * b + 1)
+        return heron > 0 and self.coplanarity <= 0
+
+    def as_tuple(self) -> tuple[fmpq, ...]:
+        return (self.a, self.b, self.p, self.q, self.r)
+
+    def __repr__(self) -> str:
+        return "Params(" + ", ".join(f"{k}={v}" for k, v in zip(_NAMES, self.as_tuple())) + ")"
+
+
+def p3p_conics(params: Params) -> tuple[Conic, Conic]:
+    """The conics ``p1`` and ``p2`` of the module docstring."""
+    a, b, p, q, r = params.as_tuple()
+    one, zero = fmpq(1), fmpq(0)
+    p1 = Conic(c00=one, c10=zero, c01=-p, c20=-a, c11=a * r, c02=1 - a)
+    p2 = Conic(c00=one, c10=-q, c01=zero, c20=1 - b, c11=b * r, c02=-b)
+    return p1, p2
