@@ -12,8 +12,8 @@ the root exactly: zero is decided by an exact gcd with ``h``, any other sign by
 interval evaluation (arb) refined until the enclosure excludes 0.
 
 >>> from flint import fmpq_poly
->>> [str(r) for r in real_roots(fmpq_poly([-2, 0, 1]))]   # x^2 - 2
-['RealRoot(x^2 + (-2), ~-1.41421356237310)', 'RealRoot(x^2 + (-2), ~1.41421356237310)']
+>>> [round(r.approx(), 9) for r in real_roots(fmpq_poly([-2, 0, 1]))]   # x^2 - 2
+[-1.414213562, 1.414213562]
 >>> r = real_roots(fmpq_poly([-2, 0, 1]))[1]
 >>> r.sign_of(fmpq_poly([-1, 1])), r.sign_of(fmpq_poly([-3, 0, 1])), r.sign_of(fmpq_poly([-2, 0, 1]))
 (1, -1, 0)
@@ -347,11 +347,11 @@ class RealRoot:
             self.bisect()
 
     def approx(self) -> float:
-        """A float near the root (for display; decisions never use it)."""
+        """The midpoint of the isolating interval as a float (display only; decisions never use it)."""
         return float(arb.mid(self.enclosure(fmpq_poly([0, 1]))))
 
     def __repr__(self) -> str:
-        return f"RealRoot({self.h}, ~{arb(self.approx()).str(15)})"
+        return f"RealRoot({self.h}, ~{self.approx():.15g})"
 
 
 def real_roots(h: fmpq_poly) -> list[RealRoot]:

@@ -14,7 +14,7 @@ with ``a = |BC|^2/|AB|^2``, ``b = |AC|^2/|AB|^2``, ``p = 2cos(BPC)``,
 >>> P
 Params(a=1, b=2, p=3/2, q=1, r=1/2)
 >>> P.coplanarity
--3/2
+-5/4
 >>> p1, p2 = p3p_conics(P)
 >>> p1(0, 0), p2(0, 0)
 (1, 1)

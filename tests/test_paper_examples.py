@@ -1,0 +1,53 @@
+"""The seed papers' numbered examples, classified by the exact oracle.
+
+Each row: (label, (a, b, p, q, r), paper's claimed count, our exact count). Where the
+two differ the test asserts ours; docs/errata.md gives the evidence.
+"""
+
+import pytest
+
+from p3p.exact import count_physical_solutions
+
+EXAMPLES = [
+    # Zhou & Wang 2016, Example 5.5 (branch 11: p = r = 0)
+    ("ZW 5.5 P1", (1, "1/2", 0, "-7/4", 0), 1, 1),
+    # P2 is garbled in the OCR; read as q = 14/9 (the only q in the text that fits).
+    ("ZW 5.5 P2", ("5/2", 1, 0, "14/9", 0), 2, 2),
+    # Example 5.8 (branch 7: a b r^2 = (a+b-1)^2)
+    ("ZW 5.8 P1", (1, 1, "5/6", "-3/2", 1), 1, 0),  # erratum: the one real solution has y < 0
+    ("ZW 5.8 P2", (1, 1, "1/5", "1/2", 1), 2, 1),  # erratum (OCR-garbled P2; r = 1 forced by a = b = 1 in A7)
+    ("ZW 5.8 P3", (1, 1, "5/4", "6/5", 1), 3, 3),
+    # Example 5.11 (main branch 8)
+    ("ZW 5.11 P1", (1, 2, "3/2", 1, "1/2"), 1, 1),
+    ("ZW 5.11 P2", (1, 2, "7/5", "1/2", "1/2"), 2, 2),
+    ("ZW 5.11 P3", (1, "1/2", 1, "31/20", "1/2"), 3, 3),
+    ("ZW 5.11 P4", (1, 1, "3/2", "3/2", "4/3"), 4, 4),
+    # Example 5.13 (branch 12)
+    ("ZW 5.13 P1", (1, 1, 1, 1, 1), 1, 1),
+    ("ZW 5.13 P2", (1, "1/4", "1/2", "225/128", "1/2"), 2, 2),
+    ("ZW 5.13 P3", ("3/2", "2/3", 1, "29/18", "7/6"), 3, 3),
+    # Example 5.14 (branch 13)
+    ("ZW 5.14 P1", (1, 1, "-1/2", "1/2", "-1/2"), 1, 1),
+    ("ZW 5.14 P2", (1, 1, "3/2", "5/3", "3/2"), 2, 2),
+    ("ZW 5.14 P3", (1, 1, "4/3", 1, "4/3"), 3, 3),
+    ("ZW 5.14 P4", (1, 1, "3/2", "4/3", "3/2"), 4, 4),
+    # Gao et al. 2003, Sec. 5 stability experiment (counts not claimed in the paper)
+    ("Gao S1", ("0.6", "0.5", 0, 0, 0), None, 1),
+    ("Gao S2", (1, 1, "1.2", "1.3", "1.2"), None, 4),
+    ("Gao S3", ("1.35", "1.65", "1.2", "1.67", "1.0"), None, 1),
+]
+
+
+@pytest.mark.parametrize("label, params, claimed, exact", EXAMPLES, ids=[e[0] for e in EXAMPLES])
+def test_paper_example(label, params, claimed, exact):
+    res = count_physical_solutions(params)
+    assert res.count == exact
+    assert count_physical_solutions(params, eliminate="x").count == exact
+
+
+def test_zw_5_8_p1_real_solution_is_not_physical():
+    # The erratum's evidence: exactly one real solution, at x ~ 0.93787, y ~ -1.15178.
+    res = count_physical_solutions((1, 1, "5/6", "-3/2", 1))
+    (pt,) = res.intersection.real_points()
+    assert pt.sign_x() > 0 and pt.sign_y() < 0
+    assert res.complex_count == 3 and res.count == 0
