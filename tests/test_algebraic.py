@@ -1,0 +1,61 @@
+"""Certified real-root isolation and exact signs at real algebraic numbers."""
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from flint import fmpq, fmpq_poly
+
+from p3p.exact.algebraic import real_root_count, real_roots, sturm_count
+
+X = fmpq_poly([0, 1])
+
+rationals = st.builds(fmpq, st.integers(-50, 50), st.integers(1, 20))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(rationals, min_size=1, max_size=8, unique=True), st.lists(st.tuples(rationals, st.integers(1, 30)), max_size=2))
+def test_isolation_finds_exactly_the_known_roots(roots, complex_pairs):
+    h = fmpq_poly([1])
+    for r in roots:
+        h *= X - r
+    for re, im2 in complex_pairs:  # (x - re)^2 + im2 has no real root
+        h *= (X - re) ** 2 + im2
+    found = real_roots(h)
+    assert len(found) == len(roots) == sturm_count(h)
+    for rr, r in zip(found, sorted(roots)):
+        assert rr.lo <= r <= rr.hi
+    for a, b in zip(found, found[1:]):
+        assert a.hi < b.lo
+
+
+def test_clustered_roots_fall_back_to_exact_bisection():
+    eps = fmpq(1, 10**30)
+    h = (X - 1) * (X - 1 - eps) * (X + 2) * (X * X + 1)
+    found = real_roots(h)
+    assert len(found) == 3
+    assert found[1].lo <= 1 <= found[1].hi and found[2].lo <= 1 + eps <= found[2].hi
+
+
+def test_real_root_count_from_discriminant():
+    assert real_root_count(X**2 - 2) == 2 and real_root_count(X**2 + 2) == 0
+    assert real_root_count(X**3 - X) == 3 and real_root_count(X**3 + X + 1) == 1
+    assert real_root_count((X**2 - 2) * (X**2 + 1)) == 2
+    assert real_root_count((X**2 - 2) * (X**2 - 3)) is None  # 0 or 4: Sturm decides
+    assert sturm_count((X**2 - 2) * (X**2 - 3)) == 4 and sturm_count((X**2 + 2) * (X**2 + 3)) == 0
+
+
+def test_sign_of_is_exact_at_tiny_values():
+    # sqrt(2) = 1.41421356237309504880168872420969807856967...: neighbours 1e-38 apart.
+    r = real_roots(X**2 - 2)[1]
+    approx = fmpq(141421356237309504880168872420969807856, 10**38)
+    assert r.sign_of(X - approx) == 1
+    assert r.sign_of(X - approx - fmpq(1, 10**38)) == -1
+    assert r.sign_of(X**2 - 2) == 0
+    assert r.sign_of((X**2 - 2) * (X + 5)) == 0
+    assert r.sign_of(X**3 - 2 * X) == 0  # x (x^2 - 2): zero without being a multiple reduced to 0 first
+
+
+def test_rational_root_of_squarefree_polynomial_is_signed_exactly():
+    h = (X - fmpq(1, 3)) * (X**2 - 2)
+    for r in real_roots(h):
+        s = r.sign_of(3 * X - 1)
+        assert (s == 0) == (r.lo <= fmpq(1, 3) <= r.hi)
