@@ -203,23 +203,6 @@ def coplanar(rng):
     return _valid(rat(rng, 0.05, 3), rat(rng, 0.05, 3), 2 * c1, 2 * c2, 2 * (c1 * c2 - sgn * s1 * s2))
 
 
-FAMILIES = [
-    a_is_1,
-    b_is_1,
-    a_plus_b_is_1,
-    a_equals_b,
-    q_equals_r,
-    isosceles_symmetric,
-    equilateral_axis,
-    orthogonal_rays,
-    p_r_zero,
-    rx_equals_p,
-    tangent,
-    shared_x,
-    shared_y,
-    leading_coefficient_zero,
-    coplanar,
-]
 
 
 def _circle_point(t: fmpq) -> tuple[fmpq, fmpq]:
@@ -245,3 +228,31 @@ def circumcircle_in_plane(rng):
     A, B, C, P = (_circle_point(t) for t in ts)
     d = lambda U, V: (U[0] - V[0]) ** 2 + (U[1] - V[1]) ** 2
     return _valid(d(B, C) / d(A, B), d(A, C) / d(A, B), _chord_cos2(P, B, C), _chord_cos2(P, A, C), _chord_cos2(P, A, B))
+
+
+@_retry
+def all_rays_equal(rng):
+    """p = q = r = 2 (one bearing for all three points): p1, p2 are line pairs through (1, 1),
+    which is a single solution of multiplicity 4 (infinite when b = (1 +- sqrt(a))^2)."""
+    two = fmpq(2)
+    return _valid(rat(rng, 0.05, 3), rat(rng, 0.05, 3), two, two, two)
+
+
+FAMILIES = [
+    a_is_1,
+    b_is_1,
+    a_plus_b_is_1,
+    a_equals_b,
+    q_equals_r,
+    isosceles_symmetric,
+    equilateral_axis,
+    orthogonal_rays,
+    p_r_zero,
+    rx_equals_p,
+    tangent,
+    shared_x,
+    shared_y,
+    leading_coefficient_zero,
+    coplanar,
+    all_rays_equal,
+]

@@ -133,3 +133,16 @@ def test_solutions_satisfy_the_system_to_high_precision():
                 p2 = (1 - b) * bx**2 - b * by**2 - q * bx + b * r * bx * by + 1
                 assert p1.contains(0) and p2.contains(0)
                 assert abs(p1).upper() < 2**-100
+
+
+def test_all_rays_equal_gives_a_quadruple_solution():
+    from families import all_rays_equal
+
+    rng = np.random.default_rng(9)
+    for _ in range(50):
+        res = count_physical_solutions(all_rays_equal(rng))
+        if res.infinite:
+            continue
+        assert res.count == 1 and res.multiplicities == [4] and res.complex_count == 4
+        (xl, xh), (yl, yh) = res.solutions[0].box(60)
+        assert xl <= 1 <= xh and yl <= 1 <= yh
