@@ -6,6 +6,7 @@ are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang
 """
 
 from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
+from p3p.solver import solve, solve_batch
 from p3p.geometry import (
     FloatParams,
     Pose,
@@ -30,4 +31,6 @@ __all__ = [
     "exact_poses",
     "params_from_correspondences",
     "poses_from_solutions",
+    "solve",
+    "solve_batch",
 ]

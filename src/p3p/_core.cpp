@@ -1,35 +1,68 @@
 // _core — nanobind bindings of the header-only p3p core.
 //
-// Batch entry points take C-contiguous (N,3,3) float64 arrays (row i = bearing or
-// point i, i.e. A, B, C) and release the GIL while they loop. Shapes are checked by
+// Batch entry points take C-contiguous (N,3,3) arrays (row i = bearing or point i, i.e.
+// A, B, C), release the GIL and split the batch over threads. Shapes are checked by
 // nanobind's typed ndarray; a mismatch in N raises ValueError naming both shapes.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "p3p/params.hpp"
+#include "p3p/solve.hpp"
 
 namespace nb = nanobind;
 
 namespace {
 
-using Batch33 = nb::ndarray<const double, nb::shape<-1, 3, 3>, nb::c_contig, nb::device::cpu>;
+template <class T>
+using Batch33 = nb::ndarray<const T, nb::shape<-1, 3, 3>, nb::c_contig, nb::device::cpu>;
 
-std::array<p3p::Vec3<double>, 3> rows_of(const double* m) {
-  return {p3p::Vec3<double>{m[0], m[1], m[2]}, p3p::Vec3<double>{m[3], m[4], m[5]},
-          p3p::Vec3<double>{m[6], m[7], m[8]}};
+template <class T>
+std::array<p3p::Vec3<T>, 3> rows_of(const T* m) {
+  return {p3p::Vec3<T>{m[0], m[1], m[2]}, p3p::Vec3<T>{m[3], m[4], m[5]}, p3p::Vec3<T>{m[6], m[7], m[8]}};
+}
+
+void check_same_n(size_t nb_, size_t np_) {
+  if (nb_ != np_)
+    throw std::invalid_argument("bearings has shape (" + std::to_string(nb_) + ",3,3) but points has shape (" +
+                                std::to_string(np_) + ",3,3); expected the same N");
+}
+
+// Run body(begin, end) over [0, n) on `threads` threads (0: all hardware threads).
+template <class F>
+void parallel_for(size_t n, int threads, F body) {
+  size_t t = threads > 0 ? size_t(threads) : std::max(1u, std::thread::hardware_concurrency());
+  t = std::min(t, std::max<size_t>(1, n / 256));
+  if (t <= 1) {
+    body(size_t(0), n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  const size_t chunk = (n + t - 1) / t;
+  for (size_t k = 0; k < t; ++k) {
+    const size_t b = k * chunk, e = std::min(n, b + chunk);
+    if (b < e) pool.emplace_back(body, b, e);
+  }
+  for (auto& th : pool) th.join();
+}
+
+template <class T, class... Dims>
+nb::ndarray<nb::numpy, T> owned(T* data, std::initializer_list<size_t> shape) {
+  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<T*>(p); });
+  return nb::ndarray<nb::numpy, T>(data, shape, owner);
 }
 
 // (N,6) array: columns a, b, p, q, r, coplanarity.
-nb::ndarray<nb::numpy, double, nb::shape<-1, 6>> params_batch(Batch33 bearings, Batch33 points) {
+nb::ndarray<nb::numpy, double> params_batch(Batch33<double> bearings, Batch33<double> points) {
   const size_t n = bearings.shape(0);
-  if (points.shape(0) != n)
-    throw std::invalid_argument("bearings has shape (" + std::to_string(n) + ",3,3) but points has shape (" +
-                                std::to_string(points.shape(0)) + ",3,3); expected the same N");
+  check_same_n(n, points.shape(0));
   double* out = new double[n * 6];
-  nb::capsule owner(out, [](void* p) noexcept { delete[] static_cast<double*>(p); });
   const double* bp = bearings.data();
   const double* pp = points.data();
   {
@@ -45,7 +78,39 @@ nb::ndarray<nb::numpy, double, nb::shape<-1, 6>> params_batch(Batch33 bearings, 
       o[5] = prm.coplanarity;
     }
   }
-  return nb::ndarray<nb::numpy, double, nb::shape<-1, 6>>(out, {n, 6}, owner);
+  return owned(out, {n, 6});
+}
+
+template <class T>
+nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
+  const size_t n = bearings.shape(0);
+  check_same_n(n, points.shape(0));
+  int32_t* counts = new int32_t[n];
+  T* R = new T[n * 4 * 9]();
+  T* t = new T[n * 4 * 3]();
+  bool* tangent = new bool[n * 4]();
+  const T* bp = bearings.data();
+  const T* pp = points.data();
+  {
+    nb::gil_scoped_release release;
+    parallel_for(n, threads, [&](size_t begin, size_t end) {
+      std::array<p3p::Pose<T>, 4> poses;
+      std::array<bool, 4> tan{};
+      for (size_t i = begin; i < end; ++i) {
+        const int k = p3p::solve(rows_of(bp + 9 * i), rows_of(pp + 9 * i), poses, &tan);
+        counts[i] = k;
+        for (int s = 0; s < k; ++s) {
+          T* Ro = R + (i * 4 + s) * 9;
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) Ro[3 * r + c] = poses[s].R.m[r][c];
+          T* to = t + (i * 4 + s) * 3;
+          for (int r = 0; r < 3; ++r) to[r] = poses[s].t[r];
+          tangent[i * 4 + s] = tan[s];
+        }
+      }
+    });
+  }
+  return nb::make_tuple(owned(counts, {n}), owned(R, {n, 4, 3, 3}), owned(t, {n, 4, 3}), owned(tangent, {n, 4}));
 }
 
 }  // namespace
@@ -58,4 +123,12 @@ NB_MODULE(_core, m) {
         "Bearings are normalised inside. Returns an (N,6) array with columns\n"
         "a, b, p, q, r, coplanarity (= p^2+q^2+r^2-pqr-4). Inputs are not validated\n"
         "here: use p3p.params_from_correspondences for checked input.");
+  const char* solve_doc =
+      "All poses of N P3P instances (cam_from_world).\n\n"
+      "bearings, points: C-contiguous arrays of shape (N,3,3), rows A, B, C, of one dtype.\n"
+      "threads: 0 for all hardware threads. Returns (counts (N,), R (N,4,3,3), t (N,4,3),\n"
+      "tangent (N,4)); slots past counts[i] are zero. Inputs are not validated here:\n"
+      "use p3p.solve_batch for checked input.";
+  m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
+  m.def("solve_batch", &solve_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
 }

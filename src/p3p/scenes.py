@@ -18,7 +18,15 @@ from dataclasses import dataclass
 import numpy as np
 from flint import fmpq
 
-__all__ = ["Scene", "random_scene", "RationalScene", "random_rational_scene", "rotation_from_quaternion"]
+__all__ = [
+    "Scene",
+    "random_scene",
+    "RationalScene",
+    "random_rational_scene",
+    "rotation_from_quaternion",
+    "DEGENERATE_LAYOUTS",
+    "degenerate_scene",
+]
 
 
 def rotation_from_quaternion(q) -> np.ndarray:
@@ -101,3 +109,102 @@ def random_rational_scene(rng: np.random.Generator, spread: float = 0.5) -> Rati
     cam = [[d * c for c in b] for d, b in zip(depths, bearings)]
     points = [[sum(R[k][i] * (cam[j][k] - t[k]) for k in range(3)) for i in range(3)] for j in range(3)]
     return RationalScene(bearings, points, R, t, depths[0] / depths[2], depths[1] / depths[2])
+
+
+def _look_at(rng: np.random.Generator, centre: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A random cam_from_world pose at ``centre`` whose optical axis points at ``target``."""
+    z = target - centre
+    z /= np.linalg.norm(z)
+    helper = rng.normal(size=3)
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    R = np.vstack([x, y, z])
+    return R, -R @ centre
+
+
+def scene_from_camera(rng: np.random.Generator, points: np.ndarray, centre: np.ndarray, delta: float = 0.0) -> Scene:
+    """The scene seen from ``centre`` (moved by ``delta`` times the viewing distance in a
+    random direction), looking at the points' centroid, with a random world placement."""
+    target = points.mean(axis=0)
+    if delta:
+        step = rng.normal(size=3)
+        centre = centre + delta * np.linalg.norm(centre - target) * step / np.linalg.norm(step)
+    R, t = _look_at(rng, centre, target)
+    cam = points @ R.T + t
+    bearings = cam / np.linalg.norm(cam, axis=1, keepdims=True)
+    # Place the world frame randomly too, so no coordinate is special.
+    Q = rotation_from_quaternion(rng.normal(size=4))
+    s = rng.uniform(-5, 5, 3)
+    world = points @ Q.T + s  # X' = Q X + s; then cam = R Q^T (X' - s) + t
+    R_w = R @ Q.T
+    return Scene(bearings, world, R_w, t - R_w @ s)
+
+
+def _isosceles_symmetric(rng):
+    h = rng.uniform(0.5, 3)
+    pts = np.array([[-1.0, 0, 0], [1.0, 0, 0], [0, h, 0]])
+    centre = np.array([0.0, rng.uniform(-2, 4), rng.uniform(1, 8)])  # on the symmetry plane x = 0
+    return pts, centre
+
+
+def _equilateral_axis(rng):
+    ang = np.array([np.pi / 2, np.pi / 2 + 2 * np.pi / 3, np.pi / 2 + 4 * np.pi / 3])
+    pts = np.column_stack([np.cos(ang), np.sin(ang), np.zeros(3)])
+    return pts, np.array([0.0, 0.0, rng.uniform(0.3, 8)])
+
+
+def _orthogonal_rays(rng):
+    R = rotation_from_quaternion(rng.normal(size=4))
+    centre = rng.uniform(-3, 3, 3)
+    pts = centre + (R * rng.uniform(1, 10, 3)[:, None])  # rows: d_i * e_i rotated
+    return pts, centre
+
+
+def _danger_cylinder(rng):
+    pts = np.column_stack([rng.uniform(-2, 2, (3, 2)), np.zeros(3)])
+    (x1, y1), (x2, y2), (x3, y3) = pts[:, :2]
+    d = 2 * (x1 * (y2 - y3) + x2 * (y3 - y1) + x3 * (y1 - y2))
+    ux = ((x1**2 + y1**2) * (y2 - y3) + (x2**2 + y2**2) * (y3 - y1) + (x3**2 + y3**2) * (y1 - y2)) / d
+    uy = ((x1**2 + y1**2) * (x3 - x2) + (x2**2 + y2**2) * (x1 - x3) + (x3**2 + y3**2) * (x2 - x1)) / d
+    rho = np.hypot(x1 - ux, y1 - uy)
+    phi = rng.uniform(0, 2 * np.pi)
+    centre = np.array([ux + rho * np.cos(phi), uy + rho * np.sin(phi), rng.uniform(0.5, 5) * rng.choice([-1, 1])])
+    return pts, centre
+
+
+def _equilateral_symmetric_plane(rng):
+    """a = b = 1, q = r: equilateral triangle, camera on the symmetry plane through A."""
+    pts, _ = _equilateral_axis(rng)  # A = (0, 1, 0): the plane x = 0 holds A and the axis
+    return pts, np.array([0.0, rng.uniform(-3, 3), rng.uniform(0.3, 8)])
+
+
+def _right_angle_at_c(rng):
+    """a + b = 1: a right angle at C (man-made structures)."""
+    pts = np.array([[rng.uniform(0.5, 3), 0, 0], [0, rng.uniform(0.5, 3), 0], [0.0, 0, 0]])
+    return pts, np.array([rng.uniform(-2, 3), rng.uniform(-2, 3), rng.uniform(1, 8)])
+
+
+def _a_is_one(rng):
+    """a = 1: |BC| = |AB| (isosceles at B), general camera."""
+    ang = rng.uniform(0.3, 2.8)
+    pts = np.array([[1.0, 0, 0], [0, 0, 0], [np.cos(ang), np.sin(ang), 0]])
+    return pts, np.array([rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(1, 8)])
+
+
+#: Degenerate layouts that real scenes produce; each returns (points, camera centre).
+DEGENERATE_LAYOUTS = {
+    "isosceles_symmetric_plane": _isosceles_symmetric,
+    "equilateral_axis": _equilateral_axis,
+    "orthogonal_rays": _orthogonal_rays,
+    "danger_cylinder": _danger_cylinder,
+    "equilateral_symmetric_plane": _equilateral_symmetric_plane,
+    "right_angle_at_c": _right_angle_at_c,
+    "a_is_one": _a_is_one,
+}
+
+
+def degenerate_scene(rng: np.random.Generator, layout: str, delta: float = 0.0) -> Scene:
+    """A scene of the named degenerate layout, the camera moved off it by ``delta`` (relative)."""
+    points, centre = DEGENERATE_LAYOUTS[layout](rng)
+    return scene_from_camera(rng, points, centre, delta)

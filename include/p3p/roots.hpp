@@ -1,0 +1,85 @@
+// p3p/roots.hpp — real roots of quadratics and cubics in floating point, Newton-polished.
+//
+// Contract: `real_roots_cubic(c3, c2, c1, c0, roots)` writes the real roots of
+// c3 t^3 + c2 t^2 + c1 t + c0 (c3 != 0) into roots[0..n) and returns n (1 or 3; a double
+// root appears twice). Each root is polished by Newton steps that are kept only when they
+// reduce |f|, so a polish never makes a root worse. No NaN is produced for finite input.
+// `real_roots_quadratic` uses the cancellation-free form q = -(b + sign(b) sqrt(disc))/2.
+#pragma once
+
+#include <cmath>
+
+namespace p3p {
+
+template <class T>
+inline T cubic_value(T c3, T c2, T c1, T c0, T t) {
+  return ((c3 * t + c2) * t + c1) * t + c0;
+}
+
+// One Newton step on the cubic, kept only if it reduces |f|.
+template <class T>
+inline T polish_cubic_root(T c3, T c2, T c1, T c0, T t, int steps = 2) {
+  using std::fabs;
+  T f = cubic_value(c3, c2, c1, c0, t);
+  for (int k = 0; k < steps; ++k) {
+    const T df = (T(3) * c3 * t + T(2) * c2) * t + c1;
+    if (df == T(0)) break;
+    const T next = t - f / df;
+    const T fn = cubic_value(c3, c2, c1, c0, next);
+    if (!(fabs(fn) < fabs(f))) break;
+    t = next;
+    f = fn;
+  }
+  return t;
+}
+
+// Real roots of a t^2 + b t + c = 0, a != 0. Returns 0 or 2 (a double root twice).
+template <class T>
+inline int real_roots_quadratic(T a, T b, T c, T roots[2]) {
+  using std::sqrt;
+  const T disc = b * b - T(4) * a * c;
+  if (disc < T(0)) return 0;
+  const T s = sqrt(disc);
+  const T q = b >= T(0) ? -(b + s) / T(2) : -(b - s) / T(2);
+  roots[0] = q / a;
+  roots[1] = q != T(0) ? c / q : roots[0];
+  return 2;
+}
+
+template <class T>
+inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
+  using std::acos;
+  using std::cbrt;
+  using std::cos;
+  using std::fabs;
+  using std::sqrt;
+  const T b = c2 / c3, c = c1 / c3, d = c0 / c3;
+  // Depressed cubic s^3 + P s + Q with t = s - b/3.
+  const T shift = b / T(3);
+  const T P = c - b * shift;
+  const T Q = (T(2) * b * b * b / T(27)) - (b * c / T(3)) + d;
+  const T disc = (Q * Q / T(4)) + (P * P * P / T(27));
+  int n;
+  if (disc > T(0) || P >= T(0)) {
+    // One real root (Cardano); cbrt is exact on the real line, no complex arithmetic.
+    const T s = sqrt(disc > T(0) ? disc : T(0));
+    const T u = cbrt(-Q / T(2) + (Q < T(0) ? s : -s));
+    const T root = u != T(0) ? u - P / (T(3) * u) : cbrt(-Q);
+    roots[0] = root - shift;
+    n = 1;
+  } else {
+    // Three real roots (trigonometric form); P < 0 here.
+    const T m = T(2) * sqrt(-P / T(3));
+    T arg = (T(3) * Q / (P * m));
+    if (arg > T(1)) arg = T(1);
+    if (arg < T(-1)) arg = T(-1);
+    const T theta = acos(arg) / T(3);
+    const T two_pi_3 = T(2.0943951023931954923084289221863);
+    for (int k = 0; k < 3; ++k) roots[k] = m * cos(theta - T(k) * two_pi_3) - shift;
+    n = 3;
+  }
+  for (int k = 0; k < n; ++k) roots[k] = polish_cubic_root(c3, c2, c1, c0, roots[k]);
+  return n;
+}
+
+}  // namespace p3p

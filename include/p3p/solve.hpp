@@ -1,0 +1,388 @@
+// p3p/solve.hpp — the complete P3P solver: every pose of three bearing–point pairs.
+//
+// Contract.
+//   int p3p::solve(bearings_in_cam, points_in_world, cam_from_world, tangent = nullptr)
+// finds all poses (R, t) with  lambda_i * x_i = R * X_i + t,  lambda_i > 0  (cam_from_world;
+// rows i = A, B, C), writes them to cam_from_world[0..n) and returns n <= 4. Bearings may
+// have any non-zero length (they are normalised here); the world points must be distinct
+// and not collinear. If `tangent` is given, (*tangent)[k] says that pose k is a double
+// (tangent) solution, returned once. The output never holds NaN or Inf and every pose has
+// positive depths and satisfies the three distance equations to working precision.
+//
+// Method (derived for p3p; it is the pencil-of-conics idea of Persson & Nordberg 2018,
+// "Lambda Twist", with every branch made total). With depths L = (l1, l2, l3), unit
+// bearings and b_ij = x_i.x_j, d_ij = |X_i - X_j|^2, the equations
+//   L^T M_ij L = d_ij,   M_12 = [1 -b12 0; -b12 1 0; 0 0 0] (and likewise M_13, M_23)
+// give two homogeneous conics in the projective plane of L:
+//   D1 = d13 M12 - d12 M13,   D2 = d23 M13 - d13 M23,   L^T D1 L = L^T D2 L = 0,
+// the same solution set as the P3P system p1 = p2 = 0 of Gao et al. 2003 eq. (2) /
+// Zhou & Wang 2016 (4.1) (x = l1/l3, y = l2/l3). Every conic D1 + g D2 of the pencil
+// passes through the (up to four) solutions; a degenerate member (det = 0, a cubic in g)
+// is a pair of lines through them, and at least one such pair is real whenever a real
+// solution exists off the pair's vertex. Each real line meets D1 in the solutions on it
+// (a quadratic); the scale follows from the distances. Branches, each needed and tested:
+//   * the cubic is solved in g or in 1/g, whichever has the larger leading coefficient,
+//     so det D2 = 0 or det D1 = 0 (degenerate conics of the system) are ordinary roots;
+//   * the pair is split with the adjugate (adj C = -w w^T / 4, w = vertex), so a double
+//     line (rank 1, e.g. two tangencies on one line) and a pair of complex lines (only
+//     the real vertex can be a solution) are handled without eigenvectors;
+//   * a quadratic with a discriminant negative only by rounding is a tangent solution;
+//   * solutions on both lines (the vertex) are merged, as are duplicates within 1e-10.
+// Each solution is refined by Gauss–Newton steps on the three distance equations, kept
+// only where they reduce the residual, and the pose is taken from the frames of the two
+// congruent triangles.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "p3p/pose.hpp"
+#include "p3p/roots.hpp"
+
+namespace p3p {
+namespace detail {
+
+// Symmetric 3x3 matrix stored as its 6 distinct entries: 00 11 22 01 02 12.
+template <class T>
+struct Sym3 {
+  T a00, a11, a22, a01, a02, a12;
+
+  Sym3 operator+(const Sym3& o) const {
+    return {a00 + o.a00, a11 + o.a11, a22 + o.a22, a01 + o.a01, a02 + o.a02, a12 + o.a12};
+  }
+  Sym3 scaled(T s) const { return {s * a00, s * a11, s * a22, s * a01, s * a02, s * a12}; }
+  T quad(const Vec3<T>& v) const {
+    return a00 * v.x * v.x + a11 * v.y * v.y + a22 * v.z * v.z +
+           T(2) * (a01 * v.x * v.y + a02 * v.x * v.z + a12 * v.y * v.z);
+  }
+  Vec3<T> mul(const Vec3<T>& v) const {
+    return {a00 * v.x + a01 * v.y + a02 * v.z, a01 * v.x + a11 * v.y + a12 * v.z, a02 * v.x + a12 * v.y + a22 * v.z};
+  }
+  T det() const {
+    return a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) + a02 * (a01 * a12 - a11 * a02);
+  }
+  Sym3 adj() const {
+    return {a11 * a22 - a12 * a12, a00 * a22 - a02 * a02, a00 * a11 - a01 * a01,
+            a02 * a12 - a01 * a22, a01 * a12 - a02 * a11, a01 * a02 - a00 * a12};
+  }
+  // tr(this * o) for symmetric matrices.
+  T trace_product(const Sym3& o) const {
+    return a00 * o.a00 + a11 * o.a11 + a22 * o.a22 + T(2) * (a01 * o.a01 + a02 * o.a02 + a12 * o.a12);
+  }
+  T max_abs() const {
+    using std::fabs;
+    return std::max({fabs(a00), fabs(a11), fabs(a22), fabs(a01), fabs(a02), fabs(a12)});
+  }
+  T at(int i, int j) const {
+    if (i > j) std::swap(i, j);
+    if (i == j) return i == 0 ? a00 : (i == 1 ? a11 : a22);
+    return (i == 0 && j == 1) ? a01 : ((i == 0) ? a02 : a12);
+  }
+};
+
+template <class T>
+struct Problem {
+  Vec3<T> x[3];       // unit bearings
+  Vec3<T> X[3];       // world points
+  T b12, b13, b23;    // bearing cosines
+  T d12, d13, d23;    // squared distances, divided by `scale`
+  T scale;            // max squared distance
+  Sym3<T> M12, M13, M23, D1, D2;
+};
+
+template <class T>
+Problem<T> make_problem(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+  Problem<T> P;
+  for (int i = 0; i < 3; ++i) {
+    P.x[i] = normalized(bearings[i]);
+    P.X[i] = points[i];
+  }
+  P.b12 = dot(P.x[0], P.x[1]);
+  P.b13 = dot(P.x[0], P.x[2]);
+  P.b23 = dot(P.x[1], P.x[2]);
+  const Vec3<T> e12 = P.X[0] - P.X[1], e13 = P.X[0] - P.X[2], e23 = P.X[1] - P.X[2];
+  const T d12 = dot(e12, e12), d13 = dot(e13, e13), d23 = dot(e23, e23);
+  P.scale = std::max({d12, d13, d23});
+  P.d12 = d12 / P.scale;
+  P.d13 = d13 / P.scale;
+  P.d23 = d23 / P.scale;
+  const T z = T(0);
+  P.M12 = {T(1), T(1), z, -P.b12, z, z};
+  P.M13 = {T(1), z, T(1), z, -P.b13, z};
+  P.M23 = {z, T(1), T(1), z, z, -P.b23};
+  P.D1 = P.M12.scaled(P.d13) + P.M13.scaled(-P.d12);
+  P.D2 = P.M13.scaled(P.d23) + P.M23.scaled(-P.d13);
+  return P;
+}
+
+template <class T>
+struct DepthSolutions {
+  int n = 0;
+  Vec3<T> L[8];
+  bool tangent[8] = {};
+};
+
+// Residuals of the three distance equations (scaled units).
+template <class T>
+Vec3<T> residual(const Problem<T>& P, const Vec3<T>& L) {
+  return {P.M12.quad(L) - P.d12, P.M13.quad(L) - P.d13, P.M23.quad(L) - P.d23};
+}
+
+template <class T>
+T max_abs3(const Vec3<T>& v) {
+  using std::fabs;
+  return std::max({fabs(v.x), fabs(v.y), fabs(v.z)});
+}
+
+// Newton steps on the three distance equations (a square system). Near a double root a
+// step may first raise the residual before converging, so all steps are taken and the
+// iterate with the smallest residual is returned: refinement never harms a solution.
+template <class T>
+Vec3<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
+  using std::fabs;
+  Vec3<T> best = L;
+  T best_err = max_abs3(residual(P, L));
+  for (int it = 0; it < 4 && best_err > T(0); ++it) {
+    const Vec3<T> r = residual(P, L);
+    const Vec3<T> g1 = T(2) * P.M12.mul(L), g2 = T(2) * P.M13.mul(L), g3 = T(2) * P.M23.mul(L);
+    const Vec3<T> c23 = cross(g2, g3), c31 = cross(g3, g1), c12 = cross(g1, g2);
+    const T det = dot(g1, c23);
+    if (!(fabs(det) > std::numeric_limits<T>::epsilon() * dot(L, L) * dot(L, L) * dot(L, L))) break;
+    // The inverse of the Jacobian with rows g1, g2, g3 has columns c23, c31, c12 over det.
+    L = L - (T(1) / det) * (r.x * c23 + r.y * c31 + r.z * c12);
+    const T err = max_abs3(residual(P, L));
+    if (!(err == err)) break;  // NaN: keep the best so far
+    if (err < best_err) {
+      best = L;
+      best_err = err;
+    }
+  }
+  return best;
+}
+
+// Scale a projective solution to the distances and keep it if all depths are positive.
+template <class T>
+void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T>& out) {
+  using std::fabs;
+  using std::sqrt;
+  const T den = P.M12.quad(L) + P.M13.quad(L) + P.M23.quad(L);
+  if (!(den > T(0))) return;
+  L = sqrt((P.d12 + P.d13 + P.d23) / den) * L;
+  if (L.x + L.y + L.z < T(0)) L = T(-1) * L;
+  if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
+  L = refine_depths(P, L);
+  if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
+  // A solution satisfies the equations to working precision, or it is not one.
+  const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
+  if (!(max_abs3(residual(P, L)) <= tol)) return;
+  for (int k = 0; k < out.n; ++k) {
+    const Vec3<T> diff = out.L[k] - L;
+    if (max_abs3(diff) <= T(1e-10) * max_abs3(L)) {
+      out.tangent[k] = out.tangent[k] || tangent;
+      return;
+    }
+  }
+  if (out.n < 8) {
+    out.L[out.n] = L;
+    out.tangent[out.n] = tangent;
+    ++out.n;
+  }
+}
+
+// Points of the line n.L = 0 on both conics. On the line, D1 and D2 restrict to
+// proportional quadratics unless one of them contains the line; the larger restriction
+// (relative to its conic) is the one to solve.
+template <class T>
+void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& out) {
+  using std::fabs;
+  using std::sqrt;
+  // Parametrise the line as L = s u + t v with u, v spanning n's orthogonal plane.
+  const int k = (fabs(n.x) >= fabs(n.y) && fabs(n.x) >= fabs(n.z)) ? 0 : (fabs(n.y) >= fabs(n.z) ? 1 : 2);
+  if (n[k] == T(0)) return;
+  Vec3<T> u{}, v{};
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  u[i] = T(1);
+  u[k] = -n[i] / n[k];
+  v[j] = T(1);
+  v[k] = -n[j] / n[k];
+  T A, B, Cc, size = T(-1);
+  for (const Sym3<T>* C : {&P.D1, &P.D2}) {
+    const Vec3<T> Cu = C->mul(u), Cv = C->mul(v);
+    const T a = dot(u, Cu), b = dot(u, Cv), c = dot(v, Cv);
+    const T rel = std::max({fabs(a), fabs(b), fabs(c)}) / C->max_abs();
+    if (rel > size) {
+      A = a;
+      B = b;
+      Cc = c;
+      size = rel;
+    }
+  }
+  if (!(size > T(0))) return;  // the line lies on both conics: not a finite solution set
+  T disc = B * B - A * Cc;
+  const T rounding = T(64) * std::numeric_limits<T>::epsilon() * (B * B + fabs(A * Cc));
+  bool tangent = false;
+  if (disc < T(0)) {
+    if (disc < -rounding) return;
+    disc = T(0);
+  }
+  if (disc <= rounding) tangent = true;
+  const T s = sqrt(disc);
+  // Roots of A s^2 + 2 B s t + Cc t^2 = 0 in (s : t), cancellation-free.
+  const T q = B >= T(0) ? -(B + s) : -(B - s);
+  Vec3<T> r1, r2;
+  if (q != T(0)) {
+    // (s : t) = (q : A) and (Cc : q)
+    r1 = q * u + A * v;
+    r2 = Cc * u + q * v;
+  } else {
+    // B = 0 and disc = 0: A = 0 or Cc = 0 (a double root at s = 0 or t = 0).
+    r1 = fabs(A) >= fabs(Cc) ? v : u;
+    r2 = r1;
+  }
+  add_solution(P, r1, tangent, out);
+  if (!tangent) add_solution(P, r2, false, out);
+}
+
+// Split the degenerate conic C into its real lines and intersect them with the conics.
+template <class T>
+void solve_on_degenerate(const Problem<T>& P, const Sym3<T>& C, DepthSolutions<T>& out) {
+  using std::fabs;
+  using std::sqrt;
+  const Sym3<T> B = C.adj();
+  const T cmax = C.max_abs();
+  const T tiny = T(64) * std::numeric_limits<T>::epsilon() * cmax * cmax;
+  int i = 0;
+  if (fabs(B.a11) > fabs(B.at(i, i))) i = 1;
+  if (fabs(B.a22) > fabs(B.at(i, i))) i = 2;
+  const T bii = B.at(i, i);
+  if (fabs(bii) <= tiny) {
+    // Rank <= 1: a double line; its row of largest norm is the line.
+    int r = 0;
+    T best = T(-1);
+    for (int row = 0; row < 3; ++row) {
+      const Vec3<T> l{C.at(row, 0), C.at(row, 1), C.at(row, 2)};
+      if (dot(l, l) > best) {
+        best = dot(l, l);
+        r = row;
+      }
+    }
+    intersect_line(P, Vec3<T>{C.at(r, 0), C.at(r, 1), C.at(r, 2)}, out);
+    return;
+  }
+  if (bii > T(0)) {
+    // A pair of complex conjugate lines: only their real vertex can be a solution.
+    const Vec3<T> w{B.at(0, i), B.at(1, i), B.at(2, i)};
+    add_solution(P, w, true, out);
+    return;
+  }
+  // Real pair: C = (l m^T + m l^T)/2, adj C = -w w^T/4 with w = l x m; then
+  // l m^T = C - [w]x / 2 is of rank one.
+  const T wi = T(2) * sqrt(-bii);
+  const Vec3<T> w = (T(-4) / wi) * Vec3<T>{B.at(0, i), B.at(1, i), B.at(2, i)};
+  T Lm[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) Lm[r][c] = C.at(r, c);
+  Lm[0][1] += w.z / T(2);
+  Lm[0][2] -= w.y / T(2);
+  Lm[1][2] += w.x / T(2);
+  Lm[1][0] -= w.z / T(2);
+  Lm[2][0] += w.y / T(2);
+  Lm[2][1] -= w.x / T(2);
+  int br = 0, bc = 0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (fabs(Lm[r][c]) > fabs(Lm[br][bc])) {
+        br = r;
+        bc = c;
+      }
+  const Vec3<T> l{Lm[0][bc], Lm[1][bc], Lm[2][bc]};
+  const Vec3<T> m{Lm[br][0], Lm[br][1], Lm[br][2]};
+  intersect_line(P, l, out);
+  intersect_line(P, m, out);
+}
+
+template <class T>
+DepthSolutions<T> solve_depths(const Problem<T>& P) {
+  using std::fabs;
+  DepthSolutions<T> out;
+  const Sym3<T>& D1 = P.D1;
+  const Sym3<T>& D2 = P.D2;
+  // det(D1 + g D2) = c3 g^3 + c2 g^2 + c1 g + c0.
+  const T c3 = D2.det(), c0 = D1.det();
+  const T c2 = D1.trace_product(D2.adj()), c1 = D2.trace_product(D1.adj());
+  const bool in_g = fabs(c3) >= fabs(c0);
+  T roots[3];
+  int nroots = 0;
+  const T lead = in_g ? c3 : c0;
+  const T cmax = std::max({fabs(c0), fabs(c1), fabs(c2), fabs(c3)});
+  if (!(cmax > T(0))) {
+    // Every member degenerate: D1 and D2 share a line (an infinite solution set in the
+    // plane ABC). The isolated solutions lie on the other line of D1.
+    solve_on_degenerate(P, D1, out);
+    return out;
+  }
+  if (fabs(lead) > T(0)) nroots = in_g ? real_roots_cubic(c3, c2, c1, c0, roots) : real_roots_cubic(c0, c1, c2, c3, roots);
+  // Pick the degenerate member whose lines are best separated: most negative (normalised)
+  // sum of principal 2x2 minors, i.e. a clearly indefinite pair. Any real pair holds
+  // every real solution, so one member suffices.
+  Sym3<T> best{};
+  T best_score = std::numeric_limits<T>::infinity();
+  bool have = false;
+  for (int k = 0; k < nroots; ++k) {
+    const Sym3<T> C = in_g ? D1 + D2.scaled(roots[k]) : D1.scaled(roots[k]) + D2;
+    const Sym3<T> A = C.adj();
+    const T m2 = A.a00 + A.a11 + A.a22;
+    const T norm = C.max_abs();
+    const T score = m2 / (norm * norm);
+    if (!have || score < best_score) {
+      best = C;
+      best_score = score;
+      have = true;
+    }
+  }
+  if (!have) best = in_g ? D2 : D1;  // lead == 0: the generator at g = infinity is degenerate
+  solve_on_degenerate(P, best, out);
+  return out;
+}
+
+template <class T>
+Mat3<T> triangle_frame(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
+  const Vec3<T> e1 = normalized(p1 - p0);
+  const Vec3<T> w = p2 - p0;
+  const Vec3<T> e2 = normalized(w - dot(w, e1) * e1);
+  return from_columns(e1, e2, cross(e1, e2));
+}
+
+}  // namespace detail
+
+template <class T>
+inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+                 std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+  using std::sqrt;
+  const detail::Problem<T> P = detail::make_problem(bearings_in_cam, points_in_world);
+  const detail::DepthSolutions<T> depths = detail::solve_depths(P);
+  const Mat3<T> world = detail::triangle_frame(P.X[0], P.X[1], P.X[2]);
+  const T unit = sqrt(P.scale);
+  int n = 0;
+  for (int k = 0; k < depths.n && n < 4; ++k) {
+    const Vec3<T> L = unit * depths.L[k];
+    const Vec3<T> c0 = L.x * P.x[0], c1 = L.y * P.x[1], c2 = L.z * P.x[2];
+    const Mat3<T> cam = detail::triangle_frame(c0, c1, c2);
+    Pose<T> pose;
+    pose.R = cam * transpose(world);
+    pose.t = c0 - pose.R * P.X[0];
+    bool finite = true;
+    for (int i = 0; i < 3; ++i) {
+      finite = finite && std::isfinite(pose.t[i]);
+      for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(pose.R.m[i][j]);
+    }
+    if (!finite) continue;
+    if (tangent) (*tangent)[n] = depths.tangent[k];
+    cam_from_world[n++] = pose;
+  }
+  return n;
+}
+
+}  // namespace p3p
