@@ -37,6 +37,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
@@ -84,6 +85,7 @@ struct Sym3 {
 
 template <class T>
 struct Problem {
+  Vec3<T> x_in[3];    // bearings as given
   Vec3<T> x[3];       // unit bearings
   Vec3<T> X[3];       // world points
   T b12, b13, b23;    // bearing cosines
@@ -96,6 +98,7 @@ template <class T>
 Problem<T> make_problem(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
   Problem<T> P;
   for (int i = 0; i < 3; ++i) {
+    P.x_in[i] = bearings[i];
     P.x[i] = normalized(bearings[i]);
     P.X[i] = points[i];
   }
@@ -122,6 +125,9 @@ struct DepthSolutions {
   int n = 0;
   Vec3<T> L[8];
   bool tangent[8] = {};
+  // Set when a solution is ill-conditioned (nearly double or triple): then the caller
+  // repeats the solve in long double, where rounding of the input moves it far less.
+  bool ill_conditioned = false;
 };
 
 // Residuals of the three distance equations (scaled units).
@@ -144,7 +150,9 @@ Vec3<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
   using std::fabs;
   Vec3<T> best = L;
   T best_err = max_abs3(residual(P, L));
-  for (int it = 0; it < 4 && best_err > T(0); ++it) {
+  // Residuals at this level are rounding: further steps cannot improve the solution.
+  const T floor = T(4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
+  for (int it = 0; it < 4 && best_err > floor; ++it) {
     const Vec3<T> r = residual(P, L);
     const Vec3<T> g1 = T(2) * P.M12.mul(L), g2 = T(2) * P.M13.mul(L), g3 = T(2) * P.M23.mul(L);
     const Vec3<T> c23 = cross(g2, g3), c31 = cross(g3, g1), c12 = cross(g1, g2);
@@ -174,6 +182,11 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
   L = refine_depths(P, L);
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
+  {
+    const Vec3<T> g1 = P.M12.mul(L), g2 = P.M13.mul(L), g3 = P.M23.mul(L);
+    const T det = dot(g1, cross(g2, g3));
+    if (det * det < T(1e-12) * dot(g1, g1) * dot(g2, g2) * dot(g3, g3)) out.ill_conditioned = true;
+  }
   // A solution satisfies the equations to working precision, or it is not one.
   const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
   if (!(max_abs3(residual(P, L)) <= tol)) return;
@@ -189,6 +202,125 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
     out.tangent[out.n] = tangent;
     ++out.n;
   }
+}
+
+// Solve the n x n system A z = b in place (partial pivoting); false if singular.
+template <class T, int N>
+bool solve_linear(T (&A)[N][N], T (&b)[N], T (&z)[N]) {
+  using std::fabs;
+  for (int c = 0; c < N; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < N; ++r)
+      if (fabs(A[r][c]) > fabs(A[piv][c])) piv = r;
+    if (!(fabs(A[piv][c]) > T(0))) return false;
+    if (piv != c) {
+      for (int k = 0; k < N; ++k) std::swap(A[c][k], A[piv][k]);
+      std::swap(b[c], b[piv]);
+    }
+    for (int r = c + 1; r < N; ++r) {
+      const T f = A[r][c] / A[c][c];
+      for (int k = c; k < N; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = N - 1; r >= 0; --r) {
+    T acc = b[r];
+    for (int k = r + 1; k < N; ++k) acc -= A[r][k] * z[k];
+    z[r] = acc / A[r][r];
+  }
+  return true;
+}
+
+// A pair of solutions close together (near the danger cylinder): because the equations
+// are quadratic, two solutions m +- tau*n satisfy exactly
+//   F(m) + s Q(n) = 0,  J(m) n = 0   (s = tau^2, Q_k(n) = n^T M_k n),
+// a regular system at s = 0 (the double root) that Newton solves accurately from a rough
+// guess, where the two solutions themselves are ill-conditioned. The sign of s decides
+// exactly what rounding cannot decide from the line quadratic: s > 0 two real solutions,
+// s < 0 a complex pair, |s| at rounding level a tangent (double) solution. Returns false
+// if the iteration does not converge (the guess was not near a pair).
+template <class T>
+struct PairFit {
+  Vec3<T> m, n;
+  T s;
+};
+
+template <class T>
+bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
+  using std::fabs;
+  const Sym3<T>* M[3] = {&P.M12, &P.M13, &P.M23};
+  const T d[3] = {P.d12, P.d13, P.d23};
+  const Vec3<T> n0 = fit.n;
+  const T nn0 = dot(n0, n0);
+  T last = std::numeric_limits<T>::infinity();
+  for (int it = 0; it < 12; ++it) {
+    T G[7], A[7][7] = {}, z[7];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3<T> Mm = M[k]->mul(fit.m), Mn = M[k]->mul(fit.n);
+      G[k] = dot(fit.m, Mm) - d[k] + fit.s * dot(fit.n, Mn);
+      G[3 + k] = T(2) * dot(fit.n, Mm);
+      for (int c = 0; c < 3; ++c) {
+        A[k][c] = T(2) * Mm[c];               // dG1/dm
+        A[k][3 + c] = T(2) * fit.s * Mn[c];   // dG1/dn
+        A[3 + k][c] = T(2) * Mn[c];           // dG2/dm
+        A[3 + k][3 + c] = T(2) * Mm[c];       // dG2/dn
+      }
+      A[k][6] = dot(fit.n, Mn);               // dG1/ds
+    }
+    G[6] = dot(n0, fit.n) - nn0;              // fixes the scale of n
+    for (int c = 0; c < 3; ++c) A[6][3 + c] = n0[c];
+    T err = T(0);
+    for (T g : G) err = std::max(err, fabs(g));
+    const T floor = T(16) * std::numeric_limits<T>::epsilon() * (T(1) + dot(fit.m, fit.m));
+    if (err <= floor) return true;
+    if (it > 6 && !(err < last)) return err <= T(1e3) * floor;
+    last = err;
+    T rhs[7];
+    for (int k = 0; k < 7; ++k) rhs[k] = -G[k];
+    if (!solve_linear<T, 7>(A, rhs, z)) return false;
+    for (int c = 0; c < 3; ++c) {
+      fit.m[c] += z[c];
+      fit.n[c] += z[3 + c];
+    }
+    fit.s += z[6];
+    if (!(fit.s == fit.s)) return false;
+  }
+  return false;
+}
+
+template <class T>
+void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T>& out);
+
+// The same instance in long double (bearing directions and points exactly as given).
+template <class T>
+Problem<long double> widened(const Problem<T>& P) {
+  std::array<Vec3<long double>, 3> b, X;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      b[i][k] = static_cast<long double>(P.x_in[i][k]);
+      X[i][k] = static_cast<long double>(P.X[i][k]);
+    }
+  return make_problem(b, X);
+}
+
+// Resolve a near-double pair guessed at midpoint m0 along direction n0 (both scaled
+// depths). Returns false if the pair model does not converge.
+template <class T>
+bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, DepthSolutions<T>& out) {
+  using std::sqrt;
+  PairFit<T> fit{m0, n0, T(0)};
+  if (!fit_pair(P, fit)) return false;
+  out.ill_conditioned = true;
+  const T noise = T(16) * std::numeric_limits<T>::epsilon() * dot(fit.m, fit.m) / dot(fit.n, fit.n);
+  if (fit.s < -noise) return true;  // a complex pair: no real solution here
+  if (fit.s > noise) {
+    const Vec3<T> off = sqrt(fit.s) * fit.n;
+    add_solution(P, fit.m + off, false, out);
+    add_solution(P, fit.m - off, false, out);
+    return true;
+  }
+  add_solution(P, fit.m, true, out);
+  return true;
 }
 
 // Points of the line n.L = 0 on both conics. On the line, D1 and D2 restrict to
@@ -207,7 +339,7 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
   u[k] = -n[i] / n[k];
   v[j] = T(1);
   v[k] = -n[j] / n[k];
-  T A, B, Cc, size = T(-1);
+  T A = T(0), B = T(0), Cc = T(0), size = T(-1);
   for (const Sym3<T>* C : {&P.D1, &P.D2}) {
     const Vec3<T> Cu = C->mul(u), Cv = C->mul(v);
     const T a = dot(u, Cu), b = dot(u, Cv), c = dot(v, Cv);
@@ -221,13 +353,21 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
   }
   if (!(size > T(0))) return;  // the line lies on both conics: not a finite solution set
   T disc = B * B - A * Cc;
-  const T rounding = T(64) * std::numeric_limits<T>::epsilon() * (B * B + fabs(A * Cc));
-  bool tangent = false;
-  if (disc < T(0)) {
-    if (disc < -rounding) return;
-    disc = T(0);
+  const T spread = B * B + fabs(A * Cc);
+  if (fabs(disc) <= T(1e-4) * spread) {
+    // The roots on the line are close (or a nearly real complex pair): resolve the pair
+    // from its midpoint, where rounding cannot decide it from disc alone.
+    const Vec3<T> mid = fabs(A) >= fabs(Cc) ? (-B) * u + A * v : Cc * u + (-B) * v;
+    const T den = P.M12.quad(mid) + P.M13.quad(mid) + P.M23.quad(mid);
+    if (den > T(0)) {
+      const Vec3<T> m = sqrt((P.d12 + P.d13 + P.d23) / den) * mid;
+      const Vec3<T> dir = fabs(A) >= fabs(Cc) ? u : v;
+      const Vec3<T> n = dir - (dot(dir, m) / dot(m, m)) * m;
+      const Vec3<T> n_scaled = (sqrt(dot(m, m) / dot(n, n))) * n;
+      if (resolve_pair(P, m, n_scaled, out)) return;
+    }
   }
-  if (disc <= rounding) tangent = true;
+  if (disc < T(0)) return;
   const T s = sqrt(disc);
   // Roots of A s^2 + 2 B s t + Cc t^2 = 0 in (s : t), cancellation-free.
   const T q = B >= T(0) ? -(B + s) : -(B - s);
@@ -241,8 +381,8 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
     r1 = fabs(A) >= fabs(Cc) ? v : u;
     r2 = r1;
   }
-  add_solution(P, r1, tangent, out);
-  if (!tangent) add_solution(P, r2, false, out);
+  add_solution(P, r1, disc == T(0), out);
+  if (disc > T(0)) add_solution(P, r2, false, out);
 }
 
 // Split the degenerate conic C into its real lines and intersect them with the conics.
@@ -362,7 +502,22 @@ inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array
                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   using std::sqrt;
   const detail::Problem<T> P = detail::make_problem(bearings_in_cam, points_in_world);
-  const detail::DepthSolutions<T> depths = detail::solve_depths(P);
+  detail::DepthSolutions<T> depths = detail::solve_depths(P);
+  if constexpr (!std::is_same<T, long double>::value) {
+    if (depths.ill_conditioned) {
+      // Nearly coincident solutions (danger cylinder): their error is the input rounding
+      // amplified by 1/separation or worse, so the solve is repeated in long double.
+      const detail::Problem<long double> W = detail::widened(P);
+      const detail::DepthSolutions<long double> wide = detail::solve_depths(W);
+      const long double back = std::sqrt(W.scale / static_cast<long double>(P.scale));
+      depths = detail::DepthSolutions<T>{};
+      for (int k = 0; k < wide.n; ++k) {
+        depths.L[k] = Vec3<T>{T(back * wide.L[k].x), T(back * wide.L[k].y), T(back * wide.L[k].z)};
+        depths.tangent[k] = wide.tangent[k];
+      }
+      depths.n = wide.n;
+    }
+  }
   const Mat3<T> world = detail::triangle_frame(P.X[0], P.X[1], P.X[2]);
   const T unit = sqrt(P.scale);
   int n = 0;

@@ -162,15 +162,19 @@ def _orthogonal_rays(rng):
 
 
 def _danger_cylinder(rng):
-    pts = np.column_stack([rng.uniform(-2, 2, (3, 2)), np.zeros(3)])
-    (x1, y1), (x2, y2), (x3, y3) = pts[:, :2]
-    d = 2 * (x1 * (y2 - y3) + x2 * (y3 - y1) + x3 * (y1 - y2))
-    ux = ((x1**2 + y1**2) * (y2 - y3) + (x2**2 + y2**2) * (y3 - y1) + (x3**2 + y3**2) * (y1 - y2)) / d
-    uy = ((x1**2 + y1**2) * (x3 - x2) + (x2**2 + y2**2) * (x1 - x3) + (x3**2 + y3**2) * (x2 - x1)) / d
-    rho = np.hypot(x1 - ux, y1 - uy)
+    """Camera on the cylinder through the circumcircle of ABC, perpendicular to its plane."""
+    # A triangle inscribed in the unit circle with all angles >= 20 degrees (central
+    # angles >= 40), so the cylinder stays at the scale of the triangle.
+    while True:
+        ang = np.sort(rng.uniform(0, 2 * np.pi, 3))
+        gaps = np.diff(np.concatenate([ang, ang[:1] + 2 * np.pi]))
+        if gaps.min() >= np.radians(40):
+            break
+    radius = rng.uniform(0.5, 3)
+    pts = np.column_stack([radius * np.cos(ang), radius * np.sin(ang), np.zeros(3)])
     phi = rng.uniform(0, 2 * np.pi)
-    centre = np.array([ux + rho * np.cos(phi), uy + rho * np.sin(phi), rng.uniform(0.5, 5) * rng.choice([-1, 1])])
-    return pts, centre
+    height = rng.uniform(0.3, 3) * radius * rng.choice([-1, 1])
+    return pts, np.array([radius * np.cos(phi), radius * np.sin(phi), height])
 
 
 def _equilateral_symmetric_plane(rng):

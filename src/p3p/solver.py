@@ -24,7 +24,8 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     world points (3,3), rows A, B, C. Bearings are normalised (any non-zero length is
     fine); zero, NaN or inf vectors and coincident or collinear points raise ValueError.
     A tangent (double) solution is returned once with ``multiplicity == 2``."""
-    b = check_bearings(bearings)
+    check_bearings(bearings)  # validates; the core normalises the bearings as given
+    b = np.array(bearings, dtype=np.float64)
     X = check_points(points)
     counts, R, t, tangent = _core.solve_batch(b[None].copy(), X[None].copy(), 1)
     return [Pose(R[0, k].copy(), t[0, k].copy(), 2 if tangent[0, k] else 1) for k in range(int(counts[0]))]

@@ -106,6 +106,7 @@ class RealPoint:
     y_num: fmpq_poly
     den: fmpq_poly
     multiplicity: int
+    _den_separated: bool = field(default=False, repr=False)
 
     def _sign(self, num: fmpq_poly) -> int:
         return self.root.sign_of(num) * self.root.sign_of(self.den)
@@ -118,6 +119,9 @@ class RealPoint:
 
     def enclosure(self) -> tuple[arb, arb]:
         """Rigorous balls containing x and y."""
+        if not self._den_separated:
+            self.root.sign_of(self.den)  # refines until den's ball excludes 0 (den != 0 at the root)
+            self._den_separated = True
         with ctx.workprec(self.root.precision()):
             den = self.root.enclosure(self.den)
             return self.root.enclosure(self.x_num) / den, self.root.enclosure(self.y_num) / den

@@ -1,0 +1,73 @@
+// Speed of p3p::solve on random scenes (60 degree field of view, depths uniform in
+// [1, 10], random rotation, translation uniform in [-5, 5]^3), inputs generated before
+// timing. Prints one JSON object: ns_per_solve (median of repetitions), solutions_per_problem.
+// Built and run by bench/solve_bench.py (which adds callgrind instruction counts).
+#include <p3p/solve.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace {
+
+struct Instance {
+  std::array<p3p::Vec3<double>, 3> bearings, points;
+};
+
+std::vector<Instance> make_instances(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const double half = 30.0 * M_PI / 180.0, cos_max = std::cos(half);
+  std::vector<Instance> out(n);
+  for (auto& inst : out) {
+    double q[4] = {gauss(rng), gauss(rng), gauss(rng), gauss(rng)};
+    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    const double w = q[0] / qn, x = q[1] / qn, y = q[2] / qn, z = q[3] / qn;
+    const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                            {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    const double t[3] = {10 * uni(rng) - 5, 10 * uni(rng) - 5, 10 * uni(rng) - 5};
+    for (int i = 0; i < 3; ++i) {
+      const double cz = cos_max + (1 - cos_max) * uni(rng), phi = 2 * M_PI * uni(rng);
+      const double sz = std::sqrt(1 - cz * cz);
+      const p3p::Vec3<double> b{sz * std::cos(phi), sz * std::sin(phi), cz};
+      const double depth = 1 + 9 * uni(rng);
+      const double c[3] = {depth * b.x - t[0], depth * b.y - t[1], depth * b.z - t[2]};
+      inst.bearings[i] = b;
+      for (int k = 0; k < 3; ++k) inst.points[i][k] = R[0][k] * c[0] + R[1][k] * c[1] + R[2][k] * c[2];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 100000;
+  const int reps = argc > 2 ? std::atoi(argv[2]) : 10;
+  const auto instances = make_instances(n, 12345);
+  std::array<p3p::Pose<double>, 4> poses;
+  long long total_solutions = 0;
+  double sink = 0;
+  std::vector<double> per_rep;
+  for (int r = 0; r < reps; ++r) {
+    total_solutions = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& inst : instances) {
+      const int k = p3p::solve(inst.bearings, inst.points, poses);
+      total_solutions += k;
+      sink += k > 0 ? poses[0].t.x : 0.0;
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    per_rep.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
+  }
+  std::sort(per_rep.begin(), per_rep.end());
+  std::printf("{\"ns_per_solve\": %.1f, \"solutions_per_problem\": %.4f, \"problems\": %d, \"repetitions\": %d, \"checksum\": %.6g}\n",
+              per_rep[per_rep.size() / 2], double(total_solutions) / n, n, reps, sink);
+  return 0;
+}
