@@ -39,6 +39,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "p3p/ddouble.hpp"
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
 
@@ -182,18 +183,21 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
   L = refine_depths(P, L);
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
-  {
-    const Vec3<T> g1 = P.M12.mul(L), g2 = P.M13.mul(L), g3 = P.M23.mul(L);
-    const T det = dot(g1, cross(g2, g3));
-    if (det * det < T(1e-12) * dot(g1, g1) * dot(g2, g2) * dot(g3, g3)) out.ill_conditioned = true;
-  }
+  // Relative determinant of the Jacobian: small means another solution is near (it is
+  // about the relative distance to it), so this one is ill-conditioned or multiple.
+  const Vec3<T> g1 = P.M12.mul(L), g2 = P.M13.mul(L), g3 = P.M23.mul(L);
+  const T det = dot(g1, cross(g2, g3));
+  const bool near_other = det * det < T(1e-12) * dot(g1, g1) * dot(g2, g2) * dot(g3, g3);
+  if (near_other) out.ill_conditioned = true;
   // A solution satisfies the equations to working precision, or it is not one.
   const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
   if (!(max_abs3(residual(P, L)) <= tol)) return;
   for (int k = 0; k < out.n; ++k) {
     const Vec3<T> diff = out.L[k] - L;
     if (max_abs3(diff) <= T(1e-10) * max_abs3(L)) {
-      out.tangent[k] = out.tangent[k] || tangent;
+      // The same solution again: from the other line through the pair's vertex (simple),
+      // or a multiple solution reached twice (then the Jacobian is nearly singular).
+      out.tangent[k] = out.tangent[k] || tangent || near_other;
       return;
     }
   }
@@ -243,6 +247,7 @@ template <class T>
 struct PairFit {
   Vec3<T> m, n;
   T s;
+  T s_error = T(0);  // size of the Newton correction to s at the final iterate
 };
 
 template <class T>
@@ -272,9 +277,21 @@ bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
     T err = T(0);
     for (T g : G) err = std::max(err, fabs(g));
     const T floor = T(16) * std::numeric_limits<T>::epsilon() * (T(1) + dot(fit.m, fit.m));
-    if (err <= floor) return true;
-    if (it > 6 && !(err < last)) return err <= T(1e3) * floor;
+    const bool converged = err <= floor || (it > 6 && !(err < last));
+    if (converged && !(err <= T(1e3) * floor)) return false;
     last = err;
+    if (converged) {
+      // How well s is known: the rounding level of the residual (floor) propagated
+      // through the regular system, |row 6 of A^-1|_1 * floor, from A^T y = e_6.
+      T At[7][7], e6[7] = {0, 0, 0, 0, 0, 0, 1}, y[7];
+      for (int r = 0; r < 7; ++r)
+        for (int c = 0; c < 7; ++c) At[r][c] = A[c][r];
+      if (!solve_linear<T, 7>(At, e6, y)) return false;
+      T row = T(0);
+      for (T v : y) row += fabs(v);
+      fit.s_error = row * floor;
+      return true;
+    }
     T rhs[7];
     for (int k = 0; k < 7; ++k) rhs[k] = -G[k];
     if (!solve_linear<T, 7>(A, rhs, z)) return false;
@@ -291,15 +308,32 @@ bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
 template <class T>
 void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T>& out);
 
-// The same instance in long double (bearing directions and points exactly as given).
-template <class T>
-Problem<long double> widened(const Problem<T>& P) {
-  std::array<Vec3<long double>, 3> b, X;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) {
-      b[i][k] = static_cast<long double>(P.x_in[i][k]);
-      X[i][k] = static_cast<long double>(P.X[i][k]);
-    }
+// Scalar conversions between the precisions the solver escalates through (all exact
+// when widening: float -> double -> long double -> double-double).
+template <class U, class T>
+U convert(T v) {
+  if constexpr (std::is_same<U, ddouble>::value) {
+    return ddouble(static_cast<long double>(v));
+  } else if constexpr (std::is_same<T, ddouble>::value) {
+    return static_cast<U>(static_cast<long double>(v));
+  } else {
+    return static_cast<U>(v);
+  }
+}
+
+template <class U, class T>
+Vec3<U> convert(const Vec3<T>& v) {
+  return {convert<U>(v.x), convert<U>(v.y), convert<U>(v.z)};
+}
+
+// The same instance at precision U (bearing directions and points exactly as given).
+template <class U, class T>
+Problem<U> widened(const Problem<T>& P) {
+  std::array<Vec3<U>, 3> b, X;
+  for (int i = 0; i < 3; ++i) {
+    b[i] = convert<U>(P.x_in[i]);
+    X[i] = convert<U>(P.X[i]);
+  }
   return make_problem(b, X);
 }
 
@@ -311,13 +345,31 @@ bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, Dep
   PairFit<T> fit{m0, n0, T(0)};
   if (!fit_pair(P, fit)) return false;
   out.ill_conditioned = true;
-  const T noise = T(16) * std::numeric_limits<T>::epsilon() * dot(fit.m, fit.m) / dot(fit.n, fit.n);
+  const T noise = T(16) * fit.s_error + T(64) * std::numeric_limits<T>::epsilon() * dot(fit.m, fit.m) / dot(fit.n, fit.n);
   if (fit.s < -noise) return true;  // a complex pair: no real solution here
   if (fit.s > noise) {
     const Vec3<T> off = sqrt(fit.s) * fit.n;
     add_solution(P, fit.m + off, false, out);
     add_solution(P, fit.m - off, false, out);
     return true;
+  }
+  if constexpr (!std::is_same<T, ddouble>::value) {
+    // Undecided at this precision: refit the pair in double-double from the same input.
+    const Problem<ddouble> W = widened<ddouble>(P);
+    const ddouble to_w = sqrt(convert<ddouble>(P.scale) / W.scale);
+    PairFit<ddouble> wide{to_w * convert<ddouble>(fit.m), convert<ddouble>(fit.n), convert<ddouble>(fit.s)};
+    if (fit_pair(W, wide)) {
+      const ddouble wnoise = ddouble(16) * wide.s_error +
+                             ddouble(64) * std::numeric_limits<ddouble>::epsilon() * dot(wide.m, wide.m) / dot(wide.n, wide.n);
+      if (wide.s < -wnoise) return true;
+      if (wide.s > wnoise) {
+        const Vec3<ddouble> off = sqrt(wide.s) * wide.n;
+        const ddouble back = ddouble(1) / to_w;
+        add_solution(P, convert<T>(back * (wide.m + off)), false, out);
+        add_solution(P, convert<T>(back * (wide.m - off)), false, out);
+        return true;
+      }
+    }
   }
   add_solution(P, fit.m, true, out);
   return true;
@@ -503,16 +555,17 @@ inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array
   using std::sqrt;
   const detail::Problem<T> P = detail::make_problem(bearings_in_cam, points_in_world);
   detail::DepthSolutions<T> depths = detail::solve_depths(P);
-  if constexpr (!std::is_same<T, long double>::value) {
+  if constexpr (!std::is_same<T, ddouble>::value) {
     if (depths.ill_conditioned) {
-      // Nearly coincident solutions (danger cylinder): their error is the input rounding
-      // amplified by 1/separation or worse, so the solve is repeated in long double.
-      const detail::Problem<long double> W = detail::widened(P);
-      const detail::DepthSolutions<long double> wide = detail::solve_depths(W);
-      const long double back = std::sqrt(W.scale / static_cast<long double>(P.scale));
+      // Nearly coincident solutions (danger cylinder, triple points): their error is the
+      // input rounding amplified by 1/separation or worse, so the whole solve is repeated
+      // in double-double from the input as given, and only its results are kept.
+      const detail::Problem<ddouble> W = detail::widened<ddouble>(P);
+      const detail::DepthSolutions<ddouble> wide = detail::solve_depths(W);
+      const ddouble back = sqrt(W.scale / detail::convert<ddouble>(P.scale));
       depths = detail::DepthSolutions<T>{};
       for (int k = 0; k < wide.n; ++k) {
-        depths.L[k] = Vec3<T>{T(back * wide.L[k].x), T(back * wide.L[k].y), T(back * wide.L[k].z)};
+        depths.L[k] = detail::convert<T>(back * wide.L[k]);
         depths.tangent[k] = wide.tangent[k];
       }
       depths.n = wide.n;

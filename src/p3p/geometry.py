@@ -31,6 +31,7 @@ __all__ = [
     "exact_params_from_correspondences",
     "poses_from_solutions",
     "exact_poses",
+    "exact_pose_count",
     "check_bearings",
     "check_points",
 ]
@@ -268,14 +269,7 @@ def raw_conics(v: list[list[fmpq]], X: list[list[fmpq]]) -> tuple[Conic, Conic]:
     return f1, f2
 
 
-def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
-    """Ground-truth poses of a float (or rational) instance, each correct to ~1e-16.
-
-    The inputs are taken at their exact rational values; the conics are formed from
-    them directly; every physical solution is isolated exactly and its pose evaluated
-    in interval arithmetic at ``bits`` bits before rounding to float64. Raises
-    ValueError if the instance has infinitely many solutions.
-    """
+def _exact_physical_solutions(bearings: Any, points: Any):
     check_bearings(bearings)
     check_points(points)
     v = _rational_rows(np.asarray(bearings, dtype=object).tolist(), "bearings")
@@ -284,6 +278,27 @@ def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
     if inter.infinite:
         raise ValueError("the instance has infinitely many solutions (camera on a critical curve in the plane ABC)")
     solutions, _ = physical_solutions_of(inter)
+    return v, X, solutions
+
+
+def exact_pose_count(bearings: Any, points: Any) -> int:
+    """The exact number of distinct poses of a float (or rational) instance, as given.
+
+    Like :func:`exact_poses` without computing the poses: the data are taken at their
+    exact rational values. Raises ValueError for infinitely many solutions.
+    """
+    return len(_exact_physical_solutions(bearings, points)[2])
+
+
+def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
+    """Ground-truth poses of a float (or rational) instance, each correct to ~1e-16.
+
+    The inputs are taken at their exact rational values; the conics are formed from
+    them directly; every physical solution is isolated exactly and its pose evaluated
+    in interval arithmetic at ``bits`` bits before rounding to float64. Raises
+    ValueError if the instance has infinitely many solutions.
+    """
+    v, X, solutions = _exact_physical_solutions(bearings, points)
     poses = []
     with ctx.workprec(bits + 40):
         va = [[arb(c) for c in row] for row in v]

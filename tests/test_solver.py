@@ -1,0 +1,117 @@
+"""The complete solver (include/p3p/solve.hpp) measured against the exact oracle."""
+
+import numpy as np
+import pytest
+
+import p3p
+from p3p.accuracy import Score, score_poses
+from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
+
+DELTAS = [0.0, 1e-12, 1e-9, 1e-6, 1e-3]
+
+
+def _scenes(n, seed):
+    rng = np.random.default_rng(seed)
+    return [random_scene(rng, fov_deg=60.0 if i % 2 else 120.0) for i in range(n)]
+
+
+def _returned(counts, R, t, i):
+    return [(R[i, k], t[i, k]) for k in range(int(counts[i]))]
+
+
+def _satisfies_instance(bearings, points, R, t, tol=1e-9):
+    cam = points @ R.T + t
+    depth = np.linalg.norm(cam, axis=1)
+    u = bearings / np.linalg.norm(bearings, axis=1, keepdims=True)
+    return bool(np.all(np.einsum("ij,ij->i", cam, u) > 0) and np.all(np.linalg.norm(cam / depth[:, None] - u, axis=1) < tol))
+
+
+def test_100000_random_scenes_count_equals_exact_count_and_every_pose_is_true():
+    scenes = _scenes(100_000, 31)
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    counts, R, t, tangent = p3p.solve_batch(B, X)
+    design_found = 0
+    for i, sc in enumerate(scenes):
+        got = _returned(counts, R, t, i)
+        # Every returned pose solves the float instance, and they are distinct ...
+        for Ri, ti in got:
+            assert _satisfies_instance(sc.bearings, sc.points, Ri, ti), i
+        for a in range(len(got)):
+            for b in range(a + 1, len(got)):
+                assert np.abs(got[a][0] - got[b][0]).max() + np.abs(got[a][1] - got[b][1]).max() > 1e-9, i
+        # ... and there are exactly as many as the exact count: none missed, none spurious.
+        assert counts[i] == p3p.exact_pose_count(sc.bearings, sc.points), i
+        design_found += score_poses(got, [], (sc.R, sc.t)).design_found
+    assert design_found == len(scenes)
+    assert not np.any(R[np.arange(4)[None, :] >= counts[:, None]]), "unused slots must be zero"
+
+
+def test_random_scenes_match_exact_poses_to_1e_9():
+    for sc in _scenes(2000, 32):
+        truth = [(P.R, P.t) for P in p3p.exact_poses(sc.bearings, sc.points)]
+        got = [(P.R, P.t) for P in p3p.solve(sc.bearings, sc.points)]
+        s = score_poses(got, truth, rot_tol=1e-9, trans_tol=1e-9)
+        assert (s.missed, s.spurious, s.nan) == (0, 0, 0)
+
+
+@pytest.mark.parametrize("delta", DELTAS, ids=lambda d: f"delta={d:g}")
+@pytest.mark.parametrize("layout", sorted(DEGENERATE_LAYOUTS))
+def test_degenerate_layouts_lose_nothing(layout, delta):
+    rng = np.random.default_rng([sorted(DEGENERATE_LAYOUTS).index(layout), DELTAS.index(delta)])
+    total = Score()
+    for _ in range(60):
+        sc = degenerate_scene(rng, layout, delta)
+        truth = [(P.R, P.t) for P in p3p.exact_poses(sc.bearings, sc.points)]
+        got = [(P.R, P.t) for P in p3p.solve(sc.bearings, sc.points)]
+        total.add(score_poses(got, truth))
+    assert (total.missed, total.spurious, total.nan) == (0, 0, 0), (layout, delta, total)
+    assert total.found == total.true_poses > 0
+
+
+def test_tangent_solutions_on_the_danger_cylinder_are_flagged():
+    # On the danger cylinder two solutions merge; rounding of the float data leaves them
+    # a real pair, a complex pair, or (within rounding) one double solution, flagged.
+    rng = np.random.default_rng(5)
+    flagged = 0
+    for _ in range(200):
+        sc = degenerate_scene(rng, "danger_cylinder", 0.0)
+        poses = p3p.solve(sc.bearings, sc.points)
+        flagged += sum(P.multiplicity == 2 for P in poses)
+        assert all(np.all(np.isfinite(P.R)) for P in poses)
+    assert flagged > 0
+
+
+def test_solve_batch_dtypes_threads_and_validation():
+    scenes = _scenes(3000, 33)
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    c64, R64, t64, _ = p3p.solve_batch(B, X)
+    c1, R1, t1, _ = p3p.solve_batch(B, X, threads=1)
+    assert np.array_equal(c64, c1) and np.array_equal(R64, R1) and np.array_equal(t64, t1)
+    c32, R32, t32, _ = p3p.solve_batch(B.astype(np.float32), X.astype(np.float32))
+    assert R32.dtype == np.float32
+    agree = np.mean(c32 == c64)
+    assert agree > 0.97, agree
+    with pytest.raises(ValueError, match=r"\(N, 3, 3\)"):
+        p3p.solve_batch(B[:, :2], X[:, :2])
+    with pytest.raises(ValueError, match="instances"):
+        p3p.solve_batch(B[:5], X[:6])
+    with pytest.raises(ValueError, match="NaN"):
+        bad = B[:2].copy()
+        bad[0, 0, 0] = np.nan
+        p3p.solve_batch(bad, X[:2])
+    with pytest.raises(ValueError, match="threads"):
+        p3p.solve_batch(B, X, threads=0)
+
+
+def test_solve_returns_pose_objects_with_conventions():
+    sc = _scenes(1, 34)[0]
+    poses = p3p.solve(sc.bearings * 7.0, sc.points)  # unnormalised bearings are fine
+    best = min(poses, key=lambda P: np.abs(P.R - sc.R).max())
+    assert np.allclose(best.R, sc.R, atol=1e-9) and np.allclose(best.t, sc.t, atol=1e-8)
+    assert np.allclose(best.R @ best.camera_center + best.t, 0, atol=1e-9)
+    w, x, y, z = best.quaternion
+    assert w >= 0 and np.isclose(w * w + x * x + y * y + z * z, 1)
+    with pytest.raises(ValueError, match="zero vector"):
+        p3p.solve(np.zeros((3, 3)), sc.points)
