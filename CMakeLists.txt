@@ -15,7 +15,8 @@ if(SKBUILD)
   execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
                   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT)
   find_package(nanobind CONFIG REQUIRED)
-  nanobind_add_module(_core NB_STATIC src/p3p/_core.cpp)
+  # NOMINSIZE: nanobind would otherwise add -Os, which halves the solver's speed.
+  nanobind_add_module(_core NB_STATIC NOMINSIZE src/p3p/_core.cpp)
   target_link_libraries(_core PRIVATE p3p::p3p)
   install(TARGETS _core LIBRARY DESTINATION p3p)
 endif()

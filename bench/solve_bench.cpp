@@ -45,6 +45,11 @@ std::vector<Instance> make_instances(int n, unsigned seed) {
   return out;
 }
 
+// Not inlined, so callgrind can attribute instructions to exactly one solve.
+__attribute__((noinline)) int solve_one(const Instance& inst, std::array<p3p::Pose<double>, 4>& poses) {
+  return p3p::solve(inst.bearings, inst.points, poses);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,7 +64,7 @@ int main(int argc, char** argv) {
     total_solutions = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (const auto& inst : instances) {
-      const int k = p3p::solve(inst.bearings, inst.points, poses);
+      const int k = solve_one(inst, poses);
       total_solutions += k;
       sink += k > 0 ? poses[0].t.x : 0.0;
     }

@@ -1,10 +1,12 @@
 """The complete solver (include/p3p/solve.hpp) measured against the exact oracle."""
 
+import itertools
+
 import numpy as np
 import pytest
 
 import p3p
-from p3p.accuracy import Score, score_poses
+from p3p.accuracy import Score, poses_match, score_poses
 from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
 
 DELTAS = [0.0, 1e-12, 1e-9, 1e-6, 1e-3]
@@ -69,17 +71,39 @@ def test_degenerate_layouts_lose_nothing(layout, delta):
     assert total.found == total.true_poses > 0
 
 
-def test_tangent_solutions_on_the_danger_cylinder_are_flagged():
-    # On the danger cylinder two solutions merge; rounding of the float data leaves them
-    # a real pair, a complex pair, or (within rounding) one double solution, flagged.
-    rng = np.random.default_rng(5)
-    flagged = 0
-    for _ in range(200):
-        sc = degenerate_scene(rng, "danger_cylinder", 0.0)
-        poses = p3p.solve(sc.bearings, sc.points)
-        flagged += sum(P.multiplicity == 2 for P in poses)
-        assert all(np.all(np.isfinite(P.R)) for P in poses)
-    assert flagged > 0
+def _exact_danger_cylinder_configurations(step=5):
+    """Triangles with integer vertices on the circle of radius 5, the camera above another
+    integer point of it: exactly representable data with an exact double (or triple)
+    solution on the danger cylinder."""
+    circle = [(5, 0), (-5, 0), (0, 5), (0, -5), (3, 4), (3, -4), (-3, 4), (-3, -4), (4, 3), (4, -3), (-4, 3), (-4, -3)]
+    configs = []
+    for tri in itertools.combinations(range(12), 3):
+        for c in range(12):
+            if c in tri:
+                continue
+            for h in (2.0, 5.0, 0.5):
+                X = np.array([[*circle[i], 0.0] for i in tri])
+                if abs(np.cross(X[1] - X[0], X[2] - X[0])[2]) > 1e-9:
+                    configs.append((X - np.array([*circle[c], h]), X))
+    return configs[::step]
+
+
+def test_exact_double_and_triple_solutions_are_returned_once_and_flagged():
+    configs = _exact_danger_cylinder_configurations()
+    assert len(configs) > 1000
+    multiple = 0
+    for bearings, points in configs:
+        truth = p3p.exact_poses(bearings, points)
+        got = p3p.solve(bearings, points)
+        s = score_poses([(P.R, P.t) for P in got], [(P.R, P.t) for P in truth])
+        assert (s.missed, s.spurious, s.nan) == (0, 0, 0)
+        assert len(got) == len(truth)
+        # Each true solution of multiplicity > 1 comes back once, flagged; simple ones unflagged.
+        for P in got:
+            (match,) = [Q for Q in truth if poses_match(P.R, P.t, Q.R, Q.t)]
+            assert (P.multiplicity > 1) == (match.multiplicity > 1)
+        multiple += any(Q.multiplicity > 1 for Q in truth)
+    assert multiple == len(configs)
 
 
 def test_solve_batch_dtypes_threads_and_validation():

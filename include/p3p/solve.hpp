@@ -187,8 +187,13 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   // about the relative distance to it), so this one is ill-conditioned or multiple.
   const Vec3<T> g1 = P.M12.mul(L), g2 = P.M13.mul(L), g3 = P.M23.mul(L);
   const T det = dot(g1, cross(g2, g3));
-  const bool near_other = det * det < T(1e-12) * dot(g1, g1) * dot(g2, g2) * dot(g3, g3);
+  const T gram = dot(g1, g1) * dot(g2, g2) * dot(g3, g3);
+  const bool near_other = det * det < T(1e-12) * gram;
   if (near_other) out.ill_conditioned = true;
+  // In double-double (the final precision of ill-conditioned instances) a Jacobian this
+  // singular means another solution within ~1e-12 relative: one multiple solution in
+  // double output.
+  if (std::is_same<T, ddouble>::value && det * det < T(1e-24) * gram) tangent = true;
   // A solution satisfies the equations to working precision, or it is not one.
   const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
   if (!(max_abs3(residual(P, L)) <= tol)) return;

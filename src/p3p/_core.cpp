@@ -7,6 +7,7 @@
 #include <nanobind/ndarray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -113,6 +114,57 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
   return nb::make_tuple(owned(counts, {n}), owned(R, {n, 4, 3, 3}), owned(t, {n, 4, 3}), owned(tangent, {n, 4}));
 }
 
+using Mat33 = nb::ndarray<const double, nb::shape<3, 3>, nb::device::cpu>;
+
+std::array<p3p::Vec3<double>, 3> rows_checked(const Mat33& a, const char* name) {
+  std::array<p3p::Vec3<double>, 3> out;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double v = a(i, k);
+      if (!std::isfinite(v)) throw std::invalid_argument(std::string(name) + " contains NaN or inf");
+      out[i][k] = v;
+    }
+  return out;
+}
+
+// The checks of p3p.geometry.check_bearings / check_points, with the same messages, for
+// the single-instance fast path (numpy's per-call overhead would dominate a solve).
+void check_instance(const std::array<p3p::Vec3<double>, 3>& b, const std::array<p3p::Vec3<double>, 3>& X) {
+  const char* abc = "ABC";
+  for (int i = 0; i < 3; ++i)
+    if (p3p::dot(b[i], b[i]) == 0)
+      throw std::invalid_argument(std::string("bearing ") + abc[i] + " (row " + std::to_string(i) + ") is the zero vector");
+  const int pairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+  for (const auto& pr : pairs) {
+    const p3p::Vec3<double> d = X[pr[0]] - X[pr[1]];
+    if (d.x == 0 && d.y == 0 && d.z == 0)
+      throw std::invalid_argument(std::string("world points ") + abc[pr[0]] + " and " + abc[pr[1]] + " coincide");
+  }
+  const p3p::Vec3<double> e1 = X[1] - X[0], e2 = X[2] - X[0];
+  if (p3p::norm(p3p::cross(e1, e2)) <= 1e-14 * p3p::norm(e1) * p3p::norm(e2))
+    throw std::invalid_argument("world points A, B, C are collinear");
+}
+
+nb::tuple solve_one(Mat33 bearings, Mat33 points) {
+  const auto b = rows_checked(bearings, "bearings");
+  const auto X = rows_checked(points, "points");
+  check_instance(b, X);
+  std::array<p3p::Pose<double>, 4> poses;
+  std::array<bool, 4> tangent{};
+  const int n = p3p::solve(b, X, poses, &tangent);
+  nb::list out;
+  for (int k = 0; k < n; ++k) {
+    double* R = new double[9];
+    double* t = new double[3];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R[3 * r + c] = poses[k].R.m[r][c];
+      t[r] = poses[k].t[r];
+    }
+    out.append(nb::make_tuple(owned(R, {3, 3}), owned(t, {3}), bool(tangent[k])));
+  }
+  return nb::tuple(out);
+}
+
 }  // namespace
 
 NB_MODULE(_core, m) {
@@ -129,6 +181,10 @@ NB_MODULE(_core, m) {
       "threads: 0 for all hardware threads. Returns (counts (N,), R (N,4,3,3), t (N,4,3),\n"
       "tangent (N,4)); slots past counts[i] are zero. Inputs are not validated here:\n"
       "use p3p.solve_batch for checked input.";
+  m.def("solve_one", &solve_one, nb::arg("bearings"), nb::arg("points"),
+        "All poses of one instance, validated: a tuple of (R (3,3), t (3,), tangent) per pose.\n"
+        "bearings, points: float64 arrays of shape (3,3), rows A, B, C. Raises ValueError\n"
+        "for NaN/inf, zero bearings, coincident or collinear points.");
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
   m.def("solve_batch", &solve_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
 }

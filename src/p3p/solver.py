@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from p3p import _core
-from p3p.geometry import Pose, check_bearings, check_points
+from p3p.geometry import Pose
 
 __all__ = ["solve", "solve_batch"]
 
@@ -23,12 +23,17 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     """All poses (cam_from_world) of one instance: bearings (3,3) in the camera frame and
     world points (3,3), rows A, B, C. Bearings are normalised (any non-zero length is
     fine); zero, NaN or inf vectors and coincident or collinear points raise ValueError.
-    A tangent (double) solution is returned once with ``multiplicity == 2``."""
-    check_bearings(bearings)  # validates; the core normalises the bearings as given
-    b = np.array(bearings, dtype=np.float64)
-    X = check_points(points)
-    counts, R, t, tangent = _core.solve_batch(b[None].copy(), X[None].copy(), 1)
-    return [Pose(R[0, k].copy(), t[0, k].copy(), 2 if tangent[0, k] else 1) for k in range(int(counts[0]))]
+    A multiple (tangent) solution is returned once with ``multiplicity == 2`` (meaning
+    "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities)."""
+    try:
+        b = np.asarray(bearings, dtype=np.float64)
+        X = np.asarray(points, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("bearings and points must be numeric arrays of shape (3, 3)") from None
+    for name, arr in (("bearings", b), ("points", X)):
+        if arr.shape != (3, 3):
+            raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
+    return [Pose(R, t, 2 if tangent else 1) for R, t, tangent in _core.solve_one(b, X)]
 
 
 def solve_batch(bearings: Any, points: Any, threads: int | None = None):

@@ -1,0 +1,222 @@
+"""Speed and accuracy of p3p's solver, side by side with PoseLib and OpenCV.
+
+    python bench/solve_bench.py            # everything (several minutes on 2 cores)
+    python bench/solve_bench.py --quick    # smaller counts
+    python bench/solve_bench.py --json     # one JSON object (C++ speed + accuracy summary)
+
+1. C++: builds bench/solve_bench.cpp with g++ -O3 -std=c++17 (no -march=native), times
+   10^5 random problems (60 degree field of view, depths uniform in [1, 10], random
+   rotation, translation uniform in [-5, 5]^3), median of 10 repetitions, and counts
+   instructions per solve with callgrind when valgrind is installed.
+2. Python: solve_batch throughput on N = 10^6; per-call p3p.solve, poselib.p3p and
+   cv2.solveP3P on the same scenes (the latter two only if installed: pip install
+   ".[compare]"; they are comparison targets, never dependencies).
+3. Accuracy against the exact oracle (ground truth = exact poses of the float data):
+   random scenes (count of poses vs the exact count) and every degenerate layout of
+   p3p.scenes at perturbations 0, 1e-12, 1e-9, 1e-6, 1e-3 (found, missed, spurious, NaN
+   per solver; a true pose is found if a returned pose is within 1e-6 rad and 1e-6
+   relative translation).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+import p3p
+from p3p.accuracy import Score, score_poses
+from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
+
+ROOT = Path(__file__).resolve().parents[1]
+DELTAS = [0.0, 1e-12, 1e-9, 1e-6, 1e-3]
+
+try:
+    import poselib
+except ImportError:  # comparison target only
+    poselib = None
+try:
+    import cv2
+except ImportError:  # comparison target only
+    cv2 = None
+
+
+def cpp_speed(problems: int, reps: int) -> dict:
+    exe = Path(tempfile.mkdtemp()) / "solve_bench"
+    subprocess.run(
+        ["g++", "-O3", "-std=c++17", f"-I{ROOT / 'include'}", str(ROOT / "bench" / "solve_bench.cpp"), "-o", str(exe)],
+        check=True,
+    )
+    out = json.loads(subprocess.run([str(exe), str(problems), str(reps)], capture_output=True, text=True, check=True).stdout)
+    if shutil.which("valgrind"):
+        n = 20_000
+        cg = exe.parent / "callgrind.out"
+        subprocess.run(
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", "--toggle-collect=*solve_one*", str(exe), str(n), "1"],
+            capture_output=True,
+            check=True,
+        )
+        total = 0
+        for line in cg.read_text().splitlines():
+            if line.startswith("summary:") or line.startswith("totals:"):
+                total = int(line.split()[1])
+        out["instructions_per_solve"] = total / n
+    return out
+
+
+def vectorised_scenes(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """The random-scene distribution of p3p.scenes.random_scene, drawn in bulk."""
+    rng = np.random.default_rng(seed)
+    cos_max = np.cos(np.radians(30))
+    cz = rng.uniform(cos_max, 1, (n, 3))
+    phi = rng.uniform(0, 2 * np.pi, (n, 3))
+    sz = np.sqrt(1 - cz * cz)
+    b = np.stack([sz * np.cos(phi), sz * np.sin(phi), cz], axis=-1)
+    q = rng.normal(size=(n, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    R = np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        axis=1,
+    )
+    t = rng.uniform(-5, 5, (n, 3))
+    cam = b * rng.uniform(1, 10, (n, 3))[..., None]
+    X = np.einsum("nji,nkj->nki", R, cam - t[:, None, :])
+    return np.ascontiguousarray(b), np.ascontiguousarray(X)
+
+
+def python_speed(n_batch: int, n_calls: int) -> dict:
+    B, X = vectorised_scenes(n_batch, 7)
+    p3p.solve_batch(B[:1000], X[:1000])
+    t0 = time.perf_counter()
+    p3p.solve_batch(B, X)
+    batch = time.perf_counter() - t0
+    row = {"solve_batch_n": n_batch, "solve_batch_per_s": n_batch / batch, "threads": os.cpu_count()}
+    Bs, Xs = B[:n_calls], X[:n_calls]
+
+    def per_call(fn):
+        t0 = time.perf_counter()
+        for i in range(n_calls):
+            fn(Bs[i], Xs[i])
+        return (time.perf_counter() - t0) / n_calls * 1e6
+
+    row["p3p.solve_us"] = per_call(p3p.solve)
+    if poselib is not None:
+        row["poselib.p3p_us"] = per_call(lambda b, x: poselib.p3p(b, x))
+    if cv2 is not None:
+        K = np.eye(3)
+
+        def opencv(b, x):
+            cv2.solveP3P(x, b[:, :2] / b[:, 2:], K, None, flags=cv2.SOLVEPNP_P3P)
+
+        row["cv2.solveP3P_us"] = per_call(opencv)
+    return row
+
+
+def _solvers():
+    out = {"p3p": lambda b, x: [(P.R, P.t) for P in p3p.solve(b, x)]}
+    if poselib is not None:
+        out["poselib"] = lambda b, x: [(P.R, P.t) for P in poselib.p3p(b, x)]
+    if cv2 is not None:
+        K = np.eye(3)
+
+        def opencv(b, x):
+            if np.any(b[:, 2] <= 0):
+                return None  # not expressible as pixels
+            _, rvecs, tvecs = cv2.solveP3P(x, b[:, :2] / b[:, 2:], K, None, flags=cv2.SOLVEPNP_P3P)
+            return [(cv2.Rodrigues(r)[0], t.ravel()) for r, t in zip(rvecs, tvecs)]
+
+        out["opencv"] = opencv
+    return out
+
+
+def _family_scores(args):
+    layout, delta, n, seed = args
+    rng = np.random.default_rng(seed)
+    solvers = _solvers()
+    scores = {name: Score() for name in solvers}
+    for _ in range(n):
+        sc = degenerate_scene(rng, layout, delta) if layout != "random" else random_scene(rng)
+        truth = [(P.R, P.t) for P in p3p.exact_poses(sc.bearings, sc.points)]
+        for name, solve in solvers.items():
+            got = solve(sc.bearings, sc.points)
+            if got is not None:
+                scores[name].add(score_poses(got, truth))
+    return layout, delta, {k: vars(v) | {"examples": []} for k, v in scores.items()}
+
+
+def _random_counts(args):
+    n, seed = args
+    B, X = vectorised_scenes(n, seed)
+    counts, *_ = p3p.solve_batch(B, X, threads=1)
+    exact = np.array([p3p.exact_pose_count(B[i], X[i]) for i in range(n)])
+    return int(n), int(np.sum(counts == exact)), int(np.sum(counts < exact)), int(np.sum(counts > exact)), int(exact.sum())
+
+
+def accuracy(per_family: int, random_n: int) -> tuple[list, dict]:
+    jobs = [("random", 0.0, per_family, 1)] + [
+        (layout, d, per_family, 100 * i + j) for i, layout in enumerate(sorted(DEGENERATE_LAYOUTS)) for j, d in enumerate(DELTAS)
+    ]
+    with ProcessPoolExecutor() as pool:
+        rows = list(pool.map(_family_scores, jobs))
+        chunks = [(10_000, 1000 + k) for k in range(max(1, random_n // 10_000))]
+        parts = list(pool.map(_random_counts, chunks))
+    n = sum(p[0] for p in parts)
+    summary = {
+        "random_scenes": n,
+        "count_equals_exact": sum(p[1] for p in parts),
+        "fewer_than_exact": sum(p[2] for p in parts),
+        "more_than_exact": sum(p[3] for p in parts),
+        "true_poses": sum(p[4] for p in parts),
+    }
+    return rows, summary
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="smaller counts (for a smoke run)")
+    ap.add_argument("--json", action="store_true", help="print one JSON object")
+    args = ap.parse_args()
+    problems, per_family, random_n = (20_000, 100, 20_000) if args.quick else (100_000, 1000, 1_000_000)
+    speed = cpp_speed(problems, 10)
+    if args.json:
+        print(json.dumps(speed))
+        return
+    print(f"C++ p3p::solve, {problems} random problems, median of 10 runs (g++ -O3 -std=c++17):")
+    print(f"  {speed['ns_per_solve']:.1f} ns/solve, {speed.get('instructions_per_solve', float('nan')):.0f} instructions/solve, "
+          f"{speed['solutions_per_problem']:.4f} solutions/problem")
+    py = python_speed(100_000 if args.quick else 1_000_000, 2_000 if args.quick else 10_000)
+    print(f"\nPython (one run, same machine): solve_batch {py['solve_batch_per_s'] / 1e6:.2f} M solves/s on {py['threads']} cores "
+          f"(N = {py['solve_batch_n']})")
+    for key in ("p3p.solve_us", "poselib.p3p_us", "cv2.solveP3P_us"):
+        if key in py:
+            print(f"  {key[:-3]:16s} {py[key]:7.2f} us per call")
+    rows, summary = accuracy(per_family, random_n)
+    print(f"\nRandom scenes: {summary['random_scenes']} solved by solve_batch; count equals the exact count in "
+          f"{summary['count_equals_exact']} (fewer {summary['fewer_than_exact']}, more {summary['more_than_exact']}); "
+          f"{summary['true_poses']} true poses")
+    print(f"\nAccuracy vs exact ground truth, {per_family} scenes per row (found/true, missed, spurious, NaN):")
+    names = list(rows[0][2])
+    print(f"{'layout':30s}{'delta':>8s}  " + "".join(f"{n:>30s}" for n in names))
+    for layout, delta, scores in rows:
+        cells = "".join(
+            f"{s['found']:>9d}/{s['true_poses']:<6d}{s['missed']:>5d}{s['spurious']:>5d}{s['nan']:>5d}" for s in scores.values()
+        )
+        print(f"{layout:30s}{delta:8.0e}  {cells}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
