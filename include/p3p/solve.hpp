@@ -147,13 +147,18 @@ T max_abs3(const Vec3<T>& v) {
 // step may first raise the residual before converging, so all steps are taken and the
 // iterate with the smallest residual is returned: refinement never harms a solution.
 template <class T>
-Vec3<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
+struct Refined {
+  Vec3<T> L;
+  T err;  // max |residual| at L
+};
+
+template <class T>
+Refined<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
   using std::fabs;
-  Vec3<T> best = L;
-  T best_err = max_abs3(residual(P, L));
+  Refined<T> best{L, max_abs3(residual(P, L))};
   // Residuals at this level are rounding: further steps cannot improve the solution.
   const T floor = T(4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
-  for (int it = 0; it < 4 && best_err > floor; ++it) {
+  for (int it = 0; it < 4 && best.err > floor; ++it) {
     const Vec3<T> r = residual(P, L);
     const Vec3<T> g1 = T(2) * P.M12.mul(L), g2 = T(2) * P.M13.mul(L), g3 = T(2) * P.M23.mul(L);
     const Vec3<T> c23 = cross(g2, g3), c31 = cross(g3, g1), c12 = cross(g1, g2);
@@ -163,10 +168,7 @@ Vec3<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
     L = L - (T(1) / det) * (r.x * c23 + r.y * c31 + r.z * c12);
     const T err = max_abs3(residual(P, L));
     if (!(err == err)) break;  // NaN: keep the best so far
-    if (err < best_err) {
-      best = L;
-      best_err = err;
-    }
+    if (err < best.err) best = {L, err};
   }
   return best;
 }
@@ -176,15 +178,17 @@ template <class T>
 void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T>& out) {
   using std::fabs;
   using std::sqrt;
-  const T den = P.M12.quad(L) + P.M13.quad(L) + P.M23.quad(L);
-  if (!(den > T(0))) return;
-  L = sqrt((P.d12 + P.d13 + P.d23) / den) * L;
+  // Physical only if all depths share a sign (checked before any scaling work).
   if (L.x + L.y + L.z < T(0)) L = T(-1) * L;
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
-  L = refine_depths(P, L);
+  const T den = P.M12.quad(L) + P.M13.quad(L) + P.M23.quad(L);
+  if (!(den > T(0))) return;
+  const Refined<T> refined = refine_depths(P, sqrt((P.d12 + P.d13 + P.d23) / den) * L);
+  L = refined.L;
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
-  // Relative determinant of the Jacobian: small means another solution is near (it is
-  // about the relative distance to it), so this one is ill-conditioned or multiple.
+  // Relative determinant of the Jacobian: about the relative distance to another solution
+  // (0 for a multiple one). Below 1e-6 the two may have been found from different lines,
+  // each decided by rounding, so the instance is re-solved in double-double.
   const Vec3<T> g1 = P.M12.mul(L), g2 = P.M13.mul(L), g3 = P.M23.mul(L);
   const T det = dot(g1, cross(g2, g3));
   const T gram = dot(g1, g1) * dot(g2, g2) * dot(g3, g3);
@@ -196,7 +200,7 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   if (std::is_same<T, ddouble>::value && det * det < T(1e-24) * gram) tangent = true;
   // A solution satisfies the equations to working precision, or it is not one.
   const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
-  if (!(max_abs3(residual(P, L)) <= tol)) return;
+  if (!(refined.err <= tol)) return;
   for (int k = 0; k < out.n; ++k) {
     const Vec3<T> diff = out.L[k] - L;
     if (max_abs3(diff) <= T(1e-10) * max_abs3(L)) {
@@ -349,7 +353,6 @@ bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, Dep
   using std::sqrt;
   PairFit<T> fit{m0, n0, T(0)};
   if (!fit_pair(P, fit)) return false;
-  out.ill_conditioned = true;
   const T noise = T(16) * fit.s_error + T(64) * std::numeric_limits<T>::epsilon() * dot(fit.m, fit.m) / dot(fit.n, fit.n);
   if (fit.s < -noise) return true;  // a complex pair: no real solution here
   if (fit.s > noise) {
@@ -358,6 +361,7 @@ bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, Dep
     add_solution(P, fit.m - off, false, out);
     return true;
   }
+  out.ill_conditioned = true;  // undecided here: the caller repeats the solve in double-double
   if constexpr (!std::is_same<T, ddouble>::value) {
     // Undecided at this precision: refit the pair in double-double from the same input.
     const Problem<ddouble> W = widened<ddouble>(P);
@@ -397,16 +401,18 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
   v[j] = T(1);
   v[k] = -n[j] / n[k];
   T A = T(0), B = T(0), Cc = T(0), size = T(-1);
+  const T uv = std::max(dot(u, u), dot(v, v));
   for (const Sym3<T>* C : {&P.D1, &P.D2}) {
     const Vec3<T> Cu = C->mul(u), Cv = C->mul(v);
     const T a = dot(u, Cu), b = dot(u, Cv), c = dot(v, Cv);
-    const T rel = std::max({fabs(a), fabs(b), fabs(c)}) / C->max_abs();
+    const T rel = std::max({fabs(a), fabs(b), fabs(c)}) / (C->max_abs() * uv);
     if (rel > size) {
       A = a;
       B = b;
       Cc = c;
       size = rel;
     }
+    if (size > T(1e-2)) break;  // D1 restricts well: D2 gives a proportional quadratic
   }
   if (!(size > T(0))) return;  // the line lies on both conics: not a finite solution set
   T disc = B * B - A * Cc;
