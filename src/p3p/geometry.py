@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
-from flint import arb, ctx, fmpq
+from flint import arb, ctx, fmpq, fmpz
 
 from p3p import _core
 from p3p.exact.conics import Conic, intersect_conics
@@ -168,8 +168,7 @@ def _sub(u, v):
 
 
 def _exact_sqrt(v: fmpq) -> fmpq | None:
-    from flint import fmpz
-
+    """The rational square root of v if it has one, else None."""
     n, d = fmpz(v.p), fmpz(v.q)
     rn, rd = n.isqrt(), d.isqrt()
     return fmpq(rn, rd) if rn * rn == n and rd * rd == d else None
