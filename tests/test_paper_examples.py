@@ -15,7 +15,10 @@ EXAMPLES = [
     ("ZW 5.5 P2", ("5/2", 1, 0, "14/9", 0), 2, 2),
     # Example 5.8 (branch 7: a b r^2 = (a+b-1)^2)
     ("ZW 5.8 P1", (1, 1, "5/6", "-3/2", 1), 1, 0),  # erratum: the one real solution has y < 0
-    ("ZW 5.8 P2", (1, 1, "1/5", "1/2", 1), 2, 1),  # erratum (OCR-garbled P2; r = 1 forced by a = b = 1 in A7)
+    # P2: the paper's discussion gives r = 0 (not in A7: a b r^2 - (a+b-1)^2 = -1 there);
+    # r = 1 is the only reading inside A7. Both have one positive solution, not two.
+    ("ZW 5.8 P2 (r = 0, as in the text)", (1, 1, "1/5", "1/2", 0), 2, 1),  # erratum
+    ("ZW 5.8 P2 (r = 1, in A7)", (1, 1, "1/5", "1/2", 1), 2, 1),  # erratum
     ("ZW 5.8 P3", (1, 1, "5/4", "6/5", 1), 3, 3),
     # Example 5.11 (main branch 8)
     ("ZW 5.11 P1", (1, 2, "3/2", 1, "1/2"), 1, 1),
