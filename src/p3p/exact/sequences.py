@@ -1,0 +1,169 @@
+"""Generalized discriminant sequences, revised sign lists and real-root counts over Q.
+
+Zhou & Wang 2016, Sec. 3.2 (after Yang, Hou & Zeng): for ``f = a0 x^n + ... + an``
+(``a0 != 0``) and ``g``, let ``r`` be the remainder of ``f' g`` by ``f``, written
+``c1 x^(n-1) + ... + cn``. The generalized discrimination matrix ``Discr(f, g)`` is the
+``2n x 2n`` matrix whose row pairs are ``(a0 .. an)`` and ``(0 c1 .. cn)``, each pair
+shifted one column right of the previous; ``D_k`` is its leading principal minor of
+order ``2k`` and ``GDL(f, g) = [D0 = 1, D1, ..., Dn]``. The revised sign list replaces a
+run of zeros strictly between non-zero signs ``s`` by ``-s, -s, s, s, -s, -s, ...`` and
+leaves trailing zeros. With ``l`` its non-zero members and ``v`` its sign changes,
+
+    l - 2v - 1 = #{f = 0, g > 0} - #{f = 0, g < 0}          (Lemma 3.5)
+
+counting distinct real roots of ``f``. This is the Cauchy index of ``r/f`` computed from
+subresultants, and it holds for every ``f`` and ``g`` — multiple roots of ``f`` and roots
+shared with ``g`` included (a shared root contributes 0). Lemma 3.6 and Proposition 3.7
+assume no shared roots; :func:`card_positive` and :func:`card_positive_both` remove the
+shared roots first, so they are exact in every case.
+
+>>> from flint import fmpq_poly
+>>> x = fmpq_poly([0, 1])
+>>> f = (x - 1) ** 2 * (x + 2) * (x * x + 1)            # distinct real roots 1, -2
+>>> gdl(f, fmpq_poly([1]))            # D5 = 0: f has a multiple root
+[1, 5, 20, 156, -7200, 0]
+>>> revised_sign_list([1, 0, 0, 0, -1]), revised_sign_list([1, 2, 0, 0])
+([1, -1, -1, 1, -1], [1, 1, 0, 0])
+>>> card(f), card_positive(f, x), card_positive_both(f, x + 3, x - fmpq(1, 2))
+(2, 1, 1)
+"""
+
+from __future__ import annotations
+
+from flint import fmpq, fmpq_mat, fmpq_poly
+
+from p3p.exact.algebraic import sign
+
+__all__ = [
+    "discrimination_matrix",
+    "gdl",
+    "sign_list",
+    "revised_sign_list",
+    "sign_changes",
+    "tarski_query",
+    "card",
+    "card_positive",
+    "card_positive_both",
+    "card_zw_lemma_3_6",
+    "card_zw_proposition_3_7",
+]
+
+_ONE = fmpq_poly([1])
+_X = fmpq_poly([0, 1])
+
+
+def _coefficients_high_first(p: fmpq_poly, n: int) -> list[fmpq]:
+    cs = [fmpq(c) for c in p.coeffs()] + [fmpq(0)] * (n + 1)
+    return list(reversed(cs[: n + 1]))
+
+
+def discrimination_matrix(f: fmpq_poly, g: fmpq_poly) -> fmpq_mat:
+    """``Discr(f, g)``: the 2n x 2n generalized discrimination matrix (n = deg f >= 1)."""
+    n = f.degree()
+    if n < 1:
+        raise ValueError(f"f must have degree >= 1, got {f}")
+    a = _coefficients_high_first(f, n)
+    r = (f.derivative() * g) % f
+    c = _coefficients_high_first(r, n)  # c[0] = 0 since deg r < n
+    M = fmpq_mat(2 * n, 2 * n)
+    for i in range(n):
+        for j in range(n + 1):
+            if i + j < 2 * n:
+                M[2 * i, i + j] = a[j]
+                M[2 * i + 1, i + j] = c[j]
+    return M
+
+
+def gdl(f: fmpq_poly, g: fmpq_poly) -> list[fmpq]:
+    """``GDL(f, g) = [D0, ..., Dn]``, the even leading principal minors of Discr(f, g)."""
+    M = discrimination_matrix(f, g)
+    n = f.degree()
+    out = [fmpq(1)]
+    for k in range(1, n + 1):
+        sub = fmpq_mat(2 * k, 2 * k, [M[i, j] for i in range(2 * k) for j in range(2 * k)])
+        out.append(sub.det())
+    return out
+
+
+def sign_list(D: list) -> list[int]:
+    return [sign(fmpq(d)) for d in D]
+
+
+def revised_sign_list(D: list) -> list[int]:
+    """The revised sign list of a sequence (rules (i) and (ii) of Zhou & Wang, Sec. 3.2)."""
+    s = sign_list(D)
+    out = list(s)
+    nonzero = [i for i, v in enumerate(s) if v != 0]
+    for i, j in zip(nonzero, nonzero[1:]):
+        for k in range(1, j - i):  # zeros strictly between two non-zero signs
+            out[i + k] = s[i] * (-1 if (k % 4) in (1, 2) else 1)
+    return out
+
+
+def sign_changes(s: list[int]) -> int:
+    nz = [v for v in s if v != 0]
+    return sum(1 for a, b in zip(nz, nz[1:]) if a != b)
+
+
+def tarski_query(f: fmpq_poly, g: fmpq_poly) -> int:
+    """``#{f = 0, g > 0} - #{f = 0, g < 0}`` over distinct real roots of f (Lemma 3.5)."""
+    if f.degree() < 1:
+        return 0
+    s = revised_sign_list(gdl(f, g))
+    l = sum(1 for v in s if v != 0)
+    return l - 2 * sign_changes(s) - 1
+
+
+def _squarefree(f: fmpq_poly) -> fmpq_poly:
+    return f / f.gcd(f.derivative()) if f.degree() > 0 else f
+
+
+def _without_roots_of(f: fmpq_poly, h: fmpq_poly) -> fmpq_poly:
+    """The squarefree part of f with every root shared with h removed."""
+    fs = _squarefree(f)
+    if h.is_zero():
+        return fmpq_poly([1])
+    common = fs.gcd(h)
+    return fs / common if common.degree() > 0 else fs
+
+
+def card(f: fmpq_poly) -> int:
+    """Number of distinct real roots of f (Lemma 3.5 with g = 1)."""
+    return tarski_query(f, _ONE)
+
+
+def card_positive(f: fmpq_poly, g: fmpq_poly) -> int:
+    """``#{x real : f(x) = 0, g(x) > 0}``, exact for every f and g."""
+    f1 = _without_roots_of(f, g)
+    return (card(f1) + tarski_query(f1, g)) // 2
+
+
+def card_positive_both(f: fmpq_poly, g: fmpq_poly, h: fmpq_poly) -> int:
+    """``#{x real : f(x) = 0, g(x) > 0, h(x) > 0}``, exact for every f, g and h.
+
+    Roots shared with ``g h`` are removed first; then each remaining root has
+    ``g, h != 0`` and ``(1 + sg)(1 + sh)/4`` counts it, i.e. the sum of the four Tarski
+    queries of 1, g, h and g h, over 4.
+    """
+    f1 = _without_roots_of(f, g * h)
+    return (card(f1) + tarski_query(f1, g) + tarski_query(f1, h) + tarski_query(f1, g * h)) // 4
+
+
+def card_zw_lemma_3_6(f: fmpq_poly, g: fmpq_poly) -> int:
+    """Zhou & Wang's Lemma 3.6, ``(l1 + l2 - 2 v1 - 2 v2 - 2)/2``, after removing the
+    roots f shares with g (the lemma assumes there are none)."""
+    f1 = _without_roots_of(f, g)
+    if f1.degree() < 1:
+        return 0
+    s1, s2 = revised_sign_list(gdl(f1, _ONE)), revised_sign_list(gdl(f1, g))
+    l1, l2 = sum(v != 0 for v in s1), sum(v != 0 for v in s2)
+    return (l1 + l2 - 2 * sign_changes(s1) - 2 * sign_changes(s2) - 2) // 2
+
+
+def card_zw_proposition_3_7(f: fmpq_poly, g: fmpq_poly) -> int:
+    """Zhou & Wang's Proposition 3.7, ``Card(f, g > 0, x > 0)``, after removing the roots
+    f shares with x g (the proposition assumes Res(f, x) != 0 and Res(f, g) != 0)."""
+    f1 = _without_roots_of(f, _X * g)
+    if f1.degree() < 1:
+        return 0
+    return (card_zw_lemma_3_6(f1, _X) + card_zw_lemma_3_6(f1, g) + card_zw_lemma_3_6(f1, _X * g) - card(f1)) // 2
