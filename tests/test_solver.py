@@ -139,3 +139,22 @@ def test_solve_returns_pose_objects_with_conventions():
     assert w >= 0 and np.isclose(w * w + x * x + y * y + z * z, 1)
     with pytest.raises(ValueError, match="zero vector"):
         p3p.solve(np.zeros((3, 3)), sc.points)
+
+
+def test_wild_inputs_never_give_nan_or_nonpositive_depths():
+    # Random bearings (behind the camera too), scales from 1e-8 to 1e8, nearly collinear
+    # points and nearly parallel bearings: the output contract holds for all of them.
+    rng = np.random.default_rng(35)
+    n = 50_000
+    B = rng.normal(size=(n, 3, 3))
+    X = rng.normal(size=(n, 3, 3)) * 10.0 ** rng.uniform(-8, 8, (n, 1, 1))
+    X[:500, 2] = X[:500, 0] + 0.5 * (X[:500, 1] - X[:500, 0]) + 1e-9 * rng.normal(size=(500, 3))
+    B[500:1000, 1] = B[500:1000, 0] + 1e-9 * rng.normal(size=(500, 3))
+    counts, R, t, _ = p3p.solve_batch(B, X)
+    assert np.isfinite(R).all() and np.isfinite(t).all()
+    assert counts.max() <= 4 and counts.sum() > 0
+    U = B / np.linalg.norm(B, axis=2, keepdims=True)
+    for i in np.nonzero(counts)[0]:
+        for k in range(counts[i]):
+            cam = X[i] @ R[i, k].T + t[i, k]
+            assert np.all(np.einsum("ij,ij->i", cam, U[i]) > 0), (i, k)
