@@ -93,6 +93,7 @@ struct Problem {
   T d12, d13, d23;    // squared distances, divided by `scale`
   T scale;            // max squared distance
   Sym3<T> M12, M13, M23, D1, D2;
+  T D1_max, D2_max;   // largest |entry| of D1 and D2
 };
 
 template <class T>
@@ -118,6 +119,8 @@ Problem<T> make_problem(const std::array<Vec3<T>, 3>& bearings, const std::array
   P.M23 = {z, T(1), T(1), z, z, -P.b23};
   P.D1 = P.M12.scaled(P.d13) + P.M13.scaled(-P.d12);
   P.D2 = P.M13.scaled(P.d23) + P.M23.scaled(-P.d13);
+  P.D1_max = P.D1.max_abs();
+  P.D2_max = P.D2.max_abs();
   return P;
 }
 
@@ -132,9 +135,26 @@ struct DepthSolutions {
 };
 
 // Residuals of the three distance equations (scaled units).
+// L^T M_AB L, L^T M_AC L, L^T M_BC L: the squared camera-frame distances (M_ij are sparse,
+// so these are written out rather than taken through Sym3).
+template <class T>
+Vec3<T> squared_distances(const Problem<T>& P, const Vec3<T>& L) {
+  const T aa = L.x * L.x, bb = L.y * L.y, cc = L.z * L.z;
+  return {aa + bb - T(2) * P.b12 * L.x * L.y, aa + cc - T(2) * P.b13 * L.x * L.z, bb + cc - T(2) * P.b23 * L.y * L.z};
+}
+
 template <class T>
 Vec3<T> residual(const Problem<T>& P, const Vec3<T>& L) {
-  return {P.M12.quad(L) - P.d12, P.M13.quad(L) - P.d13, P.M23.quad(L) - P.d23};
+  const Vec3<T> q = squared_distances(P, L);
+  return {q.x - P.d12, q.y - P.d13, q.z - P.d23};
+}
+
+// Halved gradients M_ij L of the three squared distances (the Jacobian's rows over 2).
+template <class T>
+void half_gradients(const Problem<T>& P, const Vec3<T>& L, Vec3<T>& g1, Vec3<T>& g2, Vec3<T>& g3) {
+  g1 = {L.x - P.b12 * L.y, L.y - P.b12 * L.x, T(0)};
+  g2 = {L.x - P.b13 * L.z, T(0), L.z - P.b13 * L.x};
+  g3 = {T(0), L.y - P.b23 * L.z, L.z - P.b23 * L.y};
 }
 
 template <class T>
@@ -160,12 +180,13 @@ Refined<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
   const T floor = T(4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
   for (int it = 0; it < 4 && best.err > floor; ++it) {
     const Vec3<T> r = residual(P, L);
-    const Vec3<T> g1 = T(2) * P.M12.mul(L), g2 = T(2) * P.M13.mul(L), g3 = T(2) * P.M23.mul(L);
+    Vec3<T> g1, g2, g3;  // the Jacobian's rows are 2 g1, 2 g2, 2 g3
+    half_gradients(P, L, g1, g2, g3);
     const Vec3<T> c23 = cross(g2, g3), c31 = cross(g3, g1), c12 = cross(g1, g2);
     const T det = dot(g1, c23);
-    if (!(fabs(det) > std::numeric_limits<T>::epsilon() * dot(L, L) * dot(L, L) * dot(L, L))) break;
-    // The inverse of the Jacobian with rows g1, g2, g3 has columns c23, c31, c12 over det.
-    L = L - (T(1) / det) * (r.x * c23 + r.y * c31 + r.z * c12);
+    if (!(fabs(det) > std::numeric_limits<T>::epsilon() * dot(L, L) * dot(L, L) * dot(L, L) / T(8))) break;
+    // The inverse of the matrix with rows g1, g2, g3 has columns c23, c31, c12 over det.
+    L = L - (T(0.5) / det) * (r.x * c23 + r.y * c31 + r.z * c12);
     const T err = max_abs3(residual(P, L));
     if (!(err == err)) break;  // NaN: keep the best so far
     if (err < best.err) best = {L, err};
@@ -181,7 +202,8 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   // Physical only if all depths share a sign (checked before any scaling work).
   if (L.x + L.y + L.z < T(0)) L = T(-1) * L;
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
-  const T den = P.M12.quad(L) + P.M13.quad(L) + P.M23.quad(L);
+  const Vec3<T> sq = squared_distances(P, L);
+  const T den = sq.x + sq.y + sq.z;
   if (!(den > T(0))) return;
   const Refined<T> refined = refine_depths(P, sqrt((P.d12 + P.d13 + P.d23) / den) * L);
   L = refined.L;
@@ -189,7 +211,8 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   // Relative determinant of the Jacobian: about the relative distance to another solution
   // (0 for a multiple one). Below 1e-6 the two may have been found from different lines,
   // each decided by rounding, so the instance is re-solved in double-double.
-  const Vec3<T> g1 = P.M12.mul(L), g2 = P.M13.mul(L), g3 = P.M23.mul(L);
+  Vec3<T> g1, g2, g3;
+  half_gradients(P, L, g1, g2, g3);
   const T det = dot(g1, cross(g2, g3));
   const T gram = dot(g1, g1) * dot(g2, g2) * dot(g3, g3);
   const bool near_other = det * det < T(1e-12) * gram;
@@ -402,10 +425,11 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
   v[k] = -n[j] / n[k];
   T A = T(0), B = T(0), Cc = T(0), size = T(-1);
   const T uv = std::max(dot(u, u), dot(v, v));
-  for (const Sym3<T>* C : {&P.D1, &P.D2}) {
-    const Vec3<T> Cu = C->mul(u), Cv = C->mul(v);
+  for (int which = 0; which < 2; ++which) {
+    const Sym3<T>& C = which == 0 ? P.D1 : P.D2;
+    const Vec3<T> Cu = C.mul(u), Cv = C.mul(v);
     const T a = dot(u, Cu), b = dot(u, Cv), c = dot(v, Cv);
-    const T rel = std::max({fabs(a), fabs(b), fabs(c)}) / (C->max_abs() * uv);
+    const T rel = std::max({fabs(a), fabs(b), fabs(c)}) / ((which == 0 ? P.D1_max : P.D2_max) * uv);
     if (rel > size) {
       A = a;
       B = b;
@@ -535,6 +559,11 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
   bool have = false;
   for (int k = 0; k < nroots; ++k) {
     const Sym3<T> C = in_g ? D1 + D2.scaled(roots[k]) : D1.scaled(roots[k]) + D2;
+    if (nroots == 1) {  // a single real member: it is the real pair (one always exists)
+      best = C;
+      have = true;
+      break;
+    }
     const Sym3<T> A = C.adj();
     const T m2 = A.a00 + A.a11 + A.a22;
     const T norm = C.max_abs();
