@@ -579,12 +579,28 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
   return out;
 }
 
+// Orthonormal frame of a triangle: e1 along p0 -> p1, e2 in its plane, e3 = e1 x e2.
 template <class T>
-Mat3<T> triangle_frame(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
+struct Frame {
+  Vec3<T> e1, e2, e3;
+};
+
+template <class T>
+Frame<T> triangle_frame(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
   const Vec3<T> e1 = normalized(p1 - p0);
   const Vec3<T> w = p2 - p0;
   const Vec3<T> e2 = normalized(w - dot(w, e1) * e1);
-  return from_columns(e1, e2, cross(e1, e2));
+  return {e1, e2, cross(e1, e2)};
+}
+
+// The rotation taking frame `world` onto frame `cam`: R = F E^T = sum_k f_k e_k^T.
+template <class T>
+Mat3<T> rotation_between(const Frame<T>& cam, const Frame<T>& world) {
+  Mat3<T> R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      R.m[i][j] = cam.e1[i] * world.e1[j] + cam.e2[i] * world.e2[j] + cam.e3[i] * world.e3[j];
+  return R;
 }
 
 }  // namespace detail
@@ -611,22 +627,20 @@ inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array
       depths.n = wide.n;
     }
   }
-  const Mat3<T> world = detail::triangle_frame(P.X[0], P.X[1], P.X[2]);
+  const detail::Frame<T> world = detail::triangle_frame(P.X[0], P.X[1], P.X[2]);
   const T unit = sqrt(P.scale);
   int n = 0;
   for (int k = 0; k < depths.n && n < 4; ++k) {
     const Vec3<T> L = unit * depths.L[k];
     const Vec3<T> c0 = L.x * P.x[0], c1 = L.y * P.x[1], c2 = L.z * P.x[2];
-    const Mat3<T> cam = detail::triangle_frame(c0, c1, c2);
     Pose<T> pose;
-    pose.R = cam * transpose(world);
+    pose.R = detail::rotation_between(detail::triangle_frame(c0, c1, c2), world);
     pose.t = c0 - pose.R * P.X[0];
-    bool finite = true;
-    for (int i = 0; i < 3; ++i) {
-      finite = finite && std::isfinite(pose.t[i]);
-      for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(pose.R.m[i][j]);
-    }
-    if (!finite) continue;
+    // NaN and Inf propagate into this sum, so one test covers all twelve entries.
+    T sum = pose.t.x + pose.t.y + pose.t.z;
+    for (int i = 0; i < 3; ++i) sum += pose.R.m[i][0] + pose.R.m[i][1] + pose.R.m[i][2];
+    using std::isfinite;
+    if (!isfinite(sum)) continue;
     if (tangent) (*tangent)[n] = depths.tangent[k];
     cam_from_world[n++] = pose;
   }
