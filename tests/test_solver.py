@@ -158,3 +158,42 @@ def test_wild_inputs_never_give_nan_or_nonpositive_depths():
         for k in range(counts[i]):
             cam = X[i] @ R[i, k].T + t[i, k]
             assert np.all(np.einsum("ij,ij->i", cam, U[i]) > 0), (i, k)
+
+
+def test_both_generators_degenerate_branch():
+    # Orthogonal rays onto an equilateral triangle (a cube corner): det D1 = det D2 = 0, so
+    # the cubic's leading coefficient vanishes in both forms and the generators themselves
+    # are the pencil's members (the lead == 0 branch of solve_depths).
+    for k in (0.5, 1.0, 3.0):
+        X = k * np.eye(3)
+        truth = [(P.R, P.t) for P in p3p.exact_poses(np.eye(3), X)]
+        got = [(P.R, P.t) for P in p3p.solve(np.eye(3), X)]
+        s = score_poses(got, truth)
+        assert (s.missed, s.spurious, s.nan) == (0, 0, 0) and s.found == len(truth) == 1
+
+
+def test_camera_in_the_plane_of_the_points():
+    # Coplanar instances (p^2 + q^2 + r^2 - pqr - 4 = 0) keep their finite solution set.
+    rng = np.random.default_rng(36)
+    total = Score()
+    for _ in range(300):
+        X = np.column_stack([rng.uniform(-3, 3, (3, 2)), np.zeros(3)])
+        C = np.array([*rng.uniform(-6, 6, 2), 0.0])
+        b = X - C
+        if np.min(np.linalg.norm(b, axis=1)) < 1e-3:
+            continue
+        truth = [(P.R, P.t) for P in p3p.exact_poses(b, X)]
+        total.add(score_poses([(P.R, P.t) for P in p3p.solve(b, X)], truth))
+    assert (total.missed, total.spurious, total.nan) == (0, 0, 0) and total.found > 200
+
+
+def test_camera_on_the_circumcircle_returns_no_false_pose():
+    # Infinitely many poses (inscribed angles): no isolated one here, and nothing is invented.
+    X = np.array([[5.0, 0, 0], [0, 5, 0], [-3, -4, 0]])
+    b = X - np.array([4.0, -3, 0])
+    with pytest.raises(ValueError, match="infinitely many"):
+        p3p.exact_poses(b, X)
+    for P in p3p.solve(b, X):
+        assert np.all(np.isfinite(P.R))
+        cam = X @ P.R.T + P.t
+        assert np.allclose(cam / np.linalg.norm(cam, axis=1, keepdims=True), b / np.linalg.norm(b, axis=1, keepdims=True))

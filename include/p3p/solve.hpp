@@ -550,31 +550,32 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
     solve_on_degenerate(P, D1, out);
     return out;
   }
-  if (fabs(lead) > T(0)) nroots = in_g ? real_roots_cubic(c3, c2, c1, c0, roots) : real_roots_cubic(c0, c1, c2, c3, roots);
-  // Pick the degenerate member whose lines are best separated: most negative (normalised)
-  // sum of principal 2x2 minors, i.e. a clearly indefinite pair. Any real pair holds
-  // every real solution, so one member suffices.
-  Sym3<T> best{};
+  // The degenerate members of the pencil. With det D1 = det D2 = 0 (lead == 0) both
+  // generators are members, and the third is the root g = -c1/c2 of c2 g^2 + c1 g.
+  Sym3<T> members[3] = {D1, D2, D2};
+  int count = 0;
+  if (fabs(lead) > T(0)) {
+    nroots = in_g ? real_roots_cubic(c3, c2, c1, c0, roots) : real_roots_cubic(c0, c1, c2, c3, roots);
+    for (int k = 0; k < nroots; ++k) members[count++] = in_g ? D1 + D2.scaled(roots[k]) : D1.scaled(roots[k]) + D2;
+  } else {
+    members[count++] = D1;
+    members[count++] = D2;
+    if (c2 != T(0)) members[count++] = D1 + D2.scaled(-c1 / c2);
+  }
+  // Pick the member whose lines are best separated: most negative (normalised) sum of
+  // principal 2x2 minors, i.e. a clearly indefinite pair. Any real pair holds every real
+  // solution, so one member suffices; a lone real member is the real pair.
+  Sym3<T> best = members[0];
   T best_score = std::numeric_limits<T>::infinity();
-  bool have = false;
-  for (int k = 0; k < nroots; ++k) {
-    const Sym3<T> C = in_g ? D1 + D2.scaled(roots[k]) : D1.scaled(roots[k]) + D2;
-    if (nroots == 1) {  // a single real member: it is the real pair (one always exists)
-      best = C;
-      have = true;
-      break;
-    }
-    const Sym3<T> A = C.adj();
-    const T m2 = A.a00 + A.a11 + A.a22;
-    const T norm = C.max_abs();
-    const T score = m2 / (norm * norm);
-    if (!have || score < best_score) {
-      best = C;
+  for (int k = 0; k < count && count > 1; ++k) {
+    const Sym3<T> A = members[k].adj();
+    const T norm = members[k].max_abs();
+    const T score = (A.a00 + A.a11 + A.a22) / (norm * norm);
+    if (score < best_score) {
+      best = members[k];
       best_score = score;
-      have = true;
     }
   }
-  if (!have) best = in_g ? D2 : D1;  // lead == 0: the generator at g = infinity is degenerate
   solve_on_degenerate(P, best, out);
   return out;
 }
