@@ -92,7 +92,7 @@ struct Problem {
   T b12, b13, b23;    // bearing cosines
   T d12, d13, d23;    // squared distances, divided by `scale`
   T scale;            // max squared distance
-  Sym3<T> M12, M13, M23, D1, D2;
+  Sym3<T> D1, D2;       // the two homogeneous conics (see the contract comment)
   T D1_max, D2_max;   // largest |entry| of D1 and D2
 };
 
@@ -113,12 +113,10 @@ Problem<T> make_problem(const std::array<Vec3<T>, 3>& bearings, const std::array
   P.d12 = d12 / P.scale;
   P.d13 = d13 / P.scale;
   P.d23 = d23 / P.scale;
+  // D1 = d13 M12 - d12 M13 and D2 = d23 M13 - d13 M23, written out (entries 00 11 22 01 02 12).
   const T z = T(0);
-  P.M12 = {T(1), T(1), z, -P.b12, z, z};
-  P.M13 = {T(1), z, T(1), z, -P.b13, z};
-  P.M23 = {z, T(1), T(1), z, z, -P.b23};
-  P.D1 = P.M12.scaled(P.d13) + P.M13.scaled(-P.d12);
-  P.D2 = P.M13.scaled(P.d23) + P.M23.scaled(-P.d13);
+  P.D1 = {P.d13 - P.d12, P.d13, -P.d12, -P.d13 * P.b12, P.d12 * P.b13, z};
+  P.D2 = {P.d23, -P.d13, P.d23 - P.d13, z, -P.d23 * P.b13, P.d13 * P.b23};
   P.D1_max = P.D1.max_abs();
   P.D2_max = P.D2.max_abs();
   return P;
@@ -285,7 +283,9 @@ struct PairFit {
 template <class T>
 bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
   using std::fabs;
-  const Sym3<T>* M[3] = {&P.M12, &P.M13, &P.M23};
+  const T z = T(0);
+  const Sym3<T> M12{T(1), T(1), z, -P.b12, z, z}, M13{T(1), z, T(1), z, -P.b13, z}, M23{z, T(1), T(1), z, z, -P.b23};
+  const Sym3<T>* M[3] = {&M12, &M13, &M23};
   const T d[3] = {P.d12, P.d13, P.d23};
   const Vec3<T> n0 = fit.n;
   const T nn0 = dot(n0, n0);
@@ -445,7 +445,8 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
     // The roots on the line are close (or a nearly real complex pair): resolve the pair
     // from its midpoint, where rounding cannot decide it from disc alone.
     const Vec3<T> mid = fabs(A) >= fabs(Cc) ? (-B) * u + A * v : Cc * u + (-B) * v;
-    const T den = P.M12.quad(mid) + P.M13.quad(mid) + P.M23.quad(mid);
+    const Vec3<T> sq = squared_distances(P, mid);
+    const T den = sq.x + sq.y + sq.z;
     if (den > T(0)) {
       const Vec3<T> m = sqrt((P.d12 + P.d13 + P.d23) / den) * mid;
       const Vec3<T> dir = fabs(A) >= fabs(Cc) ? u : v;
