@@ -20,17 +20,25 @@
 // passes through the (up to four) solutions; a degenerate member (det = 0, a cubic in g)
 // is a pair of lines through them, and at least one such pair is real whenever a real
 // solution exists off the pair's vertex. Each real line meets D1 in the solutions on it
-// (a quadratic); the scale follows from the distances. Branches, each needed and tested:
+// (a quadratic); the scale follows from the distances. Branches, each needed and tested
+// (tests/test_solver.py, tests/cpp/test_solve.cpp):
 //   * the cubic is solved in g or in 1/g, whichever has the larger leading coefficient,
-//     so det D2 = 0 or det D1 = 0 (degenerate conics of the system) are ordinary roots;
+//     so det D2 = 0 or det D1 = 0 are ordinary roots; if both vanish, D1, D2 and the root
+//     g = -c1/c2 of what is left are the members;
 //   * the pair is split with the adjugate (adj C = -w w^T / 4, w = vertex), so a double
-//     line (rank 1, e.g. two tangencies on one line) and a pair of complex lines (only
-//     the real vertex can be a solution) are handled without eigenvectors;
-//   * a quadratic with a discriminant negative only by rounding is a tangent solution;
-//   * solutions on both lines (the vertex) are merged, as are duplicates within 1e-10.
-// Each solution is refined by Gauss–Newton steps on the three distance equations, kept
-// only where they reduce the residual, and the pose is taken from the frames of the two
-// congruent triangles.
+//     line (rank 1) and a pair of complex lines (only the real vertex can be a solution)
+//     are handled without eigenvectors; a line lying on D1 is intersected with D2;
+//   * two nearly coincident roots on a line (near the danger cylinder) are decided by the
+//     regular "pair" system F(m) + s Q(n) = 0, J(m) n = 0 (s = tau^2: real pair, complex
+//     pair or a multiple solution), not by the rounding of the line's discriminant;
+//   * an instance with a nearly singular Jacobian at a solution is solved again in
+//     double-double (ddouble.hpp) from the input as given, and a solution singular even
+//     there is one multiple solution, returned once and flagged;
+//   * solutions found on both lines (the vertex) are merged, as are duplicates within 1e-10.
+// Each solution is refined by Newton steps on the three distance equations (the best
+// iterate is kept, so refinement never harms it) and the pose is taken from the frames of
+// the two congruent triangles. T = float, double and long double share this code; the
+// Python binding uses double.
 #pragma once
 
 #include <algorithm>
@@ -92,7 +100,7 @@ struct Problem {
   T b12, b13, b23;    // bearing cosines
   T d12, d13, d23;    // squared distances, divided by `scale`
   T scale;            // max squared distance
-  Sym3<T> D1, D2;       // the two homogeneous conics (see the contract comment)
+  Sym3<T> D1, D2;     // the two homogeneous conics (see the contract comment)
   T D1_max, D2_max;   // largest |entry| of D1 and D2
 };
 
@@ -127,12 +135,12 @@ struct DepthSolutions {
   int n = 0;
   Vec3<T> L[8];
   bool tangent[8] = {};
-  // Set when a solution is ill-conditioned (nearly double or triple): then the caller
-  // repeats the solve in long double, where rounding of the input moves it far less.
+  // Set when a solution is ill-conditioned (nearly double or triple) or a pair was left
+  // undecided: then the caller repeats the solve in double-double, where the rounding of
+  // the input moves it far less.
   bool ill_conditioned = false;
 };
 
-// Residuals of the three distance equations (scaled units).
 // L^T M_AB L, L^T M_AC L, L^T M_BC L: the squared camera-frame distances (M_ij are sparse,
 // so these are written out rather than taken through Sym3).
 template <class T>
@@ -141,6 +149,7 @@ Vec3<T> squared_distances(const Problem<T>& P, const Vec3<T>& L) {
   return {aa + bb - T(2) * P.b12 * L.x * L.y, aa + cc - T(2) * P.b13 * L.x * L.z, bb + cc - T(2) * P.b23 * L.y * L.z};
 }
 
+// Residuals of the three distance equations (scaled units).
 template <class T>
 Vec3<T> residual(const Problem<T>& P, const Vec3<T>& L) {
   const Vec3<T> q = squared_distances(P, L);
@@ -161,15 +170,15 @@ T max_abs3(const Vec3<T>& v) {
   return std::max({fabs(v.x), fabs(v.y), fabs(v.z)});
 }
 
-// Newton steps on the three distance equations (a square system). Near a double root a
-// step may first raise the residual before converging, so all steps are taken and the
-// iterate with the smallest residual is returned: refinement never harms a solution.
 template <class T>
 struct Refined {
   Vec3<T> L;
   T err;  // max |residual| at L
 };
 
+// Newton steps on the three distance equations (a square system). Near a double root a
+// step may first raise the residual before converging, so all steps are taken and the
+// iterate with the smallest residual is returned: refinement never harms a solution.
 template <class T>
 Refined<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
   using std::fabs;
@@ -206,6 +215,9 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   const Refined<T> refined = refine_depths(P, sqrt((P.d12 + P.d13 + P.d23) / den) * L);
   L = refined.L;
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
+  // A solution satisfies the equations to working precision, or it is not one.
+  const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
+  if (!(refined.err <= tol)) return;
   // Relative determinant of the Jacobian: about the relative distance to another solution
   // (0 for a multiple one). Below 1e-6 the two may have been found from different lines,
   // each decided by rounding, so the instance is re-solved in double-double.
@@ -219,9 +231,6 @@ void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T
   // singular means another solution within ~1e-12 relative: one multiple solution in
   // double output.
   if (std::is_same<T, ddouble>::value && det * det < T(1e-24) * gram) tangent = true;
-  // A solution satisfies the equations to working precision, or it is not one.
-  const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
-  if (!(refined.err <= tol)) return;
   for (int k = 0; k < out.n; ++k) {
     const Vec3<T> diff = out.L[k] - L;
     if (max_abs3(diff) <= T(1e-10) * max_abs3(L)) {
@@ -270,14 +279,15 @@ bool solve_linear(T (&A)[N][N], T (&b)[N], T (&z)[N]) {
 //   F(m) + s Q(n) = 0,  J(m) n = 0   (s = tau^2, Q_k(n) = n^T M_k n),
 // a regular system at s = 0 (the double root) that Newton solves accurately from a rough
 // guess, where the two solutions themselves are ill-conditioned. The sign of s decides
-// exactly what rounding cannot decide from the line quadratic: s > 0 two real solutions,
-// s < 0 a complex pair, |s| at rounding level a tangent (double) solution. Returns false
-// if the iteration does not converge (the guess was not near a pair).
+// what rounding cannot decide from the line quadratic: s > 0 two real solutions, s < 0 a
+// complex pair, |s| below its propagated rounding bound a multiple solution (or, below
+// double-double, a refit in double-double). fit_pair returns false if the iteration does
+// not converge (the guess was not near a pair).
 template <class T>
 struct PairFit {
   Vec3<T> m, n;
   T s;
-  T s_error = T(0);  // size of the Newton correction to s at the final iterate
+  T s_error = T(0);  // bound on the rounding error of s (|row 7 of A^-1|_1 * residual floor)
 };
 
 template <class T>
