@@ -425,14 +425,23 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
   using std::fabs;
   using std::sqrt;
   // Parametrise the line as L = s u + t v with u, v spanning n's orthogonal plane.
-  const int k = (fabs(n.x) >= fabs(n.y) && fabs(n.x) >= fabs(n.z)) ? 0 : (fabs(n.y) >= fabs(n.z) ? 1 : 2);
-  if (n[k] == T(0)) return;
-  Vec3<T> u{}, v{};
-  const int i = (k + 1) % 3, j = (k + 2) % 3;
-  u[i] = T(1);
-  u[k] = -n[i] / n[k];
-  v[j] = T(1);
-  v[k] = -n[j] / n[k];
+  // The largest component of n is solved for (written out per case: no runtime indexing).
+  Vec3<T> u, v;
+  const T ax = fabs(n.x), ay = fabs(n.y), az = fabs(n.z);
+  if (ax >= ay && ax >= az) {
+    if (n.x == T(0)) return;
+    const T inv = T(-1) / n.x;
+    u = {n.y * inv, T(1), T(0)};
+    v = {n.z * inv, T(0), T(1)};
+  } else if (ay >= az) {
+    const T inv = T(-1) / n.y;
+    u = {T(0), n.z * inv, T(1)};
+    v = {T(1), n.x * inv, T(0)};
+  } else {
+    const T inv = T(-1) / n.z;
+    u = {T(1), T(0), n.x * inv};
+    v = {T(0), T(1), n.y * inv};
+  }
   T A = T(0), B = T(0), Cc = T(0), size = T(-1);
   const T uv = std::max(dot(u, u), dot(v, v));
   for (int which = 0; which < 2; ++which) {
