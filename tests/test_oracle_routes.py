@@ -9,10 +9,12 @@ import zlib
 
 import numpy as np
 import pytest
-from flint import fmpz_mpoly_ctx, fmpz_mpoly_vec
+from flint import fmpq, fmpz_mpoly_ctx, fmpz_mpoly_vec
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from p3p.exact import count_physical_solutions
-from p3p.exact.system import p3p_conics
+from p3p.exact.system import Params, p3p_conics
 
 from families import FAMILIES, generic
 
@@ -84,3 +86,14 @@ def test_complex_count_equals_groebner_quotient_dimension(family):
         params = family(rng)
         res = count_physical_solutions(params)
         assert res.complex_count == groebner_complex_count(params), params
+
+
+_positive = st.builds(fmpq, st.integers(1, 40), st.integers(1, 12))
+_cosine2 = st.builds(fmpq, st.integers(-24, 24), st.integers(1, 12)).filter(lambda v: abs(v) <= 2)
+
+
+@settings(max_examples=400, deadline=None)
+@given(_positive, _positive, _cosine2, _cosine2, _cosine2)
+def test_routes_agree_on_hypothesis_points(a, b, p, q, r):
+    # Small denominators make hypothesis hit the special values (0, +-1, +-2, a = b, a + b = 1 ...).
+    assert_routes_agree(Params(a, b, p, q, r))
