@@ -8,8 +8,32 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 namespace p3p {
+
+// Real cube root. For double a bit-level first guess (exponent / 3) and four Newton
+// steps: fewer instructions than libm's cbrt and within 1e-15 relative of it; the
+// callers polish the cubic's roots by Newton steps on the cubic itself in any case.
+template <class T>
+inline T cube_root(T x) {
+  using std::cbrt;
+  if constexpr (std::is_same<T, double>::value) {
+    if (!(x != 0.0) || !std::isfinite(x) || std::fabs(x) < 1e-290 || std::fabs(x) > 1e290) return std::cbrt(x);
+    const double a = std::fabs(x);
+    std::uint64_t bits;
+    std::memcpy(&bits, &a, sizeof bits);
+    bits = bits / 3 + 0x2A9F7893782DA1CEull;  // exponent / 3: within a few percent
+    double y;
+    std::memcpy(&y, &bits, sizeof y);
+    for (int k = 0; k < 4; ++k) y = (2.0 * y + a / (y * y)) / 3.0;  // Newton on y^3 = a
+    return x < 0 ? -y : y;
+  } else {
+    return cbrt(x);
+  }
+}
 
 template <class T>
 inline T cubic_value(T c3, T c2, T c1, T c0, T t) {
@@ -49,7 +73,6 @@ inline int real_roots_quadratic(T a, T b, T c, T roots[2]) {
 template <class T>
 inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
   using std::acos;
-  using std::cbrt;
   using std::cos;
   using std::fabs;
   using std::sqrt;
@@ -61,10 +84,10 @@ inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
   const T disc = (Q * Q / T(4)) + (P * P * P / T(27));
   int n;
   if (disc > T(0) || P >= T(0)) {
-    // One real root (Cardano); cbrt is exact on the real line, no complex arithmetic.
+    // One real root (Cardano): the real cube root needs no complex arithmetic.
     const T s = sqrt(disc > T(0) ? disc : T(0));
-    const T u = cbrt(-Q / T(2) + (Q < T(0) ? s : -s));
-    const T root = u != T(0) ? u - P / (T(3) * u) : cbrt(-Q);
+    const T u = cube_root(-Q / T(2) + (Q < T(0) ? s : -s));
+    const T root = u != T(0) ? u - P / (T(3) * u) : cube_root(-Q);
     roots[0] = root - shift;
     n = 1;
   } else {
