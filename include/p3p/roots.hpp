@@ -14,8 +14,9 @@
 
 namespace p3p {
 
-// Real cube root. For double a bit-level first guess (exponent / 3) and four Newton
-// steps: fewer instructions than libm's cbrt and within 1e-15 relative of it; the
+// Real cube root. For double a bit-level first guess (exponent / 3), one division and
+// four division-free Newton steps: about 100 instructions fewer per solve than libm's
+// cbrt (at about the same speed) and within a few ulps of it; the
 // callers polish the cubic's roots by Newton steps on the cubic itself in any case.
 template <class T>
 inline T cube_root(T x) {
@@ -28,8 +29,11 @@ inline T cube_root(T x) {
     bits = bits / 3 + 0x2A9F7893782DA1CEull;  // exponent / 3: within a few percent
     double y;
     std::memcpy(&y, &bits, sizeof y);
-    for (int k = 0; k < 4; ++k) y = (2.0 * y + a / (y * y)) / 3.0;  // Newton on y^3 = a
-    return x < 0 ? -y : y;
+    // Division-free Newton on r = a^(-1/3): r <- r (4 - a r^3) / 3; then cbrt(a) = a r^2.
+    double r = 1.0 / y;
+    for (int k = 0; k < 4; ++k) r = r * (4.0 - a * r * r * r) * (1.0 / 3.0);
+    const double root = a * r * r;
+    return x < 0 ? -root : root;
   } else {
     return cbrt(x);
   }
