@@ -63,10 +63,6 @@ struct Sym3 {
     return {a00 + o.a00, a11 + o.a11, a22 + o.a22, a01 + o.a01, a02 + o.a02, a12 + o.a12};
   }
   Sym3 scaled(T s) const { return {s * a00, s * a11, s * a22, s * a01, s * a02, s * a12}; }
-  T quad(const Vec3<T>& v) const {
-    return a00 * v.x * v.x + a11 * v.y * v.y + a22 * v.z * v.z +
-           T(2) * (a01 * v.x * v.y + a02 * v.x * v.z + a12 * v.y * v.z);
-  }
   Vec3<T> mul(const Vec3<T>& v) const {
     return {a00 * v.x + a01 * v.y + a02 * v.z, a01 * v.x + a11 * v.y + a12 * v.z, a02 * v.x + a12 * v.y + a22 * v.z};
   }
