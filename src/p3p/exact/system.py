@@ -32,7 +32,11 @@ from flint import fmpq, fmpz
 
 from p3p.exact.conics import Conic
 
-__all__ = ["Params", "to_rational", "p3p_conics", "coplanarity_term"]
+__all__ = ["Params", "to_rational", "p3p_conics", "coplanarity_term", "P1_TEXT", "P2_TEXT"]
+
+# The two equations as text in x, y, a, b, p, q, r (for derive/ and the CGS tables).
+P1_TEXT = "(1-a)*y^2-a*x^2-p*y+a*r*x*y+1"
+P2_TEXT = "(1-b)*x^2-b*y^2-q*x+b*r*x*y+1"
 
 _NAMES = ("a", "b", "p", "q", "r")
 

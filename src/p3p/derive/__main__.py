@@ -1,0 +1,65 @@
+"""``python -m p3p.derive``: regenerate the tables of src/p3p/exact/data from the P3P equations.
+
+Commands:
+  cgs [--out DIR] [--tree]      the comprehensive Gröbner system (Zhou–Wang's branches)
+  family NAME [--out DIR]       the same engine on a sub-family: isosceles (a = b) or
+                                equilateral (a = b = 1), to show it is general
+Needs the ``derive`` extra (Singular); the library itself only reads the files written here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+DATA = Path(__file__).resolve().parent.parent / "exact" / "data"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m p3p.derive", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("cgs", help="the P3P comprehensive Gröbner system")
+    c.add_argument("--out", type=Path, default=DATA, help=f"output folder (default {DATA})")
+    c.add_argument("--tree", action="store_true", help="print the KSW branching tree")
+    f = sub.add_parser("family", help="a CGS of a parameter sub-family")
+    f.add_argument("name", choices=["isosceles", "equilateral"])
+    f.add_argument("--tree", action="store_true")
+    args = parser.parse_args(argv)
+
+    from p3p.derive.singular import SingularError
+
+    try:
+        if args.command == "cgs":
+            from p3p.derive.p3p_cgs import derive_cgs, write_cgs
+
+            start = time.perf_counter()
+            data, stats = derive_cgs()
+            path = write_cgs(data, args.out)
+            if args.tree:
+                print("\n".join(stats["tree"]))
+            print(
+                f"{len(data['branches'])} branches with solutions, {len(data['empty'])} without; "
+                f"{stats['groebner_calls']} Gröbner/closure computations; KSW {stats['ksw_seconds']:.2f} s; "
+                f"wall time {time.perf_counter() - start:.2f} s; wrote {path}"
+            )
+        else:
+            from p3p.derive.families import derive_family
+
+            start = time.perf_counter()
+            cgs = derive_family(args.name)
+            if args.tree:
+                print("\n".join(cgs.tree))
+            for k, br in enumerate(cgs.branches, 1):
+                E = ", ".join(str(e) for e in br.E) or "-"
+                print(f"branch {k}: complex count {br.complex_count}, E = {{{E}}}")
+            print(f"{len(cgs.branches)} branches; wall time {time.perf_counter() - start:.2f} s")
+    except SingularError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
