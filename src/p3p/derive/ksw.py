@@ -225,8 +225,9 @@ class _KSW:
         hs.sort(key=_sort_key)
         if self.consistent(Gr, N + hs):
             leading = [lm for _, lm, _ in Gm]
+            Eb = self.closure(Gr, N + hs) if Gr else []  # the branch's own points only
             out.branches.append(
-                Branch(Gr, N + hs, [normalized(g) for g, _, _ in Gm], leading, standard_monomial_count(leading))
+                Branch(Eb, N + hs, [normalized(g) for g, _, _ in Gm], leading, standard_monomial_count(leading))
             )
             self.tree.append(
                 f"{indent}E={_show(Gr)}  N+={_show(hs)}: branch {len(out.branches)}, "

@@ -44,6 +44,7 @@ __all__ = [
     "card",
     "card_positive",
     "card_positive_both",
+    "card_signs",
     "card_zw_lemma_3_6",
     "card_zw_proposition_3_7",
 ]
@@ -147,6 +148,45 @@ def card_positive_both(f: fmpq_poly, g: fmpq_poly, h: fmpq_poly) -> int:
     """
     f1 = _without_roots_of(f, g * h)
     return (card(f1) + tarski_query(f1, g) + tarski_query(f1, h) + tarski_query(f1, g * h)) // 4
+
+
+def card_signs(f: fmpq_poly, conditions: list[tuple[fmpq_poly, int]]) -> int:
+    """``#{x real : f(x) = 0 and sign(P(x)) = s for every (P, s) in conditions}``, exact.
+
+    Conditions with ``s = 0`` keep the roots f shares with P (``f <- gcd(f, P)``); the others
+    remove them; then the remaining k conditions have non-zero signs at every root, and
+    ``prod (1 + s_i sign P_i) / 2^k`` -- a signed sum of the ``2^k`` Tarski queries of the
+    products of the P_i -- counts the roots meeting all of them (Ben-Or, Kozen, Reif).
+
+    >>> x = fmpq_poly([0, 1])
+    >>> f = (x - 1) * (x - 2) * (x + 3) * x
+    >>> card_signs(f, [(x, 1), (x - fmpq(3, 2), -1)]), card_signs(f, [(x, 0)]), card_signs(f, [])
+    (1, 1, 4)
+    """
+    f1 = _squarefree(f)
+    strict = []
+    for P, s in conditions:
+        if s not in (-1, 0, 1):
+            raise ValueError(f"a sign condition is -1, 0 or 1, got {s}")
+        if s == 0:
+            f1 = f1.gcd(P) if not P.is_zero() else f1
+        else:
+            if P.is_zero():
+                return 0
+            common = f1.gcd(P)
+            if common.degree() > 0:
+                f1 = f1 / common
+            strict.append((P, s))
+    if f1.degree() < 1:
+        return 0
+    total = 0
+    for mask in range(1 << len(strict)):
+        prod, sgn = _ONE, 1
+        for i, (P, s) in enumerate(strict):
+            if mask >> i & 1:
+                prod, sgn = prod * P, sgn * s
+        total += sgn * tarski_query(f1, prod)
+    return total >> len(strict)
 
 
 def card_zw_lemma_3_6(f: fmpq_poly, g: fmpq_poly) -> int:

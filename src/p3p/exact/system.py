@@ -131,6 +131,19 @@ class Params:
             raise ValueError(f"expected five parameters (a, b, p, q, r), got {len(args)}")
         return cls(*(to_rational(v, k) for v, k in zip(args, _NAMES)))
 
+    @classmethod
+    def unchecked(cls, a, b, p, q, r) -> "Params":
+        """Any five rationals, without the geometric range checks.
+
+        For algebraic work on the whole parameter space (the CGS branches and their tests):
+        the oracle still counts the real solutions with x > 0, y > 0 of p1 = p2 = 0, which
+        need not come from a triangle and a camera.
+        """
+        obj = object.__new__(cls)
+        for name, v in zip(_NAMES, (a, b, p, q, r)):
+            object.__setattr__(obj, name, to_rational(v, name))
+        return obj
+
     @property
     def coplanarity(self) -> fmpq:
         return coplanarity_term(self.p, self.q, self.r)

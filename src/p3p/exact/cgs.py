@@ -1,0 +1,377 @@
+"""Exact classification by the comprehensive Gröbner system (Zhou & Wang 2016, Secs. 4–5).
+
+The branches are our own: ``python -m p3p.derive cgs`` computes a minimal comprehensive
+Gröbner system of ``{p1, p2}`` (lex ``y ≻ x``) on ``S = {a·b·(p²+q²+r²−pqr−4) ≠ 0}`` and
+writes ``data/p3p_cgs.json``; nothing here is transcribed from the paper. Each branch is a
+constructible set ``A = V(E) \\ V(N)`` (every member of E vanishes, every member of N does
+not) with a basis G that specialises to a Gröbner basis of ``⟨p1, p2⟩`` at every point of A.
+Each also carries the number of the Zhou–Wang branch that contains it (their numbering,
+1–13, for reading results against the paper; docs/theory.md has the map and where the
+two systems differ).
+
+Counting distinct real positive solutions on a branch (Sec. 5, made uniform): G at the point
+is a lex basis ``{f(x), ...}``. Three shapes occur, and every sub-case the paper leaves to
+"treated similarly" (shared roots of f and x or g̃, multiple roots, degree drops) is covered
+by exact counts of roots of f under sign conditions (:func:`~p3p.exact.sequences.card_signs`):
+
+* ``y`` linear with a constant coefficient: ``y = g̃(x)``; count ``Card(f, x > 0, g̃ > 0)``,
+  Proposition 3.7 with its revised sign lists;
+* ``y²`` only (``c2 y² + c1(x) y + c0(x)``): the positive roots of that quadratic at each
+  positive root of f, by the signs of its discriminant, ``c1/c2`` and ``c0/c2``;
+* ``y²`` and ``c(x) y + h0(x)`` with ``c`` not constant: ``y = −h0/c`` where ``c ≠ 0``, and the
+  quadratic at the rational root of ``c`` when f vanishes there (the paper's ``rx = p``).
+
+>>> br = branch_of({"a": 1, "b": 2, "p": "7/5", "q": "1/2", "r": "1/2"})
+>>> br
+8
+>>> count_by_cgs({"a": 1, "b": 2, "p": "7/5", "q": "1/2", "r": "1/2"})
+2
+>>> branch_of({"a": 1, "b": 1, "p": 0, "q": 1, "r": 0}), branch_of({"a": 0, "b": 1, "p": 0, "q": 1, "r": 0})
+(11, 'outside S')
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Mapping
+
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
+
+from p3p.exact.polytext import parse
+from p3p.exact.sequences import card_signs, card_zw_proposition_3_7, gdl, revised_sign_list
+from p3p.exact.system import Params, to_rational
+
+__all__ = [
+    "Branch",
+    "CGSCount",
+    "NO_SOLUTION",
+    "OUTSIDE_S",
+    "branches",
+    "branch_of",
+    "locate",
+    "complex_count",
+    "count_by_cgs",
+    "cgs_count",
+    "specialize",
+    "sample_branch",
+]
+
+DATA = Path(__file__).resolve().parent / "data" / "p3p_cgs.json"
+NO_SOLUTION = "no complex solution"
+OUTSIDE_S = "outside S"
+_PARAMS = ("a", "b", "p", "q", "r")
+_X = fmpq_poly([0, 1])
+
+
+@dataclass(frozen=True)
+class Branch:
+    """One branch ``(V(E) \\ V(N), G)`` of the derived CGS."""
+
+    index: int  # ours, 1..len(branches())
+    zhou_wang: int  # the Zhou–Wang branch (1..13) that contains this one
+    complex_count: int  # Theorem 4.1: complex solutions with multiplicity, on all of A
+    E: tuple[fmpq_mpoly, ...]
+    N: tuple[fmpq_mpoly, ...]
+    G: tuple[fmpq_mpoly, ...]  # in Q[a, b, p, q, r][y, x]
+    leading_monomials: tuple[tuple[int, int], ...]  # (deg_y, deg_x) of each member of G
+    sample: Mapping | None = field(default=None, repr=False, compare=False)
+
+    def contains(self, point: tuple[fmpq, ...]) -> bool:
+        return all(e(*point) == 0 for e in self.E) and all(n(*point) != 0 for n in self.N)
+
+    def __repr__(self) -> str:
+        return f"Branch({self.index}, zhou_wang={self.zhou_wang}, complex_count={self.complex_count}, |E|={len(self.E)})"
+
+
+@dataclass(frozen=True)
+class _Empty:
+    E: tuple[fmpq_mpoly, ...]
+    N: tuple[fmpq_mpoly, ...]
+    nonzero_any: tuple[fmpq_mpoly, ...]
+
+    def contains(self, point) -> bool:
+        return (
+            all(e(*point) == 0 for e in self.E)
+            and all(n(*point) != 0 for n in self.N)
+            and (not self.nonzero_any or any(g(*point) != 0 for g in self.nonzero_any))
+        )
+
+
+_PAR = fmpq_mpoly_ctx.get(_PARAMS, "degrevlex")
+_FULL = fmpq_mpoly_ctx.get(("y", "x") + _PARAMS, "lex")
+
+
+@lru_cache(maxsize=1)
+def _load() -> tuple[tuple[Branch, ...], tuple[_Empty, ...], tuple[fmpq_mpoly, ...]]:
+    data = json.loads(DATA.read_text())
+    par = lambda ts: tuple(parse(t, _PAR) for t in ts)  # noqa: E731
+    out = tuple(
+        Branch(
+            index=b["index"],
+            zhou_wang=b["zhou_wang"],
+            complex_count=b["complex_count"],
+            E=par(b["E"]),
+            N=par(b["N"]),
+            G=tuple(parse(t, _FULL) for t in b["G"]),
+            leading_monomials=tuple(tuple(m) for m in b["leading_monomials"]),
+            sample=b["sample"],
+        )
+        for b in data["branches"]
+    )
+    empty = tuple(_Empty(par(e["E"]), par(e["N"]), par(e["nonzero_any"])) for e in data["empty"])
+    return out, empty, par(data["nonzero"])
+
+
+def branches() -> tuple[Branch, ...]:
+    """The branches with complex solutions, in derive/'s order."""
+    return _load()[0]
+
+
+def _point(params: Any) -> tuple[fmpq, ...]:
+    """Five exact rationals from a Params, mapping or sequence (any values: a CGS is over C)."""
+    if isinstance(params, Params):
+        return params.as_tuple()
+    if isinstance(params, Mapping):
+        missing = [k for k in _PARAMS if k not in params]
+        if missing or len(params) != 5:
+            raise ValueError(f"parameters need exactly the keys a, b, p, q, r; missing {missing}")
+        return tuple(to_rational(params[k], k) for k in _PARAMS)
+    vals = tuple(params)
+    if len(vals) != 5:
+        raise ValueError(f"expected five parameters (a, b, p, q, r), got {len(vals)}")
+    return tuple(to_rational(v, k) for v, k in zip(vals, _PARAMS))
+
+
+def locate(params: Any) -> Branch | str:
+    """Our branch containing ``params``, or ``"no complex solution"`` / ``"outside S"``."""
+    pt = _point(params)
+    brs, empty, nonzero = _load()
+    if any(n(*pt) == 0 for n in nonzero):
+        return OUTSIDE_S
+    hits = [b for b in brs if b.contains(pt)]
+    if len(hits) == 1:
+        return hits[0]
+    if not hits and any(e.contains(pt) for e in empty):
+        return NO_SOLUTION
+    raise AssertionError(f"{pt} lies in {len(hits)} branches: the derived CGS is not a partition")
+
+
+def branch_of(params: Any) -> int | str:
+    """Zhou–Wang's branch number (1–13) of ``params``, or ``"no complex solution"`` / ``"outside S"``.
+
+    The number is that of the paper's branch containing our branch (the generic point of
+    each of its components); docs/theory.md lists the few lower-dimensional sets that the
+    paper puts in another branch.
+    """
+    b = locate(params)
+    return b.zhou_wang if isinstance(b, Branch) else b
+
+
+def complex_count(params: Any) -> int:
+    """Complex solutions of p1 = p2 = 0 with multiplicity, from the branch (Theorem 4.1)."""
+    b = locate(params)
+    if b == OUTSIDE_S:
+        raise ValueError("outside Zhou & Wang's parameter set S (a = 0, b = 0 or coplanar)")
+    return 0 if b == NO_SOLUTION else b.complex_count
+
+
+def specialize(branch: Branch, point: tuple[fmpq, ...]) -> list[dict[tuple[int, int], fmpq]]:
+    """G at ``point``: each member as ``{(deg_y, deg_x): coefficient}``."""
+    out = []
+    for g in branch.G:
+        coeffs: dict[tuple[int, int], fmpq] = {}
+        for exps, c in zip(g.monoms(), g.coeffs()):
+            v = c
+            for e, pv in zip(exps[2:], point):
+                if e:
+                    v *= pv ** int(e)
+            key = (int(exps[0]), int(exps[1]))
+            coeffs[key] = coeffs.get(key, fmpq(0)) + v
+        out.append({k: v for k, v in coeffs.items() if v != 0})
+    return out
+
+
+def _in_x(terms: dict[tuple[int, int], fmpq], ydeg: int) -> fmpq_poly:
+    """The coefficient of ``y^ydeg`` as a polynomial in x."""
+    n = max((ex for (ey, ex) in terms if ey == ydeg), default=-1)
+    cs = [fmpq(0)] * (n + 1)
+    for (ey, ex), c in terms.items():
+        if ey == ydeg:
+            cs[ex] = c
+    return fmpq_poly(cs)
+
+
+@dataclass
+class CGSCount:
+    """What :func:`cgs_count` found: count, multiplicities and the sign lists it used."""
+
+    count: int
+    multiplicities: list[int]
+    branch: Branch
+    shape: str
+    sign_lists: dict[str, list[int]]
+
+
+def _multiplicity_split(f: fmpq_poly) -> list[tuple[fmpq_poly, int]]:
+    """Squarefree decomposition ``f = c ∏ f_k^k`` as ``[(f_k, k)]``."""
+    _, parts = f.factor_squarefree()
+    return [(p, int(k)) for p, k in parts]
+
+
+def _shape_linear(f, c, g0, out_lists) -> tuple[int, list[int]]:
+    """``c y + g0(x) = 0`` with constant c: ``y = g̃ = −g0/c``; Card(f, x > 0, g̃ > 0)."""
+    gt = -g0 / c
+    f1 = f / f.gcd(f.derivative()) if f.degree() > 0 else f
+    common = f1.gcd(_X * gt)
+    f2 = f1 / common if common.degree() > 0 else f1
+    if f2.degree() >= 1:
+        out_lists.update(
+            {
+                "GDL(f,1)": revised_sign_list(gdl(f2, fmpq_poly([1]))),
+                "GDL(f,x)": revised_sign_list(gdl(f2, _X)),
+                "GDL(f,g)": revised_sign_list(gdl(f2, gt)),
+                "GDL(f,xg)": revised_sign_list(gdl(f2, _X * gt)),
+            }
+        )
+    count = card_zw_proposition_3_7(f, gt)
+    mults = []
+    for fk, k in _multiplicity_split(f):
+        mults += [k] * card_signs(fk, [(_X, 1), (gt, 1)])
+    return count, mults
+
+
+def _positive_quadratic_roots(fk, c2, c1, c0) -> list[tuple[int, int]]:
+    """For roots x > 0 of squarefree fk: [(number of such roots, positive y each, y-double?)]."""
+    # Y^2 + B Y + C with B = c1/c2, C = c0/c2: signs via c1*c2 and c0*c2; D = c1^2 - 4 c0 c2.
+    B, C, D = c1 * c2, c0 * c2, c1 * c1 - 4 * c0 * c2
+    pos = (_X, 1)
+    cases = [
+        ([(D, 0), (B, -1)], 1, 2),  # double root y = -B/2 > 0
+        ([(D, 1), (C, -1)], 1, 1),  # roots of opposite signs
+        ([(D, 1), (C, 0), (B, -1)], 1, 1),  # roots 0 and -B > 0
+        ([(D, 1), (C, 1), (B, -1)], 2, 1),  # two positive roots
+    ]
+    out = []
+    for conds, per_root, mult in cases:
+        n = card_signs(fk, [pos] + conds)
+        if n:
+            out.append((n * per_root, mult))
+    return out
+
+
+def _count_quadratic(f, c2, c1, c0) -> tuple[int, list[int]]:
+    count, mults = 0, []
+    for fk, k in _multiplicity_split(f):
+        for n, m in _positive_quadratic_roots(fk, c2, c1, c0):
+            count += n
+            mults += [k * m] * n
+    return count, mults
+
+
+def cgs_count(params: Any) -> CGSCount:
+    """Distinct real positive solutions by the CGS method, with multiplicities and sign lists."""
+    pt = _point(params)
+    b = locate(pt)
+    if b == OUTSIDE_S:
+        raise ValueError("outside Zhou & Wang's parameter set S (a = 0, b = 0 or coplanar): use count_physical_solutions")
+    if b == NO_SOLUTION:
+        raise LookupError("no complex solution")
+    G = specialize(b, pt)
+    univariate = [g for g in G if all(ey == 0 for ey, _ in g)]
+    withy = [g for g in G if any(ey > 0 for ey, _ in g)]
+    if len(univariate) != 1:
+        raise AssertionError(f"branch {b.index}: expected one member of G free of y, got {len(univariate)}")
+    f = _in_x(univariate[0], 0)
+    lists: dict[str, list[int]] = {"GDL(f,1)": revised_sign_list(gdl(f, fmpq_poly([1])))} if f.degree() >= 1 else {}
+    ydeg = {id(g): max(ey for ey, _ in g) for g in withy}
+    linear = [g for g in withy if ydeg[id(g)] == 1]
+    quadratic = [g for g in withy if ydeg[id(g)] == 2]
+    if linear and _in_x(linear[0], 1).degree() == 0:
+        g = linear[0]
+        count, mults = _shape_linear(f, _in_x(g, 1), _in_x(g, 0), lists)
+        shape = "y linear"
+    elif quadratic and not linear and len(withy) == 1:
+        g = quadratic[0]
+        count, mults = _count_quadratic(f, _in_x(g, 2), _in_x(g, 1), _in_x(g, 0))
+        shape = "y quadratic"
+    elif quadratic and linear and len(withy) == 2:
+        g, h = quadratic[0], linear[0]
+        c, h0 = _in_x(h, 1), _in_x(h, 0)
+        # Roots of f where c != 0: y = -h0/c, positive iff -h0 c > 0.
+        count, mults = 0, []
+        for fk, k in _multiplicity_split(f):
+            n = card_signs(fk, [(_X, 1), (c, 1), (-h0 * c, 1)]) + card_signs(fk, [(_X, 1), (c, -1), (-h0 * c, 1)])
+            count += n
+            mults += [k] * n
+        # Where c vanishes (x0 = p/r): the quadratic g(x0, y) decides, if f(x0) = h0(x0) = 0.
+        common = f.gcd(c)
+        if common.degree() > 1:
+            raise AssertionError(f"branch {b.index}: c(x) = {c} shares {common.degree()} roots with f")
+        if common.degree() == 1:
+            x0 = -common.coeffs()[0] / common.coeffs()[1]
+            if x0 > 0 and h0(x0) == 0:
+                k = next(k for fk, k in _multiplicity_split(f) if fk(x0) == 0)
+                q = [_in_x(g, d)(x0) for d in (2, 1, 0)]
+                one = fmpq_poly([1])
+                for n, m in _positive_quadratic_roots(_X - x0, *(qq * one for qq in q)):
+                    count += n
+                    mults += [m * k] * n
+        shape = "y quadratic and c(x) y linear"
+    else:
+        raise AssertionError(f"branch {b.index}: a basis of shape {b.leading_monomials} is not handled")
+    return CGSCount(count, sorted(mults, reverse=True), b, shape, lists)
+
+
+def count_by_cgs(params: Any) -> int:
+    """Number of distinct real positive solutions (x > 0, y > 0), by the CGS method.
+
+    0 where there is no complex solution; ValueError outside S (a = 0, b = 0 or coplanar).
+    """
+    try:
+        return cgs_count(params).count
+    except LookupError:
+        return 0
+
+
+def sample_branch(branch: Branch, rng: random.Random, tries: int = 200, height: int = 12) -> tuple[fmpq, ...] | None:
+    """A random rational point of ``branch`` from its sampling recipe (None if none found).
+
+    Free parameters are drawn as small rationals (half of the time squares, so that
+    relations like ``a b r² = (a+b−1)²`` have rational roots); every other parameter is a
+    rational root of its relation; the point is kept only if it lies in the branch.
+    """
+    recipe = branch.sample
+    if recipe is None:
+        return None
+    rels = {v: parse(t, _PAR) for v, t in recipe["relations"].items()}
+    for _ in range(tries):
+        vals: dict[str, fmpq] = {}
+        for v in recipe["free"]:
+            x = fmpq(rng.randint(-4 * height, 4 * height), rng.randint(1, height))
+            vals[v] = x * x if rng.random() < 0.5 else x
+        ok = True
+        for v, rel in rels.items():
+            sub = rel.subs({k: vals[k] for k in recipe["free"]})
+            i = _PARAMS.index(v)
+            cs = [fmpq(0)] * (int(sub.degrees()[i]) + 1)
+            for exps, c in zip(sub.monoms(), sub.coeffs()):
+                cs[int(exps[i])] += c
+            rational = []
+            for fac, _ in fmpq_poly(cs).factor()[1] if len(cs) > 1 else []:
+                if fac.degree() == 1:
+                    c0, c1 = fac.coeffs()
+                    rational.append(-fmpq(c0) / fmpq(c1))
+            if not rational:
+                ok = False
+                break
+            vals[v] = rng.choice(rational)
+        if not ok:
+            continue
+        pt = tuple(vals[k] for k in _PARAMS)
+        if branch.contains(pt):
+            return pt
+    return None
