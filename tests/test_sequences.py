@@ -82,3 +82,25 @@ def test_discriminant_sequence_of_a_quadratic():
     D = gdl(f, fmpq_poly([1]))
     assert D[0] == 1 and D[1] == 2 and D[2] > 0 and card(f) == 2
     assert card(X * X + 1) == 0 and card((X - 2) ** 2) == 1
+
+
+@settings(max_examples=300, deadline=None)
+@given(polynomial_pairs())
+def test_fast_sign_lists_equal_the_minors(pair):
+    # rsgdl reads the signs off one fraction-free LU (or falls back to the minors).
+    from p3p.exact.sequences import rsgdl
+
+    f, g = pair
+    assert rsgdl(f, g) == revised_sign_list(gdl(f, g))
+
+
+def test_card_signs_with_zero_and_strict_conditions():
+    from p3p.exact.sequences import card_signs
+
+    f = (X - 1) ** 2 * (X - 2) * (X + 3) * X
+    assert card_signs(f, []) == 4
+    assert card_signs(f, [(X, 1)]) == 2
+    assert card_signs(f, [(X - 1, 0)]) == 1
+    assert card_signs(f, [(X, 1), (X - fmpq(3, 2), -1)]) == 1
+    assert card_signs(f, [(X, -1), (X + 3, 1)]) == 0
+    assert card_signs(f, [(fmpq_poly([0]), 1)]) == 0

@@ -76,10 +76,17 @@ def derive_cgs(engine: Singular | None = None) -> tuple[dict, dict]:
                     "sample": sampling_recipe(br.E, PARAMETERS, s) if _is_prime(E, N, s) else None,
                 }
             )
-        empty = [
-            {"E": [to_text(e) for e in eb.E], "N": [to_text(n) for n in eb.N], "nonzero_any": [to_text(g) for g in eb.nonzero_any]}
-            for eb in cgs.empty
-        ]
+        empty = []
+        for eb in cgs.empty:
+            E, N = [to_text(e) for e in eb.E], [to_text(n) for n in eb.N]
+            empty.append(
+                {
+                    "E": E,
+                    "N": N,
+                    "nonzero_any": [to_text(g) for g in eb.nonzero_any],
+                    "sample": sampling_recipe(eb.E, PARAMETERS, s) if E and _is_prime(E, N, s) else None,
+                }
+            )
         data = {
             "system": [P1_TEXT, P2_TEXT],
             "unknowns": list(UNKNOWNS),

@@ -42,7 +42,7 @@ from typing import Any, Mapping
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p.exact.polytext import parse
-from p3p.exact.sequences import card_signs, card_zw_proposition_3_7, gdl, revised_sign_list
+from p3p.exact.sequences import card_signs, proposition_3_7_with_lists, rsgdl
 from p3p.exact.system import Params, to_rational
 
 __all__ = [
@@ -57,6 +57,7 @@ __all__ = [
     "count_by_cgs",
     "cgs_count",
     "specialize",
+    "rational_point",
     "sample_branch",
 ]
 
@@ -89,9 +90,12 @@ class Branch:
 
 @dataclass(frozen=True)
 class _Empty:
+    """Parameters of S with no complex solution: V(E) \\ V(N), where some of nonzero_any is non-zero."""
+
     E: tuple[fmpq_mpoly, ...]
     N: tuple[fmpq_mpoly, ...]
     nonzero_any: tuple[fmpq_mpoly, ...]
+    sample: Mapping | None = field(default=None, repr=False, compare=False)
 
     def contains(self, point) -> bool:
         return (
@@ -122,7 +126,7 @@ def _load() -> tuple[tuple[Branch, ...], tuple[_Empty, ...], tuple[fmpq_mpoly, .
         )
         for b in data["branches"]
     )
-    empty = tuple(_Empty(par(e["E"]), par(e["N"]), par(e["nonzero_any"])) for e in data["empty"])
+    empty = tuple(_Empty(par(e["E"]), par(e["N"]), par(e["nonzero_any"]), e["sample"]) for e in data["empty"])
     return out, empty, par(data["nonzero"])
 
 
@@ -131,7 +135,7 @@ def branches() -> tuple[Branch, ...]:
     return _load()[0]
 
 
-def _point(params: Any) -> tuple[fmpq, ...]:
+def rational_point(params: Any) -> tuple[fmpq, ...]:
     """Five exact rationals from a Params, mapping or sequence (any values: a CGS is over C)."""
     if isinstance(params, Params):
         return params.as_tuple()
@@ -148,16 +152,16 @@ def _point(params: Any) -> tuple[fmpq, ...]:
 
 def locate(params: Any) -> Branch | str:
     """Our branch containing ``params``, or ``"no complex solution"`` / ``"outside S"``."""
-    pt = _point(params)
+    pt = rational_point(params)
     brs, empty, nonzero = _load()
     if any(n(*pt) == 0 for n in nonzero):
         return OUTSIDE_S
-    hits = [b for b in brs if b.contains(pt)]
-    if len(hits) == 1:
-        return hits[0]
-    if not hits and any(e.contains(pt) for e in empty):
+    for b in brs:  # the branches are disjoint (tests/test_cgs.py checks it), so the first hit
+        if b.contains(pt):
+            return b
+    if any(e.contains(pt) for e in empty):
         return NO_SOLUTION
-    raise AssertionError(f"{pt} lies in {len(hits)} branches: the derived CGS is not a partition")
+    raise AssertionError(f"{pt} lies in no branch: the derived CGS does not cover S")
 
 
 def branch_of(params: Any) -> int | str:
@@ -179,19 +183,24 @@ def complex_count(params: Any) -> int:
     return 0 if b == NO_SOLUTION else b.complex_count
 
 
+@lru_cache(maxsize=None)
+def _grouped(index: int) -> tuple[tuple[tuple[tuple[int, int], fmpq_mpoly], ...], ...]:
+    """Each member of branch ``index``'s G as ``((deg_y, deg_x), coefficient in Q[a,b,p,q,r])``."""
+    out = []
+    for g in branches()[index - 1].G:
+        parts: dict[tuple[int, int], dict] = {}
+        for exps, c in zip(g.monoms(), g.coeffs()):
+            parts.setdefault((int(exps[0]), int(exps[1])), {})[tuple(exps[2:])] = c
+        out.append(tuple((k, _PAR.from_dict(v)) for k, v in parts.items()))
+    return tuple(out)
+
+
 def specialize(branch: Branch, point: tuple[fmpq, ...]) -> list[dict[tuple[int, int], fmpq]]:
     """G at ``point``: each member as ``{(deg_y, deg_x): coefficient}``."""
     out = []
-    for g in branch.G:
-        coeffs: dict[tuple[int, int], fmpq] = {}
-        for exps, c in zip(g.monoms(), g.coeffs()):
-            v = c
-            for e, pv in zip(exps[2:], point):
-                if e:
-                    v *= pv ** int(e)
-            key = (int(exps[0]), int(exps[1]))
-            coeffs[key] = coeffs.get(key, fmpq(0)) + v
-        out.append({k: v for k, v in coeffs.items() if v != 0})
+    for member in _grouped(branch.index):
+        vals = {k: c(*point) for k, c in member}
+        out.append({k: v for k, v in vals.items() if v != 0})
     return out
 
 
@@ -225,19 +234,10 @@ def _multiplicity_split(f: fmpq_poly) -> list[tuple[fmpq_poly, int]]:
 def _shape_linear(f, c, g0, out_lists) -> tuple[int, list[int]]:
     """``c y + g0(x) = 0`` with constant c: ``y = g̃ = −g0/c``; Card(f, x > 0, g̃ > 0)."""
     gt = -g0 / c
-    f1 = f / f.gcd(f.derivative()) if f.degree() > 0 else f
-    common = f1.gcd(_X * gt)
-    f2 = f1 / common if common.degree() > 0 else f1
-    if f2.degree() >= 1:
-        out_lists.update(
-            {
-                "GDL(f,1)": revised_sign_list(gdl(f2, fmpq_poly([1]))),
-                "GDL(f,x)": revised_sign_list(gdl(f2, _X)),
-                "GDL(f,g)": revised_sign_list(gdl(f2, gt)),
-                "GDL(f,xg)": revised_sign_list(gdl(f2, _X * gt)),
-            }
-        )
-    count = card_zw_proposition_3_7(f, gt)
+    count, lists = proposition_3_7_with_lists(f, gt)
+    out_lists.update(lists)
+    if f.gcd(f.derivative()).degree() < 1:
+        return count, [1] * count
     mults = []
     for fk, k in _multiplicity_split(f):
         mults += [k] * card_signs(fk, [(_X, 1), (gt, 1)])
@@ -263,7 +263,14 @@ def _positive_quadratic_roots(fk, c2, c1, c0) -> list[tuple[int, int]]:
     return out
 
 
-def _count_quadratic(f, c2, c1, c0) -> tuple[int, list[int]]:
+def _count_quadratic(f, c2, c1, c0, out_lists) -> tuple[int, list[int]]:
+    if c1.is_zero() and c2.degree() == 0:  # y^2 = g~(x): the paper's Branch 11 treatment
+        gt = -c0 / c2
+        f1 = f / f.gcd(f.derivative()) if f.degree() > 0 else f
+        common = f1.gcd(_X * gt)
+        f2 = f1 / common if common.degree() > 0 else f1
+        if f2.degree() >= 1:
+            out_lists.update({"GDL(f,x)": rsgdl(f2, _X), "GDL(f,g)": rsgdl(f2, gt)})
     count, mults = 0, []
     for fk, k in _multiplicity_split(f):
         for n, m in _positive_quadratic_roots(fk, c2, c1, c0):
@@ -274,7 +281,7 @@ def _count_quadratic(f, c2, c1, c0) -> tuple[int, list[int]]:
 
 def cgs_count(params: Any) -> CGSCount:
     """Distinct real positive solutions by the CGS method, with multiplicities and sign lists."""
-    pt = _point(params)
+    pt = rational_point(params)
     b = locate(pt)
     if b == OUTSIDE_S:
         raise ValueError("outside Zhou & Wang's parameter set S (a = 0, b = 0 or coplanar): use count_physical_solutions")
@@ -286,7 +293,7 @@ def cgs_count(params: Any) -> CGSCount:
     if len(univariate) != 1:
         raise AssertionError(f"branch {b.index}: expected one member of G free of y, got {len(univariate)}")
     f = _in_x(univariate[0], 0)
-    lists: dict[str, list[int]] = {"GDL(f,1)": revised_sign_list(gdl(f, fmpq_poly([1])))} if f.degree() >= 1 else {}
+    lists: dict[str, list[int]] = {}
     ydeg = {id(g): max(ey for ey, _ in g) for g in withy}
     linear = [g for g in withy if ydeg[id(g)] == 1]
     quadratic = [g for g in withy if ydeg[id(g)] == 2]
@@ -296,12 +303,15 @@ def cgs_count(params: Any) -> CGSCount:
         shape = "y linear"
     elif quadratic and not linear and len(withy) == 1:
         g = quadratic[0]
-        count, mults = _count_quadratic(f, _in_x(g, 2), _in_x(g, 1), _in_x(g, 0))
+        count, mults = _count_quadratic(f, _in_x(g, 2), _in_x(g, 1), _in_x(g, 0), lists)
         shape = "y quadratic"
     elif quadratic and linear and len(withy) == 2:
         g, h = quadratic[0], linear[0]
         c, h0 = _in_x(h, 1), _in_x(h, 0)
         # Roots of f where c != 0: y = -h0/c, positive iff -h0 c > 0.
+        f2 = f / f.gcd(c) if f.gcd(c).degree() > 0 else f
+        if f2.degree() >= 1:
+            lists.update({"GDL(f,x)": rsgdl(f2, _X), "GDL(f,-h0*c)": rsgdl(f2, -h0 * c)})
         count, mults = 0, []
         for fk, k in _multiplicity_split(f):
             n = card_signs(fk, [(_X, 1), (c, 1), (-h0 * c, 1)]) + card_signs(fk, [(_X, 1), (c, -1), (-h0 * c, 1)])
@@ -337,12 +347,13 @@ def count_by_cgs(params: Any) -> int:
         return 0
 
 
-def sample_branch(branch: Branch, rng: random.Random, tries: int = 200, height: int = 12) -> tuple[fmpq, ...] | None:
+def sample_branch(branch, rng: random.Random, tries: int = 200, height: int = 12, draw=None) -> tuple[fmpq, ...] | None:
     """A random rational point of ``branch`` from its sampling recipe (None if none found).
 
     Free parameters are drawn as small rationals (half of the time squares, so that
-    relations like ``a b r² = (a+b−1)²`` have rational roots); every other parameter is a
-    rational root of its relation; the point is kept only if it lies in the branch.
+    relations like ``a b r² = (a+b−1)²`` have rational roots), or by ``draw(rng, name)``;
+    every other parameter is a rational root of its relation; the point is kept only if
+    it lies in the branch.
     """
     recipe = branch.sample
     if recipe is None:
@@ -351,6 +362,9 @@ def sample_branch(branch: Branch, rng: random.Random, tries: int = 200, height: 
     for _ in range(tries):
         vals: dict[str, fmpq] = {}
         for v in recipe["free"]:
+            if draw is not None:
+                vals[v] = draw(rng, v)
+                continue
             x = fmpq(rng.randint(-4 * height, 4 * height), rng.randint(1, height))
             vals[v] = x * x if rng.random() < 0.5 else x
         ok = True

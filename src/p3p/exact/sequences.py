@@ -30,7 +30,7 @@ shared roots first, so they are exact in every case.
 
 from __future__ import annotations
 
-from flint import fmpq, fmpq_mat, fmpq_poly
+from flint import fmpq, fmpq_mat, fmpq_poly, fmpz_mat
 
 from p3p.exact.algebraic import sign
 
@@ -39,6 +39,7 @@ __all__ = [
     "gdl",
     "sign_list",
     "revised_sign_list",
+    "rsgdl",
     "sign_changes",
     "tarski_query",
     "card",
@@ -47,6 +48,7 @@ __all__ = [
     "card_signs",
     "card_zw_lemma_3_6",
     "card_zw_proposition_3_7",
+    "proposition_3_7_with_lists",
 ]
 
 _ONE = fmpq_poly([1])
@@ -58,32 +60,66 @@ def _coefficients_high_first(p: fmpq_poly, n: int) -> list[fmpq]:
     return list(reversed(cs[: n + 1]))
 
 
-def discrimination_matrix(f: fmpq_poly, g: fmpq_poly) -> fmpq_mat:
-    """``Discr(f, g)``: the 2n x 2n generalized discrimination matrix (n = deg f >= 1)."""
+def _discrimination_rows(f: fmpq_poly, g: fmpq_poly) -> list[list[fmpq]]:
     n = f.degree()
     if n < 1:
         raise ValueError(f"f must have degree >= 1, got {f}")
     a = _coefficients_high_first(f, n)
     r = (f.derivative() * g) % f
     c = _coefficients_high_first(r, n)  # c[0] = 0 since deg r < n
-    M = fmpq_mat(2 * n, 2 * n)
+    zero = fmpq(0)
+    rows = []
     for i in range(n):
-        for j in range(n + 1):
-            if i + j < 2 * n:
-                M[2 * i, i + j] = a[j]
-                M[2 * i + 1, i + j] = c[j]
-    return M
+        rows.append([zero] * i + a[: 2 * n - i] + [zero] * max(0, n - 1 - i))
+        rows.append([zero] * i + c[: 2 * n - i] + [zero] * max(0, n - 1 - i))
+    return rows
+
+
+def discrimination_matrix(f: fmpq_poly, g: fmpq_poly) -> fmpq_mat:
+    """``Discr(f, g)``: the 2n x 2n generalized discrimination matrix (n = deg f >= 1)."""
+    rows = _discrimination_rows(f, g)
+    return fmpq_mat(len(rows), len(rows), [v for row in rows for v in row])
 
 
 def gdl(f: fmpq_poly, g: fmpq_poly) -> list[fmpq]:
     """``GDL(f, g) = [D0, ..., Dn]``, the even leading principal minors of Discr(f, g)."""
-    M = discrimination_matrix(f, g)
-    n = f.degree()
+    rows = _discrimination_rows(f, g)
     out = [fmpq(1)]
-    for k in range(1, n + 1):
-        sub = fmpq_mat(2 * k, 2 * k, [M[i, j] for i in range(2 * k) for j in range(2 * k)])
-        out.append(sub.det())
+    for k in range(1, f.degree() + 1):
+        m = 2 * k
+        out.append(fmpq_mat(m, m, [v for row in rows[:m] for v in row[:m]]).det())
     return out
+
+
+def _gdl_signs(f: fmpq_poly, g: fmpq_poly) -> list[int]:
+    """``Sign(GDL(f, g))`` from one fraction-free LU of Discr(f, g) (Bareiss: without row
+    exchanges the k-th pivot is the k-th leading principal minor of the integer matrix,
+    a positive multiple of D_k); falls back to :func:`gdl` when a row exchange was needed."""
+    rows = _discrimination_rows(f, g)
+    m = len(rows)
+    num, _ = fmpq_mat(m, m, [v for row in rows for v in row]).numer_denom()
+    P, _, _, U = num.fflu()
+    if P != _identity(m):
+        return sign_list(gdl(f, g))
+    out = [1]
+    for k in range(1, m // 2 + 1):
+        v = U[2 * k - 1, 2 * k - 1]
+        out.append(1 if v > 0 else -1 if v < 0 else 0)
+    return out
+
+
+_IDENTITIES: dict[int, fmpz_mat] = {}
+
+
+def _identity(m: int) -> fmpz_mat:
+    if m not in _IDENTITIES:
+        _IDENTITIES[m] = fmpz_mat(m, m, [int(i == j) for i in range(m) for j in range(m)])
+    return _IDENTITIES[m]
+
+
+def rsgdl(f: fmpq_poly, g: fmpq_poly) -> list[int]:
+    """``RSGDL(f, g)``: the revised sign list of GDL(f, g) (Zhou & Wang's notation)."""
+    return revised_sign_list(_gdl_signs(f, g))
 
 
 def sign_list(D: list) -> list[int]:
@@ -110,7 +146,7 @@ def tarski_query(f: fmpq_poly, g: fmpq_poly) -> int:
     """``#{f = 0, g > 0} - #{f = 0, g < 0}`` over distinct real roots of f (Lemma 3.5)."""
     if f.degree() < 1:
         return 0
-    s = revised_sign_list(gdl(f, g))
+    s = rsgdl(f, g)
     l = sum(1 for v in s if v != 0)
     return l - 2 * sign_changes(s) - 1
 
@@ -200,10 +236,33 @@ def card_zw_lemma_3_6(f: fmpq_poly, g: fmpq_poly) -> int:
     return (l1 + l2 - 2 * sign_changes(s1) - 2 * sign_changes(s2) - 2) // 2
 
 
+def _lemma_3_6(s1: list[int], s2: list[int]) -> int:
+    l1, l2 = sum(v != 0 for v in s1), sum(v != 0 for v in s2)
+    return (l1 + l2 - 2 * sign_changes(s1) - 2 * sign_changes(s2) - 2) // 2
+
+
+def proposition_3_7_with_lists(f: fmpq_poly, g: fmpq_poly) -> tuple[int, dict[str, list[int]]]:
+    """``Card(f, g > 0, x > 0)`` by Zhou & Wang's Proposition 3.7, and the four revised sign
+    lists it reads (RSGDL of f with 1, x, g and x g), after removing the roots f shares with
+    x g (the proposition assumes Res(f, x) != 0 and Res(f, g) != 0)."""
+    f1 = _without_roots_of(f, _X * g)
+    if f1.degree() < 1:
+        return 0, {}
+    lists = {
+        "GDL(f,1)": rsgdl(f1, _ONE),
+        "GDL(f,x)": rsgdl(f1, _X),
+        "GDL(f,g)": rsgdl(f1, g),
+        "GDL(f,xg)": rsgdl(f1, _X * g),
+    }
+    s1 = lists["GDL(f,1)"]
+    n_real = sum(v != 0 for v in s1) - 2 * sign_changes(s1) - 1
+    count = (
+        _lemma_3_6(s1, lists["GDL(f,x)"]) + _lemma_3_6(s1, lists["GDL(f,g)"]) + _lemma_3_6(s1, lists["GDL(f,xg)"]) - n_real
+    ) // 2
+    return count, lists
+
+
 def card_zw_proposition_3_7(f: fmpq_poly, g: fmpq_poly) -> int:
     """Zhou & Wang's Proposition 3.7, ``Card(f, g > 0, x > 0)``, after removing the roots
     f shares with x g (the proposition assumes Res(f, x) != 0 and Res(f, g) != 0)."""
-    f1 = _without_roots_of(f, _X * g)
-    if f1.degree() < 1:
-        return 0
-    return (card_zw_lemma_3_6(f1, _X) + card_zw_lemma_3_6(f1, g) + card_zw_lemma_3_6(f1, _X * g) - card(f1)) // 2
+    return proposition_3_7_with_lists(f, g)[0]

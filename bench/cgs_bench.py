@@ -1,0 +1,70 @@
+"""Speed of the exact CGS classification (bar: median <= 300 us per main-branch point).
+
+    python bench/cgs_bench.py [--n 2000] [--json]
+
+Random main-branch points (a, b in (0, 3], p, q, r in [-2, 2], small denominators, drawn
+before timing); each is classified by ``p3p.exact.cgs.cgs_count`` (branch location,
+specialisation, Proposition 3.7 with its sign lists) and, side by side in the same run,
+by the exact oracle.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import statistics
+import time
+
+from flint import fmpq
+
+from p3p.exact import cgs
+from p3p.exact.oracle import count_physical_solutions
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--n", type=int, default=2000)
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    rng = random.Random(7)
+    pts = []
+    while len(pts) < args.n:
+        pt = (
+            fmpq(rng.randint(1, 300), 100),
+            fmpq(rng.randint(1, 300), 100),
+            fmpq(rng.randint(-200, 200), 100),
+            fmpq(rng.randint(-200, 200), 100),
+            fmpq(rng.randint(-200, 200), 100),
+        )
+        if cgs.branch_of(pt) == 8:
+            pts.append(pt)
+    times_cgs, times_oracle, agree = [], [], 0
+    for pt in pts:
+        t0 = time.perf_counter()
+        c = cgs.cgs_count(pt).count
+        t1 = time.perf_counter()
+        o = count_physical_solutions(pt).count
+        t2 = time.perf_counter()
+        times_cgs.append(t1 - t0)
+        times_oracle.append(t2 - t1)
+        agree += c == o
+    q = lambda v, f: sorted(v)[int(f * (len(v) - 1))] * 1e6  # noqa: E731
+    out = {
+        "points": len(pts),
+        "cgs_median_us": statistics.median(times_cgs) * 1e6,
+        "cgs_p99_us": q(times_cgs, 0.99),
+        "oracle_median_us": statistics.median(times_oracle) * 1e6,
+        "agree_with_oracle": agree,
+    }
+    if args.json:
+        print(json.dumps(out))
+        return
+    print(f"{len(pts)} random main-branch points (Zhou-Wang branch 8)")
+    print(f"  count_by_cgs   median {out['cgs_median_us']:7.1f} us   p99 {out['cgs_p99_us']:7.1f} us")
+    print(f"  oracle         median {out['oracle_median_us']:7.1f} us")
+    print(f"  agreement with the oracle: {agree}/{len(pts)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,111 @@
+"""``p3p.classify``: one answer type for every exact classification method.
+
+``method="cgs"`` decides the instance by the comprehensive Gröbner system
+(:mod:`p3p.exact.cgs`: its branch, Theorem 4.1's complex count, and the revised sign lists
+of the discriminant sequences that gave the count); ``method="oracle"`` by exact conic
+intersection (:mod:`p3p.exact.oracle`), which also covers coplanar cameras. Both fill the
+same :class:`Classification`, so their answers can be compared field by field.
+
+>>> c = classify({"a": 1, "b": 1, "p": "3/2", "q": "3/2", "r": "4/3"})
+>>> c.count, c.multiplicities, c.complex_count, c.branch
+(4, [1, 1, 1, 1], 4, 8)
+>>> classify((1, 1, "3/2", "3/2", "4/3"), method="oracle").count
+4
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from p3p.exact import cgs
+from p3p.exact.oracle import count_physical_solutions
+from p3p.exact.system import Params
+from p3p.geometry import exact_params_from_correspondences
+
+__all__ = ["Classification", "classify", "METHODS"]
+
+METHODS = ("cgs", "oracle")
+
+
+@dataclass
+class Classification:
+    """The exact classification of one instance.
+
+    ``count``: distinct physical solutions (x > 0, y > 0; None if infinitely many);
+    ``multiplicities``: one per physical solution, largest first; ``complex_count``: all
+    complex solutions with multiplicity; ``branch``: Zhou–Wang's branch number (1–13) or
+    ``"no complex solution"`` / ``"outside S"``; ``cgs_branch``: ours (see
+    :func:`p3p.exact.cgs.branches`); ``sign_lists``: the revised sign lists the count was read
+    from (cgs method); ``shape``: which Sec. 5 case decided it.
+    """
+
+    params: Params
+    method: str
+    count: int | None
+    multiplicities: list[int]
+    complex_count: int | None
+    branch: int | str
+    cgs_branch: int | None = None
+    shape: str | None = None
+    sign_lists: dict[str, list[int]] = field(default_factory=dict)
+
+
+def _params_of(obj: Any) -> Params:
+    if isinstance(obj, tuple) and len(obj) == 2 and all(np.shape(o) == (3, 3) for o in obj):
+        return exact_params_from_correspondences(*obj)
+    if isinstance(obj, Params):
+        return obj
+    try:
+        return Params.of(obj)
+    except ValueError:
+        # Outside the geometric range (a CGS is over C): classify the algebraic instance.
+        return Params.unchecked(*cgs.rational_point(obj))
+
+
+def classify(params_or_instance: Any, method: str = "cgs") -> Classification:
+    """Classify ``params_or_instance`` exactly.
+
+    Accepts a :class:`~p3p.exact.system.Params`, a mapping with keys a, b, p, q, r, five
+    numbers (floats are taken at their exact binary value), or ``(bearings, points)``
+    ((3, 3) arrays whose cosines are rational, e.g. exactly unit rational bearings).
+    ``method``: ``"cgs"`` (Zhou & Wang's method; ValueError outside their set S, i.e. for
+    a coplanar camera) or ``"oracle"``.
+    """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    prm = _params_of(params_or_instance)
+    branch = cgs.branch_of(prm)
+    if method == "oracle":
+        res = count_physical_solutions(prm)
+        located = cgs.locate(prm)
+        return Classification(
+            params=prm,
+            method=method,
+            count=res.count,
+            multiplicities=sorted(res.multiplicities, reverse=True),
+            complex_count=res.complex_count,
+            branch=branch,
+            cgs_branch=located.index if isinstance(located, cgs.Branch) else None,
+        )
+    if branch == cgs.OUTSIDE_S:
+        raise ValueError(
+            "the instance is outside Zhou & Wang's parameter set S (a coplanar camera): "
+            "use method='oracle'"
+        )
+    if branch == cgs.NO_SOLUTION:
+        return Classification(prm, method, 0, [], 0, branch)
+    res = cgs.cgs_count(prm)
+    return Classification(
+        params=prm,
+        method=method,
+        count=res.count,
+        multiplicities=res.multiplicities,
+        complex_count=res.branch.complex_count,
+        branch=branch,
+        cgs_branch=res.branch.index,
+        shape=res.shape,
+        sign_lists=res.sign_lists,
+    )
