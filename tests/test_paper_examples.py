@@ -54,3 +54,45 @@ def test_zw_5_8_p1_real_solution_is_not_physical():
     (pt,) = res.intersection.real_points()
     assert pt.sign_x() > 0 and pt.sign_y() < 0
     assert res.complex_count == 3 and res.count == 0
+
+
+# Zhou–Wang branch of each example (the paper names it for its own examples) and the
+# count by the CGS method; 5.8 P2 with r = 0 is in the main branch, not in A7 (errata).
+BRANCHES = {
+    "ZW 5.5 P1": 11,
+    "ZW 5.5 P2": 11,
+    "ZW 5.8 P1": 7,
+    "ZW 5.8 P2 (r = 0, as in the text)": 8,
+    "ZW 5.8 P2 (r = 1, in A7)": 7,
+    "ZW 5.8 P3": 7,
+    "ZW 5.11 P1": 8,
+    "ZW 5.11 P2": 8,
+    "ZW 5.11 P3": 8,
+    "ZW 5.11 P4": 8,
+    "ZW 5.13 P1": 12,
+    "ZW 5.13 P2": 12,
+    "ZW 5.13 P3": 12,
+    "ZW 5.14 P1": 13,
+    "ZW 5.14 P2": 13,
+    "ZW 5.14 P3": 13,
+    "ZW 5.14 P4": 13,
+    "Gao S1": 11,
+    "Gao S2": 13,
+    "Gao S3": 8,
+}
+
+
+@pytest.mark.parametrize("label, params, claimed, exact", EXAMPLES, ids=[e[0] for e in EXAMPLES])
+def test_paper_example_by_cgs(label, params, claimed, exact):
+    from p3p.exact import cgs
+
+    assert cgs.branch_of(params) == BRANCHES[label]
+    assert cgs.count_by_cgs(params) == exact
+
+
+def test_zhou_wang_branch_5_example_from_errata():
+    from p3p.exact import cgs
+
+    pt = ("3/4", "1/4", 1, 1, 0)
+    assert cgs.branch_of(pt) == 6
+    assert cgs.count_by_cgs(pt) == count_physical_solutions(pt).count

@@ -11,6 +11,7 @@ import sys
 
 import numpy as np
 
+from p3p.classify import classify
 from p3p.exact import count_physical_solutions
 from p3p.geometry import exact_poses
 from p3p.scenes import random_scene
@@ -36,6 +37,15 @@ def describe(params) -> str:
     lines.append(f"  real            {res.real_count} distinct")
     if res.coplanar:
         lines.append("  coplanar        yes: the camera lies in the plane ABC")
+    else:
+        c = classify(res.params, method="cgs")
+        if isinstance(c.branch, int):
+            lists = "  ".join(f"{k}={''.join('+' if v > 0 else '-' if v < 0 else '0' for v in s)}" for k, s in c.sign_lists.items())
+            lines.append(f"  CGS branch      Zhou-Wang {c.branch} (ours {c.cgs_branch}, {c.shape}): {c.count} by sign lists")
+            if lists:
+                lines.append(f"  sign lists      {lists}")
+        else:
+            lines.append(f"  CGS branch      {c.branch}")
     for k, sol in enumerate(res.solutions):
         x, y = sol.approx()
         mult = "" if sol.multiplicity == 1 else f"  multiplicity {sol.multiplicity}"

@@ -1,0 +1,140 @@
+"""derive/: the KSW engine on Singular, the committed CGS data, and other parametric systems.
+
+These tests need Singular (the ``derive`` extra, which the README's test command installs);
+without it they are skipped with the reason.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+
+import pytest
+from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
+
+from p3p.derive.singular import Singular, SingularError, find_singular
+from p3p.exact import cgs
+from p3p.exact.polytext import parse, to_text
+from p3p.exact.system import P1_TEXT, P2_TEXT
+
+try:
+    find_singular()
+except SingularError as exc:  # pragma: no cover - depends on the environment
+    pytest.skip(str(exc), allow_module_level=True)
+
+from p3p.derive.families import FAMILIES, derive_family  # noqa: E402
+from p3p.derive.ksw import comprehensive_groebner_system, sampling_recipe  # noqa: E402
+from p3p.derive.p3p_cgs import FILENAME, derive_cgs, write_cgs  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def singular():
+    with Singular() as s:
+        yield s
+
+
+def test_singular_session_reports_errors(singular):
+    assert singular.groebner(["a^2-1", "a-1"], ["a"], "dp") == ["a-1"]
+    assert singular.groebner(["a", "a-1"], ["a"], "dp") == ["1"]
+    with pytest.raises(SingularError, match="not defined"):
+        singular.groebner(["a+zz"], ["a"], "dp")
+
+
+def test_rederivation_gives_the_committed_file_byte_for_byte(tmp_path, singular):
+    data, stats = derive_cgs(singular)
+    path = write_cgs(data, tmp_path)
+    assert path.read_bytes() == cgs.DATA.read_bytes()
+    assert path.name == FILENAME
+    assert stats["seconds"] < 120  # measured ~3 s; grobcov's cgsdr did not finish in 40 min
+
+
+def test_zhou_wang_example_3_4():
+    # F1 = {x^2 - y^2, a b^2 x^2 - b^2 x y^2, y^2 - a x + 1}, lex x > y (the paper's example):
+    # no solution for b != 0; four for b = 0, a != 0; four for a = b = 0.
+    out = comprehensive_groebner_system(
+        ["x^2-y^2", "a*b^2*x^2-b^2*x*y^2", "y^2-a*x+1"], ("x", "y"), ("a", "b")
+    )
+    got = sorted((tuple(to_text(e) for e in br.E), br.complex_count) for br in out.branches)
+    assert got == [(("a", "b"), 4), (("b",), 4)]
+    assert any(not e.nonzero_any and not e.E or e.nonzero_any for e in out.empty)
+    (generic,) = [br for br in out.branches if len(br.E) == 1]
+    assert [to_text(n) for n in generic.N] == ["a"]
+
+
+def _reduced_at(polys_text: list[str], params: dict[str, str], s: Singular, minpoly: str | None = None) -> list[str]:
+    """Reduced lex (y > x) basis of the polynomials at the parameter values, in Singular."""
+    ring = "ring R = (0,s), (y,x), lp;" if minpoly else "ring R = 0, (y,x), lp;"
+    subs = ";".join(f"poly {k} = {v}" for k, v in params.items())
+    script = (
+        f"{ring} short = 0; {'minpoly = ' + minpoly + ';' if minpoly else ''} {subs};\n"
+        f"ideal I = {','.join(polys_text)}; ideal G = std(I); G = simplify(G, 1);\n"
+        "int k; for (k = 1; k <= size(G); k++) { print(string(G[k])); }"
+    )
+    return sorted(ln.strip() for ln in s.run(script) if ln.strip())
+
+
+def test_branch_without_rational_points_over_a_number_field(singular):
+    # The branch on r^2 = 2 is checked at points of Q(sqrt 2): s^2 = 2.
+    for br in cgs.branches():
+        if cgs.sample_branch(br, random.Random(0)) is not None:
+            continue
+        assert [to_text(e) for e in br.E] == ["p", "a-2", "b-1", "r^2-2"]
+        for q in ("1/3", "-5/7", "3/2"):
+            params = {"a": "2", "b": "1", "p": "0", "q": q, "r": "s"}
+            G = [to_text(g) for g in br.G]
+            assert _reduced_at(G, params, singular, "s^2-2") == _reduced_at([P1_TEXT, P2_TEXT], params, singular, "s^2-2")
+
+
+def _rational_roots(g, i):
+    """Rational roots of ``g``, a polynomial in the i-th variable only."""
+    cs = [fmpq(0)] * (int(g.degrees()[i]) + 1)
+    for exps, c in zip(g.monoms(), g.coeffs()):
+        cs[int(exps[i])] += c
+    if len(cs) < 2:
+        return []
+    return [-fmpq(f.coeffs()[0]) / fmpq(f.coeffs()[1]) for f, _ in fmpq_poly(cs).factor()[1] if f.degree() == 1]
+
+
+def _family_point(br, params, recipe, rng):
+    """A rational point of branch ``br`` of a family CGS, or None."""
+    ctx = fmpq_mpoly_ctx.get(tuple(params), "degrevlex")
+    point = {v: fmpq(rng.randint(-30, 30), rng.randint(1, 9)) for v in recipe["free"]}
+    for v, rel in recipe["relations"].items():
+        roots = _rational_roots(parse(rel, ctx).subs({k: point[k] for k in recipe["free"]}), params.index(v))
+        if not roots:
+            return None
+        point[v] = rng.choice(roots)
+    if all(e.subs(point).is_zero() for e in br.E) and not any(n.subs(point).is_zero() for n in br.N):
+        return point
+    return None
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_the_engine_on_sub_families(family, singular):
+    subs, params, _ = FAMILIES[family]
+    system = []
+    for text in (P1_TEXT, P2_TEXT):
+        for var, value in subs.items():
+            text = text.replace(var, f"({value})")
+        system.append(text)
+    out = derive_family(family, engine=singular)
+    rng = random.Random(3)
+    checked = 0
+    for br in out.branches:
+        if len(singular.components([to_text(e) for e in br.E], [to_text(n) for n in br.N], list(params))) != 1:
+            continue
+        recipe = sampling_recipe(br.E, params, singular)
+        for _ in range(30):
+            point = _family_point(br, params, recipe, rng)
+            if point is None:
+                continue
+            text = {k: str(v) for k, v in point.items()}
+            assert _reduced_at([to_text(g) for g in br.G], text, singular) == _reduced_at(system, text, singular)
+            checked += 1
+    assert checked >= 100
+
+
+def test_data_file_is_plain_json_with_the_documented_keys():
+    data = json.loads(cgs.DATA.read_text())
+    assert set(data) == {"system", "unknowns", "parameters", "order", "nonzero", "branches", "empty"}
+    assert data["system"] == [P1_TEXT, P2_TEXT]
