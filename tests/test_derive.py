@@ -138,3 +138,49 @@ def test_data_file_is_plain_json_with_the_documented_keys():
     data = json.loads(cgs.DATA.read_text())
     assert set(data) == {"system", "unknowns", "parameters", "order", "nonzero", "branches", "empty"}
     assert data["system"] == [P1_TEXT, P2_TEXT]
+
+
+def test_zero_decomposition_rederives_byte_for_byte(tmp_path, singular):
+    from p3p.derive.zero_decomposition import FILENAME as ZD, decompose, write_decomposition
+
+    data, _ = decompose(json.loads(cgs.DATA.read_text()), singular)
+    path = write_decomposition(data, tmp_path)
+    assert path.read_bytes() == (cgs.DATA.parent / ZD).read_bytes()
+
+
+def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
+    # At sampled points of each CGS branch, the union of Zero(TS/T) over the triangular sets
+    # whose parameter part holds the point equals Zero(p1, p2) (radicals compared in Singular).
+    from p3p.derive.zero_decomposition import FILENAME as ZD
+
+    comps = json.loads((cgs.DATA.parent / ZD).read_text())["components"]
+    par = cgs._PAR
+    rng = random.Random(11)
+    checked = 0
+    for br in cgs.branches():
+        for _ in range(3):
+            pt = cgs.sample_branch(br, rng)
+            if pt is None:
+                continue
+            values = dict(zip("abpqr", pt))
+            mine = []
+            for c in comps:
+                chain = [parse(t, par) for t in c["parameter_chain"]]
+                nz_par = [parse(t, par) for t in c["nonzero"] if "x" not in t and "y" not in t]
+                if all(e(*pt) == 0 for e in chain) and all(n(*pt) != 0 for n in nz_par):
+                    mine.append(c)
+            assert mine, (br.index, pt)
+            subs = ";".join(f"poly {k} = {v}" for k, v in values.items())
+            parts = []
+            for c in mine:
+                nz = "*".join(f"({t})" for t in c["nonzero"])
+                parts.append(f"sat(ideal({','.join(c['unknown_chain'])}), {nz})")
+            union = parts[0] if len(parts) == 1 else f"intersect({', '.join(parts)})"
+            script = (
+                f"ring R = 0, (y,x), lp; short = 0; {subs};\n"
+                f"ideal U = std(radical({union})); ideal S = std(radical(ideal({P1_TEXT},{P2_TEXT})));\n"
+                "print(string(size(reduce(U, S)) == 0 && size(reduce(S, U)) == 0));"
+            )
+            assert singular.run(script)[-1].strip() == "1", (br.index, pt)
+            checked += 1
+    assert checked >= 40

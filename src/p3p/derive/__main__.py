@@ -2,7 +2,8 @@
 
 Commands:
   cgs [--out DIR] [--tree]      the comprehensive Gröbner system (Zhou–Wang's branches)
-  family NAME [--out DIR]       the same engine on a sub-family: isosceles (a = b) or
+  gao [--out DIR]               a zero decomposition into triangular sets (order p<q<r<b<a<x<y)
+  family NAME                   the same engine on a sub-family: isosceles (a = b) or
                                 equilateral (a = b = 1), to show it is general
 Needs the ``derive`` extra (Singular); the library itself only reads the files written here.
 """
@@ -23,6 +24,8 @@ def main(argv: list[str] | None = None) -> int:
     c = sub.add_parser("cgs", help="the P3P comprehensive Gröbner system")
     c.add_argument("--out", type=Path, default=DATA, help=f"output folder (default {DATA})")
     c.add_argument("--tree", action="store_true", help="print the KSW branching tree")
+    g = sub.add_parser("gao", help="triangular sets of a zero decomposition, from the committed CGS")
+    g.add_argument("--out", type=Path, default=DATA, help=f"output folder (default {DATA})")
     f = sub.add_parser("family", help="a CGS of a parameter sub-family")
     f.add_argument("name", choices=["isosceles", "equilateral"])
     f.add_argument("--tree", action="store_true")
@@ -42,6 +45,18 @@ def main(argv: list[str] | None = None) -> int:
             print(
                 f"{len(data['branches'])} branches with solutions, {len(data['empty'])} without; "
                 f"{stats['groebner_calls']} Gröbner/closure computations; KSW {stats['ksw_seconds']:.2f} s; "
+                f"wall time {time.perf_counter() - start:.2f} s; wrote {path}"
+            )
+        elif args.command == "gao":
+            import json
+
+            from p3p.derive.zero_decomposition import decompose, write_decomposition
+
+            start = time.perf_counter()
+            data, stats = decompose(json.loads((DATA / "p3p_cgs.json").read_text()))
+            path = write_decomposition(data, args.out)
+            print(
+                f"{len(data['components'])} triangular sets; {stats['saturation_checks']} saturation checks; "
                 f"wall time {time.perf_counter() - start:.2f} s; wrote {path}"
             )
         else:
