@@ -231,3 +231,27 @@ def test_points_of_the_no_solution_sets_have_no_complex_solution():
             assert cgs.locate(pt) == cgs.NO_SOLUTION
             assert count_physical_solutions(Params.unchecked(*pt)).complex_count == 0
     assert sampled >= 40
+
+
+def _on_axis_points(rng, axis: str):
+    """Points with a real solution on an axis: y = 0 (f and g~ share a root, Res(f, g~) = 0)
+    or x = 0 (Res(f, x) = 0), the sub-cases Zhou & Wang leave to "treated similarly"."""
+    while True:
+        s = fmpq(rng.randint(1, 40), rng.randint(1, 20))
+        other = [fmpq(rng.randint(1, 60), rng.randint(1, 20)), fmpq(rng.randint(-40, 40), rng.randint(1, 20)), fmpq(rng.randint(-40, 40), rng.randint(1, 20))]
+        if axis == "y=0":  # p1(x, 0) = 1 - a x^2, p2(x, 0) = (1 - b) x^2 - q x + 1 at x = 1/s
+            a, (b, p, r) = s * s, other
+            q = (1 - b) / s + s
+        else:  # p2(0, y) = 1 - b y^2, p1(0, y) = (1 - a) y^2 - p y + 1 at y = 1/s
+            b, (a, q, r) = s * s, other
+            p = (1 - a) / s + s
+        pt = (a, b, p, q, r)
+        if cgs.locate(pt) != cgs.OUTSIDE_S:
+            return pt
+
+
+@pytest.mark.parametrize("axis", ["y=0", "x=0"])
+def test_solutions_on_an_axis(axis):
+    rng = random.Random(12)
+    for _ in range(300):
+        _check_point(_on_axis_points(rng, axis))
