@@ -218,7 +218,7 @@ def test_points_of_the_no_solution_sets_have_no_complex_solution():
     rng = random.Random(9)
     sampled = 0
     for e in empty:
-        if e.sample is None:
+        if not e.samples:
             continue
         for _ in range(50):
             # Free values with 4 - v^2 a square (v = 2(1 - t^2)/(1 + t^2)): the relations

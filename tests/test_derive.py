@@ -73,16 +73,15 @@ def _reduced_at(polys_text: list[str], params: dict[str, str], s: Singular, minp
     return sorted(ln.strip() for ln in s.run(script) if ln.strip())
 
 
-def test_branch_without_rational_points_over_a_number_field(singular):
-    # The branch on r^2 = 2 is checked at points of Q(sqrt 2): s^2 = 2.
-    for br in cgs.branches():
-        if cgs.sample_branch(br, random.Random(0)) is not None:
-            continue
-        assert [to_text(e) for e in br.E] == ["p", "a-2", "b-1", "r^2-2"]
-        for q in ("1/3", "-5/7", "3/2"):
-            params = {"a": "2", "b": "1", "p": "0", "q": q, "r": "s"}
-            G = [to_text(g) for g in br.G]
-            assert _reduced_at(G, params, singular, "s^2-2") == _reduced_at([P1_TEXT, P2_TEXT], params, singular, "s^2-2")
+def test_branch_basis_at_irrational_points_over_a_number_field(singular):
+    # a = 2, b = 1, p = 0, r = sqrt 2 lies on Zhou–Wang 9 (p = 0, a = b + 1, (b+1) r^2 = 4b)
+    # but has no rational point near it: the branch basis is checked over Q(s), s^2 = 2.
+    (br,) = [b for b in cgs.branches() if b.zhou_wang == 9]
+    assert [to_text(e) for e in br.E] == ["p", "a-b-1", "b*r^2+r^2-4*b"]
+    for q in ("1/3", "-5/7", "3/2"):
+        params = {"a": "2", "b": "1", "p": "0", "q": q, "r": "s"}
+        G = [to_text(g) for g in br.G]
+        assert _reduced_at(G, params, singular, "s^2-2") == _reduced_at([P1_TEXT, P2_TEXT], params, singular, "s^2-2")
 
 
 def _rational_roots(g, i):
@@ -149,7 +148,7 @@ def test_zero_decomposition_rederives_byte_for_byte(tmp_path, singular):
 
 
 def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
-    # At sampled points of each CGS branch, the union of Zero(TS/T) over the triangular sets
+    # At five sampled points of each CGS branch, the union of Zero(TS/T) over the triangular sets
     # whose parameter part holds the point equals Zero(p1, p2) (radicals compared in Singular).
     from p3p.derive.zero_decomposition import FILENAME as ZD
 
@@ -158,7 +157,7 @@ def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
     rng = random.Random(11)
     checked = 0
     for br in cgs.branches():
-        for _ in range(3):
+        for _ in range(5):
             pt = cgs.sample_branch(br, rng)
             if pt is None:
                 continue
@@ -183,4 +182,4 @@ def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
             )
             assert singular.run(script)[-1].strip() == "1", (br.index, pt)
             checked += 1
-    assert checked >= 40
+    assert checked >= 50

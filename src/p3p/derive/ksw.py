@@ -281,30 +281,6 @@ def comprehensive_groebner_system(
             s.close()
 
 
-def split_components(cgs: CGS, engine: Singular) -> CGS:
-    """Split every branch whose ``V(E) \\ V(N)`` has pairwise disjoint irreducible components.
-
-    Each component becomes a branch of its own with the same G (G specialises to a Gröbner
-    basis at every point of the branch, so on each piece too); components that meet inside
-    ``V(N)`` stay together. The pieces are what a user reads against a paper's branches.
-    """
-    k = _KSW(engine, cgs.variables, cgs.parameters, "lp")
-    out: list[Branch] = []
-    for br in cgs.branches:
-        primes = engine.components([to_text(e) for e in br.E], [to_text(n) for n in br.N], list(cgs.parameters))
-        primes = [sorted((normalized(parse(t, k.par)) for t in P), key=_sort_key) for P in primes]
-        disjoint = len(primes) > 1 and all(
-            not k.consistent(P + Q, br.N) for P, Q in itertools.combinations(primes, 2)
-        )
-        if not disjoint:
-            out.append(br)
-            continue
-        for P in sorted(primes, key=lambda P: [_sort_key(e) for e in P]):
-            out.append(Branch(P, br.N, br.G, br.leading_monomials, br.complex_count))
-    cgs.branches = out
-    return cgs
-
-
 def sampling_recipe(E: list[fmpq_mpoly], U: tuple[str, ...], engine: Singular) -> dict:
     """How to draw rational points of the prime variety V(E): free parameters and relations.
 
@@ -336,3 +312,120 @@ def sampling_recipe(E: list[fmpq_mpoly], U: tuple[str, ...], engine: Singular) -
         if best is not None:
             return {"free": best[1], "relations": best[2]}
     raise AssertionError("the empty set is always independent on a proper variety")
+
+
+def merge_branches(cgs: CGS, engine: Singular, system: list[str], label=None) -> CGS:
+    """Merge two branches into one when one basis serves both and their union is V(E) \\ V(N).
+
+    KSW's tree separates sets because a factor appeared higher up in the tree (a point of
+    ``q = 0`` inside ``r = 0, a + b = 1``, say), not always because the bases differ. Two
+    branches A, B with the same leading monomials merge into ``M = V(E) \\ V(N')`` with
+    ``E`` the ideal of ``V(E_A) ∪ V(E_B)`` and ``N'`` the factors of ``N_A ∪ N_B`` that vanish
+    on neither, when (all exact Gröbner computations):
+    * ``M = A ∪ B``: A and B lie in M, and ``V(E_A + h) \\ V(N')`` lies in B for every factor h of
+      N_A left out of N' (and symmetrically);
+    * a basis G (A's or B's) lies in ``⟨F ∪ E_A⟩`` and in ``⟨F ∪ E_B⟩`` and its leading
+      coefficients vanish nowhere on M: then at each point of M, ``σ(G) ⊂ σ⟨F⟩`` has as many
+      standard monomials as ``σ⟨F⟩`` has solutions, so σ(G) is a Gröbner basis of it
+      (failing A's and B's bases, a basis of the union's own KSW node is tried).
+    ``label(branch)``, if given, restricts merges to branches with equal labels (P3P uses
+    the Zhou–Wang branch containing each, so that the merged system is theirs wherever a
+    verified merge exists); merged branches keep the label.
+    """
+    k = _KSW(engine, cgs.variables, cgs.parameters, "lp")
+    U = list(cgs.parameters)
+    XU = list(cgs.variables + cgs.parameters)
+    text = lambda ps: [to_text(p) for p in ps]  # noqa: E731
+
+    def union_ideal(A: Branch, B: Branch) -> list[fmpq_mpoly]:
+        if not A.E or not B.E:
+            return []
+        script = (
+            f"ring R = 0, ({','.join(U)}), dp; short = 0;\n"
+            f"ideal A = {','.join(text(A.E))}; ideal B = {','.join(text(B.E))};\n"
+            "ideal J = std(intersect(A, B)); int k; for (k = 1; k <= size(J); k++) { print(string(J[k])); }"
+        )
+        return sorted((normalized(parse(t, k.par)) for t in engine.run(script) if t.strip()), key=_sort_key)
+
+    def vanishes_on(n: fmpq_mpoly, E: list[fmpq_mpoly]) -> bool:
+        return bool(E) and engine.in_ideal([to_text(n)], text(E), U)[0]
+
+    def inside(X: list[fmpq_mpoly], keep: list[fmpq_mpoly], B: Branch) -> bool:
+        """Whether V(X) \\ V(keep) lies in branch B."""
+        if B.E and not all(engine.in_ideal(text(B.E), text(X), U)):
+            return False
+        return not any(k.consistent(X + [n], keep) for n in B.N)
+
+    def is_union(A: Branch, B: Branch, keep: list[fmpq_mpoly]) -> bool:
+        """Whether V(E_A ∩ E_B) \\ V(keep) is exactly A ∪ B."""
+        for X, Y in ((A, B), (B, A)):
+            if any(k.consistent(X.E + [n], X.N) for n in keep):
+                return False  # part of X is not in M
+            for h in X.N:
+                if any(h == o for o in keep):
+                    continue
+                extra = k.closure(X.E + [h], keep)
+                if extra is not None and not inside(extra, keep, Y):
+                    return False  # M has points outside A and B
+        return True
+
+    def try_merge(A: Branch, B: Branch) -> Branch | None:
+        if A.leading_monomials != B.leading_monomials:
+            return None
+        E = union_ideal(A, B)
+        # Candidate non-zero conditions: the factors of N_A and N_B that vanish on neither
+        # variety, or those of only one of them (natural when one variety holds the other).
+        candidates = []
+        for pool in (A.N + B.N, A.N, B.N):
+            keep = []
+            for n in pool:
+                if all(n != o for o in keep) and not vanishes_on(n, A.E) and not vanishes_on(n, B.E):
+                    keep.append(n)
+            if all(keep != c for c in candidates):
+                candidates.append(keep)
+        keep = next((c for c in candidates if is_union(A, B, c)), None)
+        if keep is None:
+            return None
+        def lc_nonzero_on_m(g) -> bool:
+            return not any(k.consistent(X.E + [h], keep) for h in k.factors(k.split_x(k.to_full(g))[1]) for X in (A, B))
+
+        for G in (A.G, B.G):
+            members = text(G)
+            if not all(engine.in_ideal(members, system + text(A.E), XU)) or not all(engine.in_ideal(members, system + text(B.E), XU)):
+                continue
+            if all(lc_nonzero_on_m(g) for g in G):
+                return Branch(E, keep, G, A.leading_monomials, A.complex_count)
+        # A basis of the union itself: from the reduced basis of F ∪ E (E the union's ideal),
+        # per leading monomial the simplest member whose leading coefficient vanishes nowhere
+        # on M (KSW's theorem at the node E).
+        full = k.groebner_full([k.to_full(parse(f, k.full)) for f in system] + [k.to_full(e) for e in E])
+        by_lm: dict[tuple[int, ...], list] = {}
+        for g in full:
+            if any(any(e for e in m[: len(cgs.variables)]) for m in g.monoms()):
+                by_lm.setdefault(k.split_x(g)[0], []).append(g)
+        G = []
+        for lm in A.leading_monomials:
+            pick = next((g for g in sorted(by_lm.get(tuple(lm), []), key=_sort_key) if lc_nonzero_on_m(g)), None)
+            if pick is None:
+                return None
+            G.append(normalized(pick))
+        return Branch(E, keep, G, A.leading_monomials, A.complex_count)
+
+    branches = list(cgs.branches)
+    labels = [label(b) if label else None for b in branches]
+    merged = True
+    while merged:
+        merged = False
+        # Larger varieties (fewer generators) absorb smaller ones first.
+        order = sorted(range(len(branches)), key=lambda i: (len(branches[i].E), i))
+        for i, j in itertools.permutations(order, 2):
+            if labels[i] != labels[j] or order.index(i) > order.index(j):
+                continue
+            new = try_merge(branches[i], branches[j])
+            if new is not None:
+                branches[i] = new
+                del branches[j], labels[j]
+                merged = True
+                break
+    cgs.branches = branches
+    return cgs

@@ -2,9 +2,11 @@
 
 ``derive_cgs()`` runs :mod:`p3p.derive.ksw` on ``{p1, p2}`` (:mod:`p3p.exact.system`) with
 unknowns ``y ≻ x`` in lex order (Zhou & Wang 2016, Sec. 4) over the parameter set
-``S = {a·b·(p²+q²+r²−pqr−4) ≠ 0}``, splits branches into their disjoint irreducible
-components, names each by the branch of Zhou & Wang that contains it
-(:mod:`p3p.derive.zhou_wang_2016`), and adds a recipe for drawing rational points of it.
+``S = {a·b·(p²+q²+r²−pqr−4) ≠ 0}`` (each branch's E the closure of its own points, so
+the tree's branches are irreducible), names each by the branch of Zhou & Wang that
+contains it (:mod:`p3p.derive.zhou_wang_2016`), merges branches that carry the same name
+wherever one verified basis serves their union (:func:`p3p.derive.ksw.merge_branches`),
+and adds, per irreducible component, a recipe for drawing rational points.
 ``write_cgs()`` stores the result as ``p3p_cgs.json``, the file :mod:`p3p.exact.cgs` reads.
 """
 
@@ -14,7 +16,7 @@ import json
 import time
 from pathlib import Path
 
-from p3p.derive.ksw import comprehensive_groebner_system, sampling_recipe, split_components
+from p3p.derive.ksw import comprehensive_groebner_system, merge_branches, sampling_recipe
 from p3p.derive.singular import Singular
 from p3p.derive.zhou_wang_2016 import COMPLEX_COUNT, PRINTED
 from p3p.exact.polytext import to_text
@@ -59,7 +61,11 @@ def derive_cgs(engine: Singular | None = None) -> tuple[dict, dict]:
         start = time.perf_counter()
         cgs = comprehensive_groebner_system([P1_TEXT, P2_TEXT], UNKNOWNS, PARAMETERS, N=NONZERO, engine=s)
         ksw_seconds = time.perf_counter() - start
-        split_components(cgs, s)
+        def label(br) -> int:
+            return zhou_wang_index([to_text(e) for e in br.E], [to_text(n) for n in br.N], br.complex_count, s)
+
+        tree_branches = len(cgs.branches)
+        merge_branches(cgs, s, [P1_TEXT, P2_TEXT], label)
         branches = []
         for k, br in enumerate(cgs.branches, 1):
             E = [to_text(e) for e in br.E]
@@ -67,13 +73,13 @@ def derive_cgs(engine: Singular | None = None) -> tuple[dict, dict]:
             branches.append(
                 {
                     "index": k,
-                    "zhou_wang": zhou_wang_index(E, N, br.complex_count, s),
+                    "zhou_wang": label(br),
                     "complex_count": br.complex_count,
                     "E": E,
                     "N": N,
                     "G": [to_text(g) for g in br.G],
                     "leading_monomials": [list(m) for m in br.leading_monomials],
-                    "sample": sampling_recipe(br.E, PARAMETERS, s) if _is_prime(E, N, s) else None,
+                    "samples": _recipes(E, N, s),
                 }
             )
         empty = []
@@ -84,7 +90,7 @@ def derive_cgs(engine: Singular | None = None) -> tuple[dict, dict]:
                     "E": E,
                     "N": N,
                     "nonzero_any": [to_text(g) for g in eb.nonzero_any],
-                    "sample": sampling_recipe(eb.E, PARAMETERS, s) if E and _is_prime(E, N, s) else None,
+                    "samples": _recipes(E, N, s) if E else [],
                 }
             )
         data = {
@@ -100,6 +106,7 @@ def derive_cgs(engine: Singular | None = None) -> tuple[dict, dict]:
             "seconds": time.perf_counter() - start,
             "ksw_seconds": ksw_seconds,
             "groebner_calls": cgs.groebner_calls,
+            "tree_branches": tree_branches,
             "singular_requests": s.requests,
             "tree": cgs.tree,
         }
@@ -109,8 +116,13 @@ def derive_cgs(engine: Singular | None = None) -> tuple[dict, dict]:
             s.close()
 
 
-def _is_prime(E: list[str], N: list[str], s: Singular) -> bool:
-    return len(s.components(E, N, list(PARAMETERS))) == 1
+def _recipes(E: list[str], N: list[str], s: Singular) -> list[dict]:
+    """A sampling recipe for each irreducible component of V(E) \\ V(N)."""
+    from p3p.exact.polytext import parse
+    from flint import fmpq_mpoly_ctx
+
+    par = fmpq_mpoly_ctx.get(PARAMETERS, "degrevlex")
+    return [sampling_recipe([parse(t, par) for t in P], PARAMETERS, s) for P in s.components(E, N, list(PARAMETERS))]
 
 
 def write_cgs(data: dict, out_dir: Path) -> Path:

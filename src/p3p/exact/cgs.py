@@ -79,7 +79,7 @@ class Branch:
     N: tuple[fmpq_mpoly, ...]
     G: tuple[fmpq_mpoly, ...]  # in Q[a, b, p, q, r][y, x]
     leading_monomials: tuple[tuple[int, int], ...]  # (deg_y, deg_x) of each member of G
-    sample: Mapping | None = field(default=None, repr=False, compare=False)
+    samples: tuple = field(default=(), repr=False, compare=False)  # one recipe per component
 
     def contains(self, point: tuple[fmpq, ...]) -> bool:
         return all(e(*point) == 0 for e in self.E) and all(n(*point) != 0 for n in self.N)
@@ -95,7 +95,7 @@ class _Empty:
     E: tuple[fmpq_mpoly, ...]
     N: tuple[fmpq_mpoly, ...]
     nonzero_any: tuple[fmpq_mpoly, ...]
-    sample: Mapping | None = field(default=None, repr=False, compare=False)
+    samples: tuple = field(default=(), repr=False, compare=False)
 
     def contains(self, point) -> bool:
         return (
@@ -122,11 +122,11 @@ def _load() -> tuple[tuple[Branch, ...], tuple[_Empty, ...], tuple[fmpq_mpoly, .
             N=par(b["N"]),
             G=tuple(parse(t, _FULL) for t in b["G"]),
             leading_monomials=tuple(tuple(m) for m in b["leading_monomials"]),
-            sample=b["sample"],
+            samples=tuple(b["samples"]),
         )
         for b in data["branches"]
     )
-    empty = tuple(_Empty(par(e["E"]), par(e["N"]), par(e["nonzero_any"]), e["sample"]) for e in data["empty"])
+    empty = tuple(_Empty(par(e["E"]), par(e["N"]), par(e["nonzero_any"]), tuple(e["samples"])) for e in data["empty"])
     return out, empty, par(data["nonzero"])
 
 
@@ -348,18 +348,19 @@ def count_by_cgs(params: Any) -> int:
 
 
 def sample_branch(branch, rng: random.Random, tries: int = 200, height: int = 12, draw=None) -> tuple[fmpq, ...] | None:
-    """A random rational point of ``branch`` from its sampling recipe (None if none found).
+    """A random rational point of ``branch`` from a sampling recipe of one of its
+    irreducible components, chosen at random (None if none found).
 
     Free parameters are drawn as small rationals (half of the time squares, so that
     relations like ``a b r² = (a+b−1)²`` have rational roots), or by ``draw(rng, name)``;
     every other parameter is a rational root of its relation; the point is kept only if
     it lies in the branch.
     """
-    recipe = branch.sample
-    if recipe is None:
+    if not branch.samples:
         return None
-    rels = {v: parse(t, _PAR) for v, t in recipe["relations"].items()}
     for _ in range(tries):
+        recipe = rng.choice(branch.samples)
+        rels = {v: parse(t, _PAR) for v, t in recipe["relations"].items()}
         vals: dict[str, fmpq] = {}
         for v in recipe["free"]:
             if draw is not None:
