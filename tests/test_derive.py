@@ -22,7 +22,7 @@ try:
 except SingularError as exc:  # pragma: no cover - depends on the environment
     pytest.skip(str(exc), allow_module_level=True)
 
-from p3p.derive.families import FAMILIES, derive_family  # noqa: E402
+from p3p.derive.families import FAMILIES, derive_family, family_system  # noqa: E402
 from p3p.derive.ksw import comprehensive_groebner_system, sampling_recipe  # noqa: E402
 from p3p.derive.p3p_cgs import FILENAME, derive_cgs, write_cgs  # noqa: E402
 
@@ -110,12 +110,8 @@ def _family_point(br, params, recipe, rng):
 
 @pytest.mark.parametrize("family", sorted(FAMILIES))
 def test_the_engine_on_sub_families(family, singular):
-    subs, params, _ = FAMILIES[family]
-    system = []
-    for text in (P1_TEXT, P2_TEXT):
-        for var, value in subs.items():
-            text = text.replace(var, f"({value})")
-        system.append(text)
+    params = FAMILIES[family][1]
+    system = family_system(family)
     out = derive_family(family, engine=singular)
     rng = random.Random(3)
     checked = 0

@@ -9,7 +9,7 @@ from __future__ import annotations
 from p3p.derive.ksw import CGS, comprehensive_groebner_system
 from p3p.exact.system import P1_TEXT, P2_TEXT
 
-__all__ = ["FAMILIES", "derive_family"]
+__all__ = ["FAMILIES", "family_system", "derive_family"]
 
 FAMILIES = {
     "isosceles": ({"b": "a"}, ("a", "p", "q", "r"), ["a", "p^2+q^2+r^2-p*q*r-4"]),
@@ -17,12 +17,18 @@ FAMILIES = {
 }
 
 
-def derive_family(name: str, engine=None) -> CGS:
-    """A CGS of {p1, p2} restricted to the family ``name`` (lex y > x, non-coplanar)."""
-    subs, params, nonzero = FAMILIES[name]
+def family_system(name: str) -> list[str]:
+    """p1 and p2 (text) with the family's substitutions made."""
+    subs = FAMILIES[name][0]
     system = []
     for text in (P1_TEXT, P2_TEXT):
         for var, value in subs.items():
             text = text.replace(var, f"({value})")
         system.append(text)
-    return comprehensive_groebner_system(system, ("y", "x"), params, N=nonzero, engine=engine)
+    return system
+
+
+def derive_family(name: str, engine=None) -> CGS:
+    """A CGS of {p1, p2} restricted to the family ``name`` (lex y > x, non-coplanar)."""
+    _, params, nonzero = FAMILIES[name]
+    return comprehensive_groebner_system(family_system(name), ("y", "x"), params, N=nonzero, engine=engine)
