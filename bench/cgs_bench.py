@@ -13,8 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 import random
-import statistics
 import time
+
+import numpy as np
 
 from flint import fmpq
 
@@ -49,12 +50,11 @@ def main() -> None:
         times_cgs.append(t1 - t0)
         times_oracle.append(t2 - t1)
         agree += c == o
-    q = lambda v, f: sorted(v)[int(f * (len(v) - 1))] * 1e6  # noqa: E731
     out = {
         "points": len(pts),
-        "cgs_median_us": statistics.median(times_cgs) * 1e6,
-        "cgs_p99_us": q(times_cgs, 0.99),
-        "oracle_median_us": statistics.median(times_oracle) * 1e6,
+        "cgs_median_us": float(np.median(times_cgs) * 1e6),
+        "cgs_p99_us": float(np.percentile(times_cgs, 99) * 1e6),
+        "oracle_median_us": float(np.median(times_oracle) * 1e6),
         "agree_with_oracle": agree,
     }
     if args.json:

@@ -14,7 +14,7 @@ import random
 
 import numpy as np
 import pytest
-from flint import fmpq, fmpq_poly, fmpz, fmpz_mpoly_ctx, fmpz_mpoly_vec
+from flint import fmpq, fmpz, fmpz_mpoly_ctx, fmpz_mpoly_vec
 
 import families
 from p3p.derive.zhou_wang_2016 import COMPLEX_COUNT, PRINTED
@@ -97,13 +97,8 @@ def _has_no_rational_point(branch) -> bool:
     """Some member of E is univariate with no rational root (so E has no rational zero)."""
     for e in branch.E:
         used = [i for i, d in enumerate(e.degrees()) if d > 0]
-        if len(used) == 1:
-            i = used[0]
-            cs = [fmpq(0)] * (int(e.degrees()[i]) + 1)
-            for exps, c in zip(e.monoms(), e.coeffs()):
-                cs[int(exps[i])] += c
-            if all(fac.degree() > 1 for fac, _ in fmpq_poly(cs).factor()[1]):
-                return True
+        if len(used) == 1 and not cgs.rational_roots(e, used[0]):
+            return True
     return False
 
 

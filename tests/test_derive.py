@@ -10,7 +10,7 @@ import json
 import random
 
 import pytest
-from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import fmpq, fmpq_mpoly_ctx
 
 from p3p.derive.singular import Singular, SingularError, find_singular
 from p3p.exact import cgs
@@ -84,22 +84,12 @@ def test_branch_basis_at_irrational_points_over_a_number_field(singular):
         assert _reduced_at(G, params, singular, "s^2-2") == _reduced_at([P1_TEXT, P2_TEXT], params, singular, "s^2-2")
 
 
-def _rational_roots(g, i):
-    """Rational roots of ``g``, a polynomial in the i-th variable only."""
-    cs = [fmpq(0)] * (int(g.degrees()[i]) + 1)
-    for exps, c in zip(g.monoms(), g.coeffs()):
-        cs[int(exps[i])] += c
-    if len(cs) < 2:
-        return []
-    return [-fmpq(f.coeffs()[0]) / fmpq(f.coeffs()[1]) for f, _ in fmpq_poly(cs).factor()[1] if f.degree() == 1]
-
-
 def _family_point(br, params, recipe, rng):
     """A rational point of branch ``br`` of a family CGS, or None."""
     ctx = fmpq_mpoly_ctx.get(tuple(params), "degrevlex")
     point = {v: fmpq(rng.randint(-30, 30), rng.randint(1, 9)) for v in recipe["free"]}
     for v, rel in recipe["relations"].items():
-        roots = _rational_roots(parse(rel, ctx).subs({k: point[k] for k in recipe["free"]}), params.index(v))
+        roots = cgs.rational_roots(parse(rel, ctx).subs({k: point[k] for k in recipe["free"]}), params.index(v))
         if not roots:
             return None
         point[v] = rng.choice(roots)

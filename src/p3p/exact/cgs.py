@@ -42,7 +42,7 @@ from typing import Any, Mapping
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p.exact.polytext import parse
-from p3p.exact.sequences import card_signs, proposition_3_7_with_lists, rsgdl
+from p3p.exact.sequences import card_signs, proposition_3_7_with_lists, rsgdl, without_roots_of
 from p3p.exact.system import Params, to_rational
 
 __all__ = [
@@ -59,6 +59,8 @@ __all__ = [
     "specialize",
     "rational_point",
     "sample_branch",
+    "rational_roots",
+    "univariate",
 ]
 
 DATA = Path(__file__).resolve().parent / "data" / "p3p_cgs.json"
@@ -266,9 +268,7 @@ def _positive_quadratic_roots(fk, c2, c1, c0) -> list[tuple[int, int]]:
 def _count_quadratic(f, c2, c1, c0, out_lists) -> tuple[int, list[int]]:
     if c1.is_zero() and c2.degree() == 0:  # y^2 = g~(x): the paper's Branch 11 treatment
         gt = -c0 / c2
-        f1 = f / f.gcd(f.derivative()) if f.degree() > 0 else f
-        common = f1.gcd(_X * gt)
-        f2 = f1 / common if common.degree() > 0 else f1
+        f2 = without_roots_of(f, _X * gt)
         if f2.degree() >= 1:
             out_lists.update({"GDL(f,x)": rsgdl(f2, _X), "GDL(f,g)": rsgdl(f2, gt)})
     count, mults = 0, []
@@ -309,7 +309,7 @@ def cgs_count(params: Any) -> CGSCount:
         g, h = quadratic[0], linear[0]
         c, h0 = _in_x(h, 1), _in_x(h, 0)
         # Roots of f where c != 0: y = -h0/c, positive iff -h0 c > 0.
-        f2 = f / f.gcd(c) if f.gcd(c).degree() > 0 else f
+        f2 = without_roots_of(f, c)
         if f2.degree() >= 1:
             lists.update({"GDL(f,x)": rsgdl(f2, _X), "GDL(f,-h0*c)": rsgdl(f2, -h0 * c)})
         count, mults = 0, []
@@ -347,6 +347,22 @@ def count_by_cgs(params: Any) -> int:
         return 0
 
 
+def univariate(poly: fmpq_mpoly, i: int) -> fmpq_poly:
+    """``poly``, a polynomial in its i-th variable only, as an fmpq_poly."""
+    cs = [fmpq(0)] * (int(poly.degrees()[i]) + 1)
+    for exps, c in zip(poly.monoms(), poly.coeffs()):
+        cs[int(exps[i])] += c
+    return fmpq_poly(cs)
+
+
+def rational_roots(poly: fmpq_mpoly, i: int) -> list[fmpq]:
+    """The rational roots of ``poly``, a polynomial in its i-th variable only."""
+    u = univariate(poly, i)
+    if u.degree() < 1:
+        return []
+    return [-fmpq(f.coeffs()[0]) / fmpq(f.coeffs()[1]) for f, _ in u.factor()[1] if f.degree() == 1]
+
+
 def sample_branch(branch, rng: random.Random, tries: int = 200, height: int = 12, draw=None) -> tuple[fmpq, ...] | None:
     """A random rational point of ``branch`` from a sampling recipe of one of its
     irreducible components, chosen at random (None if none found).
@@ -370,16 +386,7 @@ def sample_branch(branch, rng: random.Random, tries: int = 200, height: int = 12
             vals[v] = x * x if rng.random() < 0.5 else x
         ok = True
         for v, rel in rels.items():
-            sub = rel.subs({k: vals[k] for k in recipe["free"]})
-            i = _PARAMS.index(v)
-            cs = [fmpq(0)] * (int(sub.degrees()[i]) + 1)
-            for exps, c in zip(sub.monoms(), sub.coeffs()):
-                cs[int(exps[i])] += c
-            rational = []
-            for fac, _ in fmpq_poly(cs).factor()[1] if len(cs) > 1 else []:
-                if fac.degree() == 1:
-                    c0, c1 = fac.coeffs()
-                    rational.append(-fmpq(c0) / fmpq(c1))
+            rational = rational_roots(rel.subs({k: vals[k] for k in recipe["free"]}), _PARAMS.index(v))
             if not rational:
                 ok = False
                 break

@@ -46,6 +46,7 @@ __all__ = [
     "card_positive",
     "card_positive_both",
     "card_signs",
+    "without_roots_of",
     "card_zw_lemma_3_6",
     "card_zw_proposition_3_7",
     "proposition_3_7_with_lists",
@@ -155,7 +156,7 @@ def _squarefree(f: fmpq_poly) -> fmpq_poly:
     return f / f.gcd(f.derivative()) if f.degree() > 0 else f
 
 
-def _without_roots_of(f: fmpq_poly, h: fmpq_poly) -> fmpq_poly:
+def without_roots_of(f: fmpq_poly, h: fmpq_poly) -> fmpq_poly:
     """The squarefree part of f with every root shared with h removed."""
     fs = _squarefree(f)
     if h.is_zero():
@@ -171,7 +172,7 @@ def card(f: fmpq_poly) -> int:
 
 def card_positive(f: fmpq_poly, g: fmpq_poly) -> int:
     """``#{x real : f(x) = 0, g(x) > 0}``, exact for every f and g."""
-    f1 = _without_roots_of(f, g)
+    f1 = without_roots_of(f, g)
     return (card(f1) + tarski_query(f1, g)) // 2
 
 
@@ -182,7 +183,7 @@ def card_positive_both(f: fmpq_poly, g: fmpq_poly, h: fmpq_poly) -> int:
     ``g, h != 0`` and ``(1 + sg)(1 + sh)/4`` counts it, i.e. the sum of the four Tarski
     queries of 1, g, h and g h, over 4.
     """
-    f1 = _without_roots_of(f, g * h)
+    f1 = without_roots_of(f, g * h)
     return (card(f1) + tarski_query(f1, g) + tarski_query(f1, h) + tarski_query(f1, g * h)) // 4
 
 
@@ -228,7 +229,7 @@ def card_signs(f: fmpq_poly, conditions: list[tuple[fmpq_poly, int]]) -> int:
 def card_zw_lemma_3_6(f: fmpq_poly, g: fmpq_poly) -> int:
     """Zhou & Wang's Lemma 3.6, ``(l1 + l2 - 2 v1 - 2 v2 - 2)/2``, after removing the
     roots f shares with g (the lemma assumes there are none)."""
-    f1 = _without_roots_of(f, g)
+    f1 = without_roots_of(f, g)
     if f1.degree() < 1:
         return 0
     s1, s2 = revised_sign_list(gdl(f1, _ONE)), revised_sign_list(gdl(f1, g))
@@ -245,7 +246,7 @@ def proposition_3_7_with_lists(f: fmpq_poly, g: fmpq_poly) -> tuple[int, dict[st
     """``Card(f, g > 0, x > 0)`` by Zhou & Wang's Proposition 3.7, and the four revised sign
     lists it reads (RSGDL of f with 1, x, g and x g), after removing the roots f shares with
     x g (the proposition assumes Res(f, x) != 0 and Res(f, g) != 0)."""
-    f1 = _without_roots_of(f, _X * g)
+    f1 = without_roots_of(f, _X * g)
     if f1.degree() < 1:
         return 0, {}
     lists = {
