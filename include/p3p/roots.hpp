@@ -109,4 +109,54 @@ inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
   return n;
 }
 
+// One real root of the monic cubic t^3 + A t^2 + B t + C, for the generic-position path
+// of the solver (generic.hpp). Returns the number of real roots (1 or 3), or 0 when the
+// roots are not certified well separated; 3 also stands for "one real root, but not by a
+// margin that excludes three" (the caller then treats it as three).
+//
+// With t = u - A/3 the cubic is u^3 - 3 Q u + 2 R, Q = (A/3)^2 - B/3,
+// R = (A/3)^3 - (A/3) B / 2 + C / 2, and D = R^2 - Q^3 decides the real roots: D > 0 one
+// (Cardano, cancellation-free sign), D < 0 three (then the largest is returned: with
+// v = u / sqrt(Q) it solves v^3 - 3 v - 2 z = 0, z = -R / Q^(3/2) in [-1, 1], and
+// v0 = 1 + sqrt(2 (1 + z) / 3) - 0.07 (1 + z) lies above it by at most 0.016 on all of
+// [-1, 1] (checked on a 2e6-point grid), so three Newton steps converge from above
+// without trigonometry). The root is not polished: the solver refines what it leads to.
+// Refused (0): |D| within 64 times what errors of `coef_error` (absolute, in each of A, B,
+// C) can move it, or within `separation` times the size of its own terms: two roots
+// closer than the coefficients can tell apart, or a triple root. There the rounding
+// decides how many roots are real, and the caller must not guess.
+template <class T>
+inline int separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation, T& root) {
+  using std::fabs;
+  using std::sqrt;
+  const T a3 = A / T(3);
+  const T Q = a3 * a3 - B / T(3);
+  const T R = (a3 * a3 - B / T(2)) * a3 + C / T(2);
+  const T D = R * R - Q * Q * Q;
+  const T q_size = a3 * a3 + fabs(B) / T(3);
+  const T r_size = fabs(a3) * q_size + fabs(C) / T(2);
+  // D's own rounding (separation * size) and, to first order, what an error coef_error
+  // in each of A, B, C moves it by: |dD/dA| + |dD/dB| + |dD/dC| times coef_error.
+  const T size = q_size * q_size * q_size + r_size * r_size;
+  const T moved = coef_error * (T(2) * fabs(R) * fabs(a3 * a3 - B / T(6)) + T(2) * Q * Q * fabs(a3) + fabs(a3 * R) + Q * Q + fabs(R));
+  const T noise = separation * size + T(64) * moved;
+  if (!(fabs(D) > noise)) return 0;
+  T u;
+  if (D > T(0)) {
+    T S = cube_root(fabs(R) + sqrt(D));
+    if (R > T(0)) S = -S;
+    u = S + Q / S;  // S != 0: |R| + sqrt(D) > 0 when D > 0
+  } else {
+    const T sq = sqrt(Q);  // Q > 0: Q^3 > R^2 >= 0
+    T z = -R / (Q * sq);
+    z = z > T(1) ? T(1) : (z < T(-1) ? T(-1) : z);
+    T v = T(1) + sqrt(T(2) / T(3) * (T(1) + z)) - T(0.07) * (T(1) + z);
+    for (int k = 0; k < 3; ++k) v -= ((v * v - T(3)) * v - T(2) * z) / (T(3) * (v * v - T(1)));
+    u = sq * v;
+  }
+  root = u - a3;
+  if (!(root == root)) return 0;
+  return D > T(1e3) * noise ? 1 : 3;
+}
+
 }  // namespace p3p

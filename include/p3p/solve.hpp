@@ -39,6 +39,13 @@
 // iterate is kept, so refinement never harms it) and the pose is taken from the frames of
 // the two congruent triangles. T = float, double and long double share this code; the
 // Python binding uses double.
+//
+// solve() first runs the lean path of generic.hpp (the same pencil, one root of the cubic,
+// no escalation), which answers only when its checks certify the instance far from every
+// configuration above where solutions merge or rounding decides; otherwise, and for
+// ddouble, solve_complete() (this file's solver) answers. On random scenes the lean path
+// answers > 99.9% (tests/cpp/test_generic.cpp compares the two on 42,000 random scenes
+// and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
 #pragma once
 
 #include <algorithm>
@@ -48,6 +55,7 @@
 #include <type_traits>
 
 #include "p3p/ddouble.hpp"
+#include "p3p/generic.hpp"
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
 
@@ -622,9 +630,11 @@ Mat3<T> rotation_between(const Frame<T>& cam, const Frame<T>& world) {
 
 }  // namespace detail
 
+// The complete solver without the lean path: the same contract as solve(), at its own
+// cost on every instance (the reference the lean path is tested against).
 template <class T>
-inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
-                 std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+inline int solve_complete(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+                          std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   using std::sqrt;
   const detail::Problem<T> P = detail::make_problem(bearings_in_cam, points_in_world);
   detail::DepthSolutions<T> depths = detail::solve_depths(P);
@@ -662,6 +672,21 @@ inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array
     cam_from_world[n++] = pose;
   }
   return n;
+}
+
+template <class T>
+inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+                 std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+  if constexpr (std::is_floating_point<T>::value) {
+    // Instances certified generic (almost all real ones) take the lean path; it refuses,
+    // rather than guesses, everything near a degenerate or rounding-decided configuration.
+    const int n = detail::solve_generic(bearings_in_cam, points_in_world, cam_from_world);
+    if (n >= 0) {
+      if (tangent) tangent->fill(false);
+      return n;
+    }
+  }
+  return solve_complete(bearings_in_cam, points_in_world, cam_from_world, tangent);
 }
 
 }  // namespace p3p

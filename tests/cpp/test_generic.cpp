@@ -1,0 +1,163 @@
+// The lean path of p3p::solve (generic.hpp) against the complete solver: on random scenes
+// it answers almost always and with the same poses; on exact and near-degenerate layouts
+// it either refuses or gives the complete solver's answer, never a different one.
+#include <p3p/p3p.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <type_traits>
+
+namespace {
+
+int failures = 0;
+
+#define CHECK(cond, ...)                 \
+  do {                                   \
+    if (!(cond)) {                       \
+      std::printf("FAIL: " __VA_ARGS__); \
+      std::printf("\n");                 \
+      ++failures;                        \
+    }                                    \
+  } while (0)
+
+template <class T>
+using Scene = std::array<std::array<p3p::Vec3<T>, 3>, 2>;  // bearings, points
+
+template <class T>
+double pose_distance(const p3p::Pose<T>& a, const p3p::Pose<T>& b) {
+  double e = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) e = std::max(e, std::fabs(double(a.R.m[i][j] - b.R.m[i][j])));
+    e = std::max(e, std::fabs(double(a.t[i] - b.t[i])) / (1 + std::fabs(double(b.t[i]))));
+  }
+  return e;
+}
+
+// -1: the lean path refused; 1: it answered as the complete solver did; 0: it answered
+// differently (a failure).
+template <class T>
+int compare(const Scene<T>& s, double tol) {
+  std::array<p3p::Pose<T>, 4> lean, full;
+  const int n = p3p::detail::solve_generic(s[0], s[1], lean);
+  if (n < 0) return -1;
+  const int m = p3p::solve_complete(s[0], s[1], full);
+  if (n != m) return 0;
+  for (int k = 0; k < m; ++k) {
+    double best = 1e300;
+    for (int j = 0; j < n; ++j) best = std::min(best, pose_distance(lean[j], full[k]));
+    if (!(best < tol)) return 0;
+  }
+  return 1;
+}
+
+p3p::Mat3<double> random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  double q[4] = {g(rng), g(rng), g(rng), g(rng)};
+  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double w = q[0] / qn, x = q[1] / qn, y = q[2] / qn, z = q[3] / qn;
+  p3p::Mat3<double> R;
+  R.m = {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+  return R;
+}
+
+// Camera at `centre` looking at world points X (any orientation): bearings X - centre in a
+// randomly rotated camera frame, points moved by a random rigid motion.
+template <class T>
+Scene<T> view(std::mt19937_64& rng, const std::array<p3p::Vec3<double>, 3>& X, const p3p::Vec3<double>& centre) {
+  const p3p::Mat3<double> R = random_rotation(rng), S = random_rotation(rng);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  const p3p::Vec3<double> shift{u(rng), u(rng), u(rng)};
+  Scene<T> s;
+  for (int i = 0; i < 3; ++i) {
+    const p3p::Vec3<double> b = R * (X[i] - centre), P = S * X[i] + shift;
+    s[0][i] = {T(b.x), T(b.y), T(b.z)};
+    s[1][i] = {T(P.x), T(P.y), T(P.z)};
+  }
+  return s;
+}
+
+template <class T>
+void random_scenes(unsigned seed, int count, double half_fov_deg, double tol) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double cos_max = std::cos(half_fov_deg * M_PI / 180);
+  int answered = 0;
+  for (int s = 0; s < count; ++s) {
+    std::array<p3p::Vec3<double>, 3> X;
+    for (auto& p : X) {
+      const double cz = cos_max + (1 - cos_max) * u(rng), phi = 2 * M_PI * u(rng), sz = std::sqrt(1 - cz * cz);
+      p = (1 + 9 * u(rng)) * p3p::Vec3<double>{sz * std::cos(phi), sz * std::sin(phi), cz};
+    }
+    const int r = compare(view<T>(rng, X, {0, 0, 0}), tol);
+    CHECK(r != 0, "random scene %d (fov %g): the lean path disagrees with the complete solver", s, 2 * half_fov_deg);
+    answered += r == 1;
+  }
+  // Refusals cost speed, not correctness; on random scenes they are rare.
+  CHECK(answered >= count * 99 / 100, "random scenes (fov %g): lean path answered %d of %d", 2 * half_fov_deg, answered,
+        count);
+}
+
+// The symmetric layouts where other solvers lose poses, at perturbations 0 ... 1e-3 of the
+// camera centre: refusing is allowed, a different answer is not.
+void symmetric_layouts() {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double deltas[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3};
+  for (double delta : deltas) {
+    int refused = 0, total = 0;
+    for (int s = 0; s < 300; ++s) {
+      std::array<p3p::Vec3<double>, 3> X;
+      p3p::Vec3<double> centre;
+      const int layout = s % 3;
+      if (layout == 0) {  // equilateral triangle, camera on its axis
+        for (int i = 0; i < 3; ++i) X[i] = {std::cos(2 * M_PI * i / 3), std::sin(2 * M_PI * i / 3), 0};
+        centre = {0, 0, 0.2 + 3 * u(rng)};
+      } else if (layout == 1) {  // isosceles (apex A), camera on the symmetry plane x = 0
+        const double half = 0.2 + u(rng);
+        X = {p3p::Vec3<double>{0, 1 + u(rng), 0}, p3p::Vec3<double>{-half, 0, 0}, p3p::Vec3<double>{half, 0, 0}};
+        centre = {0, 2 * u(rng) - 0.5, 0.2 + 3 * u(rng)};
+      } else {  // mutually orthogonal viewing rays
+        centre = {0, 0, 0};
+        X = {p3p::Vec3<double>{1 + 4 * u(rng), 0, 0}, p3p::Vec3<double>{0, 1 + 4 * u(rng), 0},
+             p3p::Vec3<double>{0, 0, 1 + 4 * u(rng)}};
+      }
+      centre = centre + delta * p3p::Vec3<double>{g(rng), g(rng), g(rng)};
+      const int r = compare(view<double>(rng, X, centre), 1e-7);
+      CHECK(r != 0, "layout %d delta %g scene %d: the lean path disagrees with the complete solver", layout, delta, s);
+      refused += r == -1;
+      ++total;
+    }
+    std::printf("symmetric layouts, delta %g: lean path refused %d of %d\n", delta, refused, total);
+  }
+}
+
+// An exact double solution (integer data on the danger cylinder): the cubic of the pencil
+// has a double root, so the lean path must refuse, and solve() returns the double pose
+// once, flagged, beside the two simple ones.
+void exact_double_solution() {
+  const std::array<p3p::Vec3<double>, 3> bearings{{{-6, 8, -2}, {1, 7, -2}, {-7, 7, -2}}};
+  const std::array<p3p::Vec3<double>, 3> points{{{-3, 4, 0}, {4, 3, 0}, {-4, 3, 0}}};
+  std::array<p3p::Pose<double>, 4> poses;
+  CHECK(p3p::detail::solve_generic(bearings, points, poses) == -1, "exact double solution: the lean path answered");
+  std::array<bool, 4> tangent{};
+  const int n = p3p::solve(bearings, points, poses, &tangent);
+  CHECK(n == 3, "exact double solution: %d poses, expected 3", n);
+  CHECK(int(tangent[0]) + int(tangent[1]) + int(tangent[2]) == 1, "exact double solution: not exactly one flagged");
+}
+
+}  // namespace
+
+int main() {
+  random_scenes<double>(1, 20000, 30, 1e-9);
+  random_scenes<double>(2, 20000, 60, 1e-9);
+  random_scenes<long double>(3, 2000, 30, 1e-9);
+  symmetric_layouts();
+  exact_double_solution();
+  std::printf("%s\n", failures == 0 ? "all passed" : "FAILED");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
