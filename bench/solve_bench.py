@@ -73,10 +73,11 @@ def cpp_speed(problems: int, reps: int) -> dict:
     return out
 
 
-def vectorised_scenes(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """The random-scene distribution of p3p.scenes.random_scene, drawn in bulk."""
+def vectorised_scenes(n: int, seed: int, fov_deg: float = 60.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The random-scene distribution of p3p.scenes.random_scene, drawn in bulk: bearings,
+    points and the design pose (R, t)."""
     rng = np.random.default_rng(seed)
-    cos_max = np.cos(np.radians(30))
+    cos_max = np.cos(np.radians(fov_deg / 2))
     cz = rng.uniform(cos_max, 1, (n, 3))
     phi = rng.uniform(0, 2 * np.pi, (n, 3))
     sz = np.sqrt(1 - cz * cz)
@@ -95,11 +96,11 @@ def vectorised_scenes(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     t = rng.uniform(-5, 5, (n, 3))
     cam = b * rng.uniform(1, 10, (n, 3))[..., None]
     X = np.einsum("nji,nkj->nki", R, cam - t[:, None, :])
-    return np.ascontiguousarray(b), np.ascontiguousarray(X)
+    return np.ascontiguousarray(b), np.ascontiguousarray(X), R, t
 
 
 def python_speed(n_batch: int, n_calls: int) -> dict:
-    B, X = vectorised_scenes(n_batch, 7)
+    B, X, _, _ = vectorised_scenes(n_batch, 7)
     p3p.solve_batch(B[:1000], X[:1000])
     t0 = time.perf_counter()
     p3p.solve_batch(B, X)
@@ -159,11 +160,17 @@ def _family_scores(args):
 
 
 def _random_counts(args):
-    n, seed = args
-    B, X = vectorised_scenes(n, seed)
-    counts, *_ = p3p.solve_batch(B, X, threads=1)
+    n, seed, fov = args
+    B, X, R, t = vectorised_scenes(n, seed, fov)
+    counts, Rs, ts, _ = p3p.solve_batch(B, X, threads=1)
     exact = np.array([p3p.exact_pose_count(B[i], X[i]) for i in range(n)])
-    return int(n), int(np.sum(counts == exact)), int(np.sum(counts < exact)), int(np.sum(counts > exact)), int(exact.sum())
+    # The design pose is found if some returned slot matches it (1e-6 rad, 1e-6 relative).
+    slot = np.arange(4)[None, :] < counts[:, None]
+    rot = np.abs(Rs - R[:, None]).max(axis=(2, 3)) < 1e-6
+    tra = np.linalg.norm(ts - t[:, None], axis=2) < 1e-6 * np.maximum(1.0, np.linalg.norm(t, axis=1))[:, None]
+    found = np.any(slot & rot & tra, axis=1)
+    return (int(n), int(np.sum(counts == exact)), int(np.sum(counts < exact)), int(np.sum(counts > exact)),
+            int(exact.sum()), int(found.sum()))
 
 
 def accuracy(per_family: int, random_n: int) -> tuple[list, dict]:
@@ -172,7 +179,7 @@ def accuracy(per_family: int, random_n: int) -> tuple[list, dict]:
     ]
     with ProcessPoolExecutor() as pool:
         rows = list(pool.map(_family_scores, jobs))
-        chunks = [(10_000, 1000 + k) for k in range(max(1, random_n // 10_000))]
+        chunks = [(10_000, 1000 + k, 60.0 if k % 2 else 120.0) for k in range(max(2, random_n // 10_000))]
         parts = list(pool.map(_random_counts, chunks))
     n = sum(p[0] for p in parts)
     summary = {
@@ -181,6 +188,7 @@ def accuracy(per_family: int, random_n: int) -> tuple[list, dict]:
         "fewer_than_exact": sum(p[2] for p in parts),
         "more_than_exact": sum(p[3] for p in parts),
         "true_poses": sum(p[4] for p in parts),
+        "design_pose_found": sum(p[5] for p in parts),
     }
     return rows, summary
 
@@ -205,7 +213,8 @@ def main() -> None:
         if key in py:
             print(f"  {key[:-3]:16s} {py[key]:7.2f} us per call")
     rows, summary = accuracy(per_family, random_n)
-    print(f"\nRandom scenes: {summary['random_scenes']} solved by solve_batch; count equals the exact count in "
+    print(f"\nRandom scenes (half 60°, half 120° field of view): {summary['random_scenes']} solved by solve_batch; "
+          f"design pose found in {summary['design_pose_found']}; count equals the exact count in "
           f"{summary['count_equals_exact']} (fewer {summary['fewer_than_exact']}, more {summary['more_than_exact']}); "
           f"{summary['true_poses']} true poses")
     print(f"\nAccuracy vs exact ground truth, {per_family} scenes per row (found/true, missed, spurious, NaN):")

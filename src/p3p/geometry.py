@@ -12,7 +12,6 @@ evaluated in interval arithmetic and rounded once, to about 1e-16.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -37,11 +36,11 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class Pose:
+class Pose(NamedTuple):
     """A camera pose ``cam_from_world``: ``X_cam = R @ X_world + t``.
 
-    ``multiplicity`` is 2 for a tangent (double) solution, else 1.
+    ``multiplicity`` is 2 for a tangent (double) solution, else 1. Immutable; unpacks as
+    ``R, t, multiplicity`` (a named tuple: cheap to make, which matters per solve call).
     """
 
     R: np.ndarray
