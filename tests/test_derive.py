@@ -169,3 +169,58 @@ def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
             assert singular.run(script)[-1].strip() == "1", (br.index, pt)
             checked += 1
     assert checked >= 50
+
+
+def test_zhou_wang_map_is_the_committed_table(singular):
+    from pathlib import Path
+
+    from p3p.derive.zhou_wang_map import map_markdown, zhou_wang_map
+
+    meetings = zhou_wang_map(singular)
+    doc = Path(__file__).resolve().parents[1] / "docs" / "zhou_wang_map.md"
+    assert map_markdown(meetings) == doc.read_text()
+    # Every branch of theirs and of ours takes part, and the relation has the three blocks
+    # of docs/theory.md; elsewhere it is one-to-one.
+    pairs = {(m.theirs, m.ours) for m in meetings}
+    assert {j for j, _ in pairs} == set(range(1, 14))
+    assert {i for _, i in pairs} == {b.index for b in cgs.branches()}
+    ours_of = {j: {i for jj, i in pairs if jj == j} for j in range(1, 14)}
+    assert ours_of[1] == ours_of[2] == {9}
+    assert ours_of[3] == {3, 7} and ours_of[4] == {3, 4}
+    assert ours_of[5] == ours_of[6] == {8}
+    assert all(len(ours_of[j]) == 1 for j in range(7, 14))
+
+
+def test_zhou_wang_3_and_4_walls_are_another_choice_of_basis_member(singular):
+    """At our branch 3's variety the Gröbner basis of {p1, p2} ∪ E has several members with
+    leading monomial y: we keep one whose leading coefficient vanishes on our branch 7 (so
+    7 is split off), Zhou & Wang's walls p r (a r² − p² − 4a + 4) are those of others, which
+    vanish nowhere on our 7 (so their branch 3 holds it) but on p = 0 (their branch 4)."""
+    from p3p.derive.ksw import _KSW
+
+    br = {b.index: b for b in cgs.branches()}
+    k = _KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
+    E = [k.to_full(parse(to_text(e), k.par)) for e in br[3].E]
+    G = k.groebner_full([parse(P1_TEXT, k.full), parse(P2_TEXT, k.full)] + E)
+    y_lcs = {tuple(sorted(to_text(f) for f in k.factors(lc))) for lm, lc in (k.split_x(g) for g in G) if lm == (1, 0)}
+    wall = "a*r^2-p^2-4*a+4"
+    assert tuple(sorted(("p", wall))) in y_lcs and tuple(sorted(("r", wall))) in y_lcs
+    seven = ([to_text(e) for e in br[7].E], [to_text(n) for n in br[7].N])
+    assert not k.consistent([parse(t, k.par) for t in seven[0] + [f"p*({wall})"]], [parse(t, k.par) for t in seven[1]])
+    # Our branch 3's own y-member has a leading coefficient that vanishes on all of our 7.
+    y_member = next(g for g, lm in zip(br[3].G, br[3].leading_monomials) if tuple(lm) == (1, 0))
+    lc = k.split_x(k.to_full(y_member))[1]
+    assert k.consistent([parse(t, k.par) for t in seven[0]], [parse(t, k.par) for t in seven[1]])
+    assert not k.consistent([parse(t, k.par) for t in seven[0]], [parse(t, k.par) for t in seven[1]] + [lc])
+
+
+def test_a_point_of_zhou_wang_4_in_our_branch_3():
+    # (1, 9, 0, 0, 3): p = q = 0 and a b r^2 = (a + b - 1)^2 with Zhou & Wang's N_4 non-zero;
+    # our branch 3's basis holds there (tests/test_cgs.py checks bases against direct ones).
+    from p3p.derive.zhou_wang_2016 import PRINTED
+
+    pt = (fmpq(1), fmpq(9), fmpq(0), fmpq(0), fmpq(3))
+    ctx = fmpq_mpoly_ctx.get(("a", "b", "p", "q", "r"), "lex")
+    E4, N4 = PRINTED[4]
+    assert all(parse(e, ctx)(*pt) == 0 for e in E4) and all(parse(n, ctx)(*pt) != 0 for n in N4)
+    assert cgs.locate(pt).index == 3

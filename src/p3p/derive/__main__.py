@@ -5,6 +5,8 @@ Commands:
   gao [--out DIR]               a zero decomposition into triangular sets (order p<q<r<b<a<x<y)
   family NAME                   the same engine on a sub-family: isosceles (a = b) or
                                 equilateral (a = b = 1), to show it is general
+  zw-map [--out FILE]           which of our branches meet which of Zhou & Wang's 13
+                                (docs/zhou_wang_map.md is this command's output)
 Needs the ``derive`` extra (Singular); the library itself only reads the files written here.
 """
 
@@ -29,6 +31,8 @@ def main(argv: list[str] | None = None) -> int:
     f = sub.add_parser("family", help="a CGS of a parameter sub-family")
     f.add_argument("name", choices=["isosceles", "equilateral"])
     f.add_argument("--tree", action="store_true")
+    z = sub.add_parser("zw-map", help="the common refinement of our CGS and Zhou & Wang's")
+    z.add_argument("--out", type=Path, default=None, help="write the Markdown table here (default: print it)")
     args = parser.parse_args(argv)
 
     from p3p.derive.singular import SingularError
@@ -60,6 +64,16 @@ def main(argv: list[str] | None = None) -> int:
                 f"{len(data['components'])} triangular sets; {stats['saturation_checks']} saturation checks; "
                 f"wall time {time.perf_counter() - start:.2f} s; wrote {path}"
             )
+        elif args.command == "zw-map":
+            from p3p.derive.zhou_wang_map import map_markdown, zhou_wang_map
+
+            start = time.perf_counter()
+            text = map_markdown(zhou_wang_map())
+            if args.out is None:
+                print(text, end="")
+            else:
+                args.out.write_text(text)
+            print(f"wall time {time.perf_counter() - start:.2f} s" + (f"; wrote {args.out}" if args.out else ""), file=sys.stderr)
         else:
             from p3p.derive.families import derive_family
 

@@ -162,6 +162,14 @@ class Singular:
         )
         return [ln.strip() for ln in self.run(script) if ln.strip()]
 
+    def dimension(self, polys: list[str], variables: list[str]) -> int:
+        """Krull dimension of the variety V(polys) (-1 when it is empty)."""
+        script = (
+            f"ring R = 0, ({','.join(variables)}), dp; short = 0;\n"
+            f"ideal I = std(ideal({','.join(polys) if polys else '0'})); print(string(dim(I)));"
+        )
+        return int(self.run(script)[-1].strip())
+
     def in_ideal(self, polys: list[str], ideal: list[str], variables: list[str]) -> list[bool]:
         """For each of ``polys``, whether it lies in ⟨ideal⟩ (normal form zero)."""
         if not polys:
