@@ -37,13 +37,14 @@
 //   * solutions found on both lines (the vertex) are merged, as are duplicates within 1e-10.
 // Each solution is refined by Newton steps on the three distance equations (the best
 // iterate is kept, so refinement never harms it) and the pose is taken from the frames of
-// the two congruent triangles. T = float, double and long double share this code; the
-// Python binding uses double.
+// the two congruent triangles. double and long double run this code as they are; float
+// input is solved in double and the poses rounded to float once (solve() below); the
+// Python binding uses double (and that float route for float32 batches).
 //
 // solve() first runs the lean path of generic.hpp (the same pencil, one root of the cubic,
-// no escalation), which answers only when its checks certify the instance far from every
-// configuration above where solutions merge or rounding decides; otherwise, and for
-// ddouble, solve_complete() (this file's solver) answers. On random scenes the lean path
+// no escalation; in double for float input), which answers only when its checks certify
+// the instance far from every configuration above where solutions merge or rounding
+// decides; otherwise, and for ddouble, solve_complete() (this file's solver) answers. On random scenes the lean path
 // answers > 99.9% (tests/cpp/test_generic.cpp compares the two on 42,000 random scenes
 // and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
 #pragma once
@@ -677,7 +678,33 @@ inline int solve_complete(const std::array<Vec3<T>, 3>& bearings_in_cam, const s
 template <class T>
 inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
-  if constexpr (std::is_floating_point<T>::value) {
+  if constexpr (std::is_same<T, float>::value) {
+    // float input is solved in double (the lean path's certificates need more than float's
+    // 24 bits, and the complete solver is more accurate there) and the poses, exact to
+    // double precision, are rounded to float once; a pose outside float's range is dropped.
+    std::array<Vec3<double>, 3> b, X;
+    for (int i = 0; i < 3; ++i) {
+      b[i] = {bearings_in_cam[i].x, bearings_in_cam[i].y, bearings_in_cam[i].z};
+      X[i] = {points_in_world[i].x, points_in_world[i].y, points_in_world[i].z};
+    }
+    std::array<Pose<double>, 4> wide;
+    std::array<bool, 4> wide_tangent{};
+    const int m = solve(b, X, wide, &wide_tangent);
+    int n = 0;
+    for (int k = 0; k < m; ++k) {
+      Pose<float> pose;
+      bool finite = true;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<float>(wide[k].R.m[r][c]);
+        pose.t[r] = static_cast<float>(wide[k].t[r]);
+        finite = finite && std::isfinite(pose.t[r]);
+      }
+      if (!finite) continue;
+      if (tangent) (*tangent)[n] = wide_tangent[k];
+      cam_from_world[n++] = pose;
+    }
+    return n;
+  } else if constexpr (std::is_floating_point<T>::value) {
     // Instances certified generic (almost all real ones) take the lean path; it refuses,
     // rather than guesses, everything near a degenerate or rounding-decided configuration.
     const int n = detail::solve_generic(bearings_in_cam, points_in_world, cam_from_world);

@@ -3,6 +3,8 @@
 // it either refuses or gives the complete solver's answer, never a different one.
 #include <p3p/p3p.hpp>
 
+#include "check.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,17 +12,6 @@
 #include <type_traits>
 
 namespace {
-
-int failures = 0;
-
-#define CHECK(cond, ...)                 \
-  do {                                   \
-    if (!(cond)) {                       \
-      std::printf("FAIL: " __VA_ARGS__); \
-      std::printf("\n");                 \
-      ++failures;                        \
-    }                                    \
-  } while (0)
 
 template <class T>
 using Scene = std::array<std::array<p3p::Vec3<T>, 3>, 2>;  // bearings, points
@@ -80,19 +71,25 @@ Scene<T> view(std::mt19937_64& rng, const std::array<p3p::Vec3<double>, 3>& X, c
   return s;
 }
 
+// Three points seen from the origin within a cone of half-angle half_fov_deg about +z, at
+// depths uniform in [1, 10].
+std::array<p3p::Vec3<double>, 3> points_in_view(std::mt19937_64& rng, double half_fov_deg) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double cos_max = std::cos(half_fov_deg * M_PI / 180);
+  std::array<p3p::Vec3<double>, 3> X;
+  for (auto& p : X) {
+    const double cz = cos_max + (1 - cos_max) * u(rng), phi = 2 * M_PI * u(rng), sz = std::sqrt(1 - cz * cz);
+    p = (1 + 9 * u(rng)) * p3p::Vec3<double>{sz * std::cos(phi), sz * std::sin(phi), cz};
+  }
+  return X;
+}
+
 template <class T>
 void random_scenes(unsigned seed, int count, double half_fov_deg, double tol) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double cos_max = std::cos(half_fov_deg * M_PI / 180);
   int answered = 0;
   for (int s = 0; s < count; ++s) {
-    std::array<p3p::Vec3<double>, 3> X;
-    for (auto& p : X) {
-      const double cz = cos_max + (1 - cos_max) * u(rng), phi = 2 * M_PI * u(rng), sz = std::sqrt(1 - cz * cz);
-      p = (1 + 9 * u(rng)) * p3p::Vec3<double>{sz * std::cos(phi), sz * std::sin(phi), cz};
-    }
-    const int r = compare(view<T>(rng, X, {0, 0, 0}), tol);
+    const int r = compare(view<T>(rng, points_in_view(rng, half_fov_deg), {0, 0, 0}), tol);
     CHECK(r != 0, "random scene %d (fov %g): the lean path disagrees with the complete solver", s, 2 * half_fov_deg);
     answered += r == 1;
   }
@@ -150,14 +147,46 @@ void exact_double_solution() {
   CHECK(int(tangent[0]) + int(tangent[1]) + int(tangent[2]) == 1, "exact double solution: not exactly one flagged");
 }
 
+// float input is solved in double and its poses rounded once: on random scenes it agrees
+// with the complete solver run in double on the same (float) data, everywhere.
+void float_input(unsigned seed, int count) {
+  std::mt19937_64 rng(seed);
+  int agree = 0;
+  for (int s = 0; s < count; ++s) {
+    const Scene<float> f = view<float>(rng, points_in_view(rng, 30), {0, 0, 0});
+    Scene<double> d;
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < 3; ++i) d[k][i] = {f[k][i].x, f[k][i].y, f[k][i].z};
+    std::array<p3p::Pose<float>, 4> got;
+    std::array<p3p::Pose<double>, 4> ref;
+    const int n = p3p::solve(f[0], f[1], got), m = p3p::solve_complete(d[0], d[1], ref);
+    bool same = n == m;
+    for (int k = 0; k < m && same; ++k) {
+      double best = 1e300;
+      for (int j = 0; j < n; ++j) {
+        p3p::Pose<double> g;
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) g.R.m[r][c] = got[j].R.m[r][c];
+          g.t[r] = got[j].t[r];
+        }
+        best = std::min(best, pose_distance(g, ref[k]));
+      }
+      same = best < 1e-5;
+    }
+    agree += same;
+  }
+  CHECK(agree == count, "float input: %d of %d agree with the complete solver in double", agree, count);
+}
+
 }  // namespace
 
 int main() {
   random_scenes<double>(1, 20000, 30, 1e-9);
   random_scenes<double>(2, 20000, 60, 1e-9);
   random_scenes<long double>(3, 2000, 30, 1e-9);
+  float_input(4, 5000);
   symmetric_layouts();
   exact_double_solution();
-  std::printf("%s\n", failures == 0 ? "all passed" : "FAILED");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  std::printf("%s\n", p3p_test::failures == 0 ? "all passed" : "FAILED");
+  return p3p_test::failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -3,6 +3,8 @@
 // (finite, positive depths, equations satisfied).
 #include <p3p/p3p.hpp>
 
+#include "check.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,17 +12,6 @@
 #include <type_traits>
 
 namespace {
-
-int failures = 0;
-
-#define CHECK(cond, ...)              \
-  do {                                \
-    if (!(cond)) {                    \
-      std::printf("FAIL: " __VA_ARGS__); \
-      std::printf("\n");             \
-      ++failures;                     \
-    }                                 \
-  } while (0)
 
 template <class T>
 T rotation_error(const p3p::Mat3<T>& A, const p3p::Mat3<T>& B) {
@@ -98,9 +89,8 @@ void random_scenes(unsigned seed, int count) {
     }
     found += hit;
   }
-  // float loses a few ill-conditioned scenes to its 24-bit precision; double and long double none.
-  const int needed = std::is_same<T, float>::value ? count * 99 / 100 : count;
-  CHECK(found >= needed, "random scenes: design pose found in %d of %d", found, count);
+  // float input is solved in double (solve.hpp), so it loses no scene either.
+  CHECK(found == count, "random scenes: design pose found in %d of %d", found, count);
 }
 
 }  // namespace
@@ -112,6 +102,6 @@ int main() {
   random_scenes<float>(1, 2000);
   random_scenes<double>(2, 20000);
   random_scenes<long double>(3, 2000);
-  std::printf("%d passed, %d failed\n", failures == 0 ? 1 : 0, failures == 0 ? 0 : 1);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  std::printf("%d passed, %d failed\n", p3p_test::failures == 0 ? 1 : 0, p3p_test::failures == 0 ? 0 : 1);
+  return p3p_test::failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
