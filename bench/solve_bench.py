@@ -9,8 +9,8 @@
    rotation, translation uniform in [-5, 5]^3), median of 10 repetitions, and counts
    instructions per solve with callgrind when valgrind is installed.
 2. Python: solve_batch throughput on N = 10^6; per-call p3p.solve, poselib.p3p and
-   cv2.solveP3P on the same scenes (the latter two only if installed: pip install
-   ".[compare]"; they are comparison targets, never dependencies).
+   cv2.solveP3P on the same scenes (the latter two only if installed: the test extra,
+   or ".[compare]" alone, installs them; they are comparison targets, never dependencies).
 3. Accuracy against the exact oracle (ground truth = exact poses of the float data):
    random scenes (count of poses vs the exact count) and every degenerate layout of
    p3p.scenes at perturbations 0, 1e-12, 1e-9, 1e-6, 1e-3 (found, missed, spurious, NaN
