@@ -89,14 +89,14 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   const T c2 = p0 * (q3 * q4 - q5 * q5) + p3 * (q0 * q4 - q2 * q2) + p4 * q0 * q3 + T(2) * q2 * (p1 * q5 - p2 * q3);
   const bool in_g = fabs(c3) >= fabs(c0);
   const T lead = in_g ? c3 : c0;
-  // Every c_k is a sum of products of three entries, each entry within a few ulps of its
-  // value, so |error c_k| <= 16 eps E^3 with E the largest entry (a term sum of at most
-  // 10 products of coefficient <= 2 times E^3, each off by at most ~8 eps relative, with
-  // room). The larger of |det D1|, |det D2| must stand clear of it: both (nearly) zero is
-  // the pencil with a (nearly) shared line, where the cubic is rounding noise.
-  const T E = std::max(std::max(std::max(fabs(p0), fabs(p1)), std::max(fabs(p2), fabs(p3))),
-                       std::max(std::max(fabs(p4), fabs(q0)), std::max(std::max(fabs(q2), fabs(q4)), fabs(q5))));
-  const T c_error = T(16) * eps * E * E * E;
+  // Error bound of the c_k. Every entry of D1, D2 lies in [-1, 1] (distances are scaled
+  // to at most 1 and |b_ij| <= 1) and is off by at most ~8 eps absolute (the rounding of
+  // the squared distances, their scaling and one subtraction); a c_k is a sum of products
+  // of three entries with coefficients summing to at most 9, so |error c_k| is below
+  // 9 (3 * 8 + 2) eps + 9 eps ~ 250 eps: c_error = 512 eps. The larger of |det D1|, |det D2|
+  // must stand clear of it: both (nearly) zero is the pencil with a (nearly) shared line,
+  // where the cubic is rounding noise.
+  const T c_error = T(512) * eps;
   if (!(fabs(lead) > T(1e4) * c_error)) return -1;
   T root;
   const T il = T(1) / lead;
@@ -127,7 +127,7 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // evaluated from the conics' entries directly, so this does not trust the cubic).
   const T ad00 = m11 * m22 - m12 * m12, ad11 = m00 * m22 - m02 * m02, ad22 = m00 * m11 - m01 * m01;
   const T ad01 = m02 * m12 - m01 * m22, ad02 = m01 * m12 - m02 * m11, ad12 = m01 * m02 - m00 * m12;
-  if (!(fabs(m00 * ad00 + m01 * ad01 + m02 * ad02) <= T(1e3) * c_error)) return -1;  // not degenerate
+  if (!(fabs(m00 * ad00 + m01 * ad01 + m02 * ad02) <= T(100) * c_error)) return -1;  // not degenerate
   int i = 0;
   T aii = ad00;
   if (ad11 < aii) i = 1, aii = ad11;
