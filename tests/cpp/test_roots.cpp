@@ -1,0 +1,65 @@
+// roots.hpp's separated_root_monic_cubic: the root it returns is a root (the largest one
+// when all three are real), the count is right, and (nearly) multiple roots are refused.
+#include <p3p/roots.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <random>
+
+#include "check.hpp"
+
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+int call(double r1, double r2, double r3, double& root) {  // monic cubic with roots r1, r2, r3
+  const double A = -(r1 + r2 + r3), B = r1 * r2 + r1 * r3 + r2 * r3, C = -r1 * r2 * r3;
+  return p3p::separated_root_monic_cubic(A, B, C, 16 * eps, 1e3 * eps, root);
+}
+
+void three_real_roots() {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 10000; ++k) {
+    double r[3] = {u(rng), u(rng), u(rng)};
+    if (std::fabs(r[0] - r[1]) < 0.1 || std::fabs(r[0] - r[2]) < 0.1 || std::fabs(r[1] - r[2]) < 0.1) continue;
+    double root = 0;
+    const int n = call(r[0], r[1], r[2], root);
+    const double largest = std::max(r[0], std::max(r[1], r[2]));
+    CHECK(n == 3, "roots %g %g %g: reported %d real roots", r[0], r[1], r[2], n);
+    CHECK(std::fabs(root - largest) < 1e-9, "roots %g %g %g: returned %.17g", r[0], r[1], r[2], root);
+  }
+}
+
+void one_real_root() {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 10000; ++k) {
+    // (t - r)(t^2 - 2 m t + m^2 + w^2), w >= 0.1: a real root and a conjugate pair m +- i w.
+    const double r = u(rng), m = u(rng), w = 0.1 + std::fabs(u(rng));
+    const double A = -(r + 2 * m), B = 2 * m * r + m * m + w * w, C = -r * (m * m + w * w);
+    double root = 0;
+    const int n = p3p::separated_root_monic_cubic(A, B, C, 16 * eps, 1e3 * eps, root);
+    CHECK(n == 1 || n == 3, "one real root %g: refused", r);
+    CHECK(std::fabs(root - r) < 1e-9, "one real root %g: returned %.17g", r, root);
+  }
+}
+
+void multiple_roots_are_refused() {
+  double root = 0;
+  CHECK(call(1, 1, 2, root) == 0, "a double root was not refused");
+  CHECK(call(0.5, 0.5, 0.5, root) == 0, "a triple root was not refused");
+  CHECK(call(1, 1 + 1e-9, 2, root) == 0, "roots 1e-9 apart were not refused");
+  CHECK(call(1, 1 + 1e-2, 2, root) == 3, "roots 1e-2 apart were refused");
+}
+
+}  // namespace
+
+int main() {
+  three_real_roots();
+  one_real_root();
+  multiple_roots_are_refused();
+  std::printf("%s\n", p3p_test::failures == 0 ? "all passed" : "FAILED");
+  return p3p_test::failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
