@@ -9,7 +9,8 @@
 // precision) from every configuration where solutions merge or where rounding could decide
 // their number; then the poses are all the physical solutions, each simple, finite, with
 // positive depths, satisfying the distance equations to working precision — the same
-// contract as p3p::solve. Floating-point T only (float, double, long double).
+// contract as p3p::solve. Floating-point T (double, long double; solve() runs float input
+// through double).
 //
 // Method (derived for p3p, the conics of solve.hpp's contract comment). With unit bearings,
 // b_ij = x_i.x_j and d_ij = |X_i - X_j|^2 (divided by their maximum), the depths L solve
@@ -31,15 +32,19 @@
 //
 // The checks, each a refusal (-1) so that the complete solver decides instead:
 //   * a bearing or the world triangle degenerate or not finite;
-//   * the cubic with both end coefficients negligible, or its roots not separated
+//   * the larger of det D1, det D2 not clear of the coefficients' error bound (both near
+//     zero: the conics (nearly) share a line and the cubic is rounding noise);
+//   * the cubic's roots not separated beyond what that error bound can move
 //     (roots.hpp separated_root_monic_cubic: the danger cylinder and every multiple
-//     solution land here);
-//   * the member not a real line pair with lines well apart;
-//   * a line (nearly) on the conic it is intersected with;
+//     solution land here); "one real root" is trusted for skipping a line only with a
+//     further margin;
+//   * the member not degenerate to within the error bound (the root checked against the
+//     conics themselves), or not a real pair of separate lines;
+//   * the vertex nearly on the conic (it would be a double intersection);
 //   * two intersections on a line closer than ~1e-3 relative (sign of the discriminant
 //     within reach of rounding: solve.hpp's pair fit decides those);
 //   * a candidate with a depth near 0 (its sign decided by rounding), or a solution whose
-//     refined residual is above the contract's tolerance.
+//     refined residual is above the contract's tolerance, or a pose that overflows.
 // Each solution is refined by at most two Newton steps on the three distance equations and
 // the pose follows in closed form from the two congruent triangles:
 //   R [e01 e02 e01 x e02] = [y01 y02 y01 x y02],  e0k = X0 - Xk,  y0k = l0 x0 - lk xk,
