@@ -160,7 +160,7 @@ nb::tuple solve_one(Mat33 bearings, Mat33 points) {
       for (int c = 0; c < 3; ++c) R[3 * r + c] = poses[k].R.m[r][c];
       t[r] = poses[k].t[r];
     }
-    out.append(nb::make_tuple(owned(R, {3, 3}), owned(t, {3}), bool(tangent[k])));
+    out.append(nb::make_tuple(owned(R, {3, 3}), owned(t, {3}), tangent[k] ? 2 : 1));
   }
   return nb::tuple(out);
 }
@@ -182,7 +182,8 @@ NB_MODULE(_core, m) {
       "tangent (N,4)); slots past counts[i] are zero. Inputs are not validated here:\n"
       "use p3p.solve_batch for checked input.";
   m.def("solve_one", &solve_one, nb::arg("bearings"), nb::arg("points"),
-        "All poses of one instance, validated: a tuple of (R (3,3), t (3,), tangent) per pose.\n"
+        "All poses of one instance, validated: a tuple of (R (3,3), t (3,), multiplicity) per pose\n"
+        "(multiplicity 2 for a tangent solution, else 1).\n"
         "bearings, points: float64 arrays of shape (3,3), rows A, B, C. Raises ValueError\n"
         "for NaN/inf, zero bearings, coincident or collinear points.");
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);

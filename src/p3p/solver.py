@@ -25,6 +25,10 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     fine); zero, NaN or inf vectors and coincident or collinear points raise ValueError.
     A multiple (tangent) solution is returned once with ``multiplicity == 2`` (meaning
     "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities)."""
+    try:  # float64 arrays of shape (3, 3) go straight to the core, which validates them
+        return list(map(Pose._make, _core.solve_one(bearings, points)))
+    except TypeError:
+        pass  # anything else (lists, other dtypes or shapes) is converted and checked here
     try:
         b = np.asarray(bearings, dtype=np.float64)
         X = np.asarray(points, dtype=np.float64)
@@ -33,7 +37,7 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     for name, arr in (("bearings", b), ("points", X)):
         if arr.shape != (3, 3):
             raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
-    return [Pose(R, t, 2 if tangent else 1) for R, t, tangent in _core.solve_one(b, X)]
+    return list(map(Pose._make, _core.solve_one(b, X)))
 
 
 def solve_batch(bearings: Any, points: Any, threads: int | None = None):
