@@ -153,14 +153,19 @@ nb::tuple solve_one(Mat33 bearings, Mat33 points) {
   std::array<bool, 4> tangent{};
   const int n = p3p::solve(b, X, poses, &tangent);
   nb::list out;
+  if (n == 0) return nb::tuple(out);
+  // One buffer (R then t, 12 doubles per pose) owned by one capsule that every array shares.
+  double* buf = new double[12 * n];
+  nb::capsule owner(buf, [](void* p) noexcept { delete[] static_cast<double*>(p); });
   for (int k = 0; k < n; ++k) {
-    double* R = new double[9];
-    double* t = new double[3];
+    double* R = buf + 12 * k;
+    double* t = R + 9;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) R[3 * r + c] = poses[k].R.m[r][c];
       t[r] = poses[k].t[r];
     }
-    out.append(nb::make_tuple(owned(R, {3, 3}), owned(t, {3}), tangent[k] ? 2 : 1));
+    out.append(nb::make_tuple(nb::ndarray<nb::numpy, double>(R, {3, 3}, owner), nb::ndarray<nb::numpy, double>(t, {3}, owner),
+                              tangent[k] ? 2 : 1));
   }
   return nb::tuple(out);
 }
