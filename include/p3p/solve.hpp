@@ -44,9 +44,9 @@
 // solve() first runs the lean path of generic.hpp (the same pencil, one root of the cubic,
 // no escalation; in double for float input), which answers only when its checks certify
 // the instance far from every configuration above where solutions merge or rounding
-// decides; otherwise, and for ddouble, solve_complete() (this file's solver) answers. On random scenes the lean path
-// answers > 99.9% (tests/cpp/test_generic.cpp compares the two on 42,000 random scenes
-// and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
+// decides; otherwise, and for ddouble, solve_complete() (this file's solver) answers. On
+// random scenes the lean path answers > 99.8% (tests/cpp/test_generic.cpp compares the
+// two on 42,000 random scenes and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
 #pragma once
 
 #include <algorithm>
