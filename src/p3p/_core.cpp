@@ -86,10 +86,12 @@ template <class T>
 nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
   const size_t n = bearings.shape(0);
   check_same_n(n, points.shape(0));
+  // Uninitialised here: each worker writes every slot of its own rows (unused ones zero),
+  // so the outputs are touched once, in parallel, outside the GIL.
   int32_t* counts = new int32_t[n];
-  T* R = new T[n * 4 * 9]();
-  T* t = new T[n * 4 * 3]();
-  bool* tangent = new bool[n * 4]();
+  T* R = new T[n * 4 * 9];
+  T* t = new T[n * 4 * 3];
+  bool* tangent = new bool[n * 4];
   const T* bp = bearings.data();
   const T* pp = points.data();
   {
@@ -100,13 +102,14 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
       for (size_t i = begin; i < end; ++i) {
         const int k = p3p::solve(rows_of(bp + 9 * i), rows_of(pp + 9 * i), poses, &tan);
         counts[i] = k;
-        for (int s = 0; s < k; ++s) {
+        for (int s = 0; s < 4; ++s) {
           T* Ro = R + (i * 4 + s) * 9;
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) Ro[3 * r + c] = poses[s].R.m[r][c];
           T* to = t + (i * 4 + s) * 3;
-          for (int r = 0; r < 3; ++r) to[r] = poses[s].t[r];
-          tangent[i * 4 + s] = tan[s];
+          for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) Ro[3 * r + c] = s < k ? poses[s].R.m[r][c] : T(0);
+            to[r] = s < k ? poses[s].t[r] : T(0);
+          }
+          tangent[i * 4 + s] = s < k && tan[s];
         }
       }
     });
