@@ -21,10 +21,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from p3p.derive.ksw import _KSW
 from p3p.derive.singular import Singular
 from p3p.derive.zhou_wang_2016 import COMPLEX_COUNT, PRINTED
 from p3p.exact import cgs
-from p3p.exact.polytext import to_text
+from p3p.exact.polytext import parse, to_text
 
 __all__ = ["Meeting", "zhou_wang_map", "map_markdown"]
 
@@ -47,17 +48,11 @@ class Meeting:
 class _Cells:
     def __init__(self, engine: Singular):
         self.s = engine
-        self._memo: dict = {}
+        self._ksw = _KSW(engine, ("y", "x"), tuple(PARAMETERS), "lp")  # for its emptiness test
 
     def nonempty(self, E: list[str], N: list[str]) -> bool:
-        key = (tuple(sorted(set(E))), tuple(sorted(set(N))))
-        if key not in self._memo:
-            ts = [f"t_{i}" for i in range(len(key[1]))]
-            polys = list(key[0]) + [f"1-t_{i}*({n})" for i, n in enumerate(key[1])]
-            self._memo[key] = bool(polys) and self.s.groebner(polys, ts + PARAMETERS, "dp") != ["1"]
-            if not polys:
-                self._memo[key] = True
-        return self._memo[key]
+        k = self._ksw
+        return k.consistent([parse(e, k.par) for e in E], [parse(n, k.par) for n in N])
 
     def minus(self, cell: tuple[list[str], list[str]], Z: tuple[list[str], list[str]]) -> list[tuple[list[str], list[str]]]:
         E, N = cell
