@@ -1,10 +1,10 @@
 """Certified real-root isolation and exact signs at real algebraic numbers."""
 
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from flint import fmpq, fmpq_poly
 
-from p3p.exact.algebraic import real_root_count, real_roots, sturm_count
+from p3p.exact.algebraic import real_root_count, real_roots
 
 X = fmpq_poly([0, 1])
 
@@ -12,6 +12,10 @@ rationals = st.builds(fmpq, st.integers(-50, 50), st.integers(1, 20))
 
 
 @settings(max_examples=300, deadline=None)
+# Regressions: isolating intervals that shared an endpoint (the Sturm bisection this
+# module used before python-flint's certified roots).
+@example(roots=[fmpq(10, 3), fmpq(23, 7), fmpq(13, 4)], complex_pairs=[(fmpq(2), 2)])
+@example(roots=[fmpq(-1), fmpq(-1, 2), fmpq(-5, 4), fmpq(-11, 9), fmpq(-16, 13)], complex_pairs=[])
 @given(st.lists(rationals, min_size=1, max_size=8, unique=True), st.lists(st.tuples(rationals, st.integers(1, 30)), max_size=2))
 def test_isolation_finds_exactly_the_known_roots(roots, complex_pairs):
     h = fmpq_poly([1])
@@ -20,14 +24,14 @@ def test_isolation_finds_exactly_the_known_roots(roots, complex_pairs):
     for re, im2 in complex_pairs:  # (x - re)^2 + im2 has no real root
         h *= (X - re) ** 2 + im2
     found = real_roots(h)
-    assert len(found) == len(roots) == sturm_count(h)
+    assert len(found) == len(roots) == real_root_count(h)
     for rr, r in zip(found, sorted(roots)):
         assert rr.lo <= r <= rr.hi
     for a, b in zip(found, found[1:]):
         assert a.hi < b.lo
 
 
-def test_clustered_roots_fall_back_to_exact_bisection():
+def test_clustered_roots_are_isolated_apart():
     eps = fmpq(1, 10**30)
     h = (X - 1) * (X - 1 - eps) * (X + 2) * (X * X + 1)
     found = real_roots(h)
@@ -35,12 +39,20 @@ def test_clustered_roots_fall_back_to_exact_bisection():
     assert found[1].lo <= 1 <= found[1].hi and found[2].lo <= 1 + eps <= found[2].hi
 
 
-def test_real_root_count_from_discriminant():
+def test_real_root_count():
     assert real_root_count(X**2 - 2) == 2 and real_root_count(X**2 + 2) == 0
     assert real_root_count(X**3 - X) == 3 and real_root_count(X**3 + X + 1) == 1
     assert real_root_count((X**2 - 2) * (X**2 + 1)) == 2
-    assert real_root_count((X**2 - 2) * (X**2 - 3)) is None  # 0 or 4: Sturm decides
-    assert sturm_count((X**2 - 2) * (X**2 - 3)) == 4 and sturm_count((X**2 + 2) * (X**2 + 3)) == 0
+    assert real_root_count((X**2 - 2) * (X**2 - 3)) == 4 and real_root_count((X**2 + 2) * (X**2 + 3)) == 0
+    assert real_root_count((X - 1) ** 3 * (X + 1)) == 2  # distinct roots
+    assert real_root_count(fmpq_poly([5])) == 0
+
+
+def test_zero_polynomial_is_refused():
+    import pytest
+
+    with pytest.raises(ValueError, match="infinitely many"):
+        real_root_count(fmpq_poly([]))
 
 
 def test_sign_of_is_exact_at_tiny_values():
