@@ -212,10 +212,10 @@ def _circle_point(t: fmpq) -> tuple[fmpq, fmpq]:
 
 
 def _chord_cos2(P, U, V) -> fmpq:
-    from p3p.geometry import _exact_sqrt
+    from p3p.exact.poses import rational_sqrt
 
     du, dv = (U[0] - P[0], U[1] - P[1]), (V[0] - P[0], V[1] - P[1])
-    nn = _exact_sqrt((du[0] ** 2 + du[1] ** 2) * (dv[0] ** 2 + dv[1] ** 2))
+    nn = rational_sqrt((du[0] ** 2 + du[1] ** 2) * (dv[0] ** 2 + dv[1] ** 2))
     return 2 * (du[0] * dv[0] + du[1] * dv[1]) / nn
 
 

@@ -1,13 +1,12 @@
-"""Geometry at the boundary: pixels to bearings, correspondences to parameters, solutions to poses.
+"""The float boundary: validation, pixels to bearings, correspondences to parameters, Pose.
 
 Conventions (README, docs/conventions.md): rows 0, 1, 2 are A, B, C; a pose is
 ``cam_from_world``, ``lambda_i * x_i = R @ X_i + t`` with ``lambda_i > 0``; bearings
 are normalised to unit length here (any non-zero length is accepted).
 
-``exact_poses`` gives the ground truth of a float instance: the float bearings and
-points are taken at their exact rational values, the two conics are formed from
-them directly (never from rounded p, q, r), solved exactly, and each pose is
-evaluated in interval arithmetic and rounded once, to about 1e-16.
+The exact ground truth of a float instance (``exact_poses``, ``exact_pose_count``,
+``exact_params_from_correspondences``) is computed by :mod:`p3p.exact.poses`; this module
+only validates the arrays and hands over their exact rational values.
 """
 
 from __future__ import annotations
@@ -15,11 +14,10 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 import numpy as np
-from flint import arb, ctx, fmpq, fmpz
+from flint import fmpq
 
 from p3p import _core
-from p3p.exact.conics import Conic, intersect_conics
-from p3p.exact.oracle import physical_solutions_of
+from p3p.exact import poses as exact
 from p3p.exact.system import Params, to_rational
 
 __all__ = [
@@ -33,6 +31,7 @@ __all__ = [
     "exact_pose_count",
     "check_bearings",
     "check_points",
+    "rational_rows",
 ]
 
 
@@ -80,6 +79,11 @@ def quaternion_from_rotation(R: np.ndarray) -> np.ndarray:
     return q if q[0] >= 0 else -q
 
 
+#: Collinear to working precision: the sine of the angle at A below 1e-14 (~50 ulps, what
+#: the rounding of the coordinates alone can produce); the C++ binding uses the same bound.
+COLLINEAR_SINE = 1e-14
+
+
 class FloatParams(NamedTuple):
     """P3P parameters in floating point, and the coplanarity term p^2+q^2+r^2-pqr-4."""
 
@@ -121,7 +125,7 @@ def check_points(points: Any) -> np.ndarray:
             raise ValueError(f"world points {'ABC'[i]} and {'ABC'[j]} coincide")
     normal = np.cross(arr[1] - arr[0], arr[2] - arr[0])
     scale = np.linalg.norm(arr[1] - arr[0]) * np.linalg.norm(arr[2] - arr[0])
-    if np.linalg.norm(normal) <= 1e-14 * scale:
+    if np.linalg.norm(normal) <= COLLINEAR_SINE * scale:
         raise ValueError("world points A, B, C are collinear")
     return arr
 
@@ -151,79 +155,30 @@ def params_from_correspondences(bearings: Any, points: Any) -> FloatParams:
     return FloatParams(*(float(v) for v in out[0]))
 
 
-def _rational_rows(values: Any, name: str) -> list[list[fmpq]]:
-    rows = [[to_rational(v, f"{name}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(values)]
+def rational_rows(values: Any, name: str) -> list[list[fmpq]]:
+    """Three rows of three exact rationals (floats at their exact binary value)."""
+    try:
+        rows = [[to_rational(v, f"{name}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(values)]
+    except TypeError as exc:
+        raise ValueError(f"{name} must be 3 rows of 3 numbers: {exc}") from None
     if len(rows) != 3 or any(len(r) != 3 for r in rows):
         raise ValueError(f"{name} must be 3 rows of 3 numbers")
     return rows
 
 
-def _dot(u, v):
-    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-
-
-def _sub(u, v):
-    return [u[0] - v[0], u[1] - v[1], u[2] - v[2]]
-
-
-def _exact_sqrt(v: fmpq) -> fmpq | None:
-    """The rational square root of v if it has one, else None."""
-    n, d = fmpz(v.p), fmpz(v.q)
-    rn, rd = n.isqrt(), d.isqrt()
-    return fmpq(rn, rd) if rn * rn == n and rd * rd == d else None
+def _as_rows(values: Any, name: str) -> list[list[fmpq]]:
+    return rational_rows(np.asarray(values, dtype=object).tolist(), name)
 
 
 def exact_params_from_correspondences(bearings: Any, points: Any) -> Params:
     """Exact rational parameters of rational bearings and points.
 
-    Bearings need not be unit, but ``2 x_i.x_j / (|x_i| |x_j|)`` must be rational:
-    each product of squared norms ``|x_i|^2 |x_j|^2`` must be a rational square (true
-    for exactly unit rational bearings). Otherwise p, q, r are irrational and a
-    ValueError says so; :func:`exact_poses` solves such instances exactly anyway.
+    Bearings need not be unit, but ``2 x_i.x_j / (|x_i| |x_j|)`` must be rational: each
+    product of squared norms ``|x_i|^2 |x_j|^2`` must be a rational square (true for exactly
+    unit rational bearings). Otherwise p, q, r are irrational and a ValueError says so;
+    :func:`exact_poses` solves such instances exactly anyway.
     """
-    v = _rational_rows(bearings, "bearings")
-    X = _rational_rows(points, "points")
-    n = [_dot(vi, vi) for vi in v]
-    if any(ni == 0 for ni in n):
-        raise ValueError("a bearing is the zero vector")
-    d_ab = _dot(_sub(X[1], X[0]), _sub(X[1], X[0]))
-    if d_ab == 0:
-        raise ValueError("world points A and B coincide")
-    cos2 = []
-    for i, j in ((1, 2), (0, 2), (0, 1)):
-        root = _exact_sqrt(n[i] * n[j])
-        if root is None:
-            raise ValueError(
-                f"|x_{'ABC'[i]}|^2 |x_{'ABC'[j]}|^2 = {n[i] * n[j]} is not a rational square: "
-                "the cosine is irrational; use exact_poses for such input"
-            )
-        cos2.append(2 * _dot(v[i], v[j]) / root)
-    a = _dot(_sub(X[2], X[1]), _sub(X[2], X[1])) / d_ab
-    b = _dot(_sub(X[2], X[0]), _sub(X[2], X[0])) / d_ab
-    return Params(a, b, *cos2)
-
-
-def _frame(p0, p1, p2, sqrt):
-    """Orthonormal frame (e1, e2, e3) of a triangle: e1 along p0->p1, e2 in the plane."""
-    e1 = _sub(p1, p0)
-    n1 = sqrt(_dot(e1, e1))
-    e1 = [c / n1 for c in e1]
-    w = _sub(p2, p0)
-    proj = _dot(w, e1)
-    e2 = [w[k] - proj * e1[k] for k in range(3)]
-    n2 = sqrt(_dot(e2, e2))
-    e2 = [c / n2 for c in e2]
-    e3 = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
-    return e1, e2, e3
-
-
-def _pose_from_camera_points(cam_pts, world_pts, sqrt):
-    """R, t with ``cam = R world + t`` for congruent triangles (R from the two frames)."""
-    F = _frame(*cam_pts, sqrt)
-    E = _frame(*world_pts, sqrt)
-    R = [[sum(F[k][i] * E[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-    t = [cam_pts[0][i] - sum(R[i][j] * world_pts[0][j] for j in range(3)) for i in range(3)]
-    return R, t
+    return exact.params_of_instance(_as_rows(bearings, "bearings"), _as_rows(points, "points"))
 
 
 def poses_from_solutions(bearings: Any, points: Any, solutions) -> list[Pose]:
@@ -242,41 +197,15 @@ def poses_from_solutions(bearings: Any, points: Any, solutions) -> list[Pose]:
             raise ValueError(f"solution (x={x}, y={y}) is not physical: x and y must be > 0")
         lam_c = np.linalg.norm(X[2] - X[0]) / np.linalg.norm(x * u[0] - u[2])
         cam = [x * lam_c * u[0], y * lam_c * u[1], lam_c * u[2]]
-        R, t = _pose_from_camera_points([list(c) for c in cam], [list(p) for p in X], np.sqrt)
+        R, t = exact.pose_from_camera_points([list(c) for c in cam], [list(p) for p in X], np.sqrt)
         out.append(Pose(np.array(R, dtype=float), np.array(t, dtype=float), mult))
     return out
 
 
-def raw_conics(v: list[list[fmpq]], X: list[list[fmpq]]) -> tuple[Conic, Conic]:
-    """The P3P conics of unnormalised bearings ``v`` and points ``X``, exactly.
-
-    With camera points ``mu_i v_i``, ``x = mu_A/mu_C`` and ``y = mu_B/mu_C``, the three
-    distance equations ``|mu_i v_i - mu_j v_j|^2 = d_ij`` less the scale ``mu_C^2`` are
-    ``F1 = d_AB |y v_B - v_C|^2 - d_BC |x v_A - y v_B|^2`` and
-    ``F2 = d_AB |x v_A - v_C|^2 - d_AC |x v_A - y v_B|^2``. For unit bearings,
-    ``F1 / d_AB`` and ``F2 / d_AB`` are p1 and p2.
-    """
-    nA, nB, nC = (_dot(vi, vi) for vi in v)
-    mAB, mBC, mAC = _dot(v[0], v[1]), _dot(v[1], v[2]), _dot(v[0], v[2])
-    d_ab = _dot(_sub(X[1], X[0]), _sub(X[1], X[0]))
-    d_bc = _dot(_sub(X[2], X[1]), _sub(X[2], X[1]))
-    d_ac = _dot(_sub(X[2], X[0]), _sub(X[2], X[0]))
-    zero = fmpq(0)
-    f1 = Conic(d_ab * nC, zero, -2 * d_ab * mBC, -d_bc * nA, 2 * d_bc * mAB, (d_ab - d_bc) * nB)
-    f2 = Conic(d_ab * nC, -2 * d_ab * mAC, zero, (d_ab - d_ac) * nA, 2 * d_ac * mAB, -d_ac * nB)
-    return f1, f2
-
-
-def _exact_physical_solutions(bearings: Any, points: Any):
+def _checked_rows(bearings: Any, points: Any) -> tuple[list[list[fmpq]], list[list[fmpq]]]:
     check_bearings(bearings)
     check_points(points)
-    v = _rational_rows(np.asarray(bearings, dtype=object).tolist(), "bearings")
-    X = _rational_rows(np.asarray(points, dtype=object).tolist(), "points")
-    inter = intersect_conics(*raw_conics(v, X))
-    if inter.infinite:
-        raise ValueError("the instance has infinitely many solutions (camera on a critical curve in the plane ABC)")
-    solutions, _ = physical_solutions_of(inter)
-    return v, X, solutions
+    return _as_rows(bearings, "bearings"), _as_rows(points, "points")
 
 
 def exact_pose_count(bearings: Any, points: Any) -> int:
@@ -285,7 +214,7 @@ def exact_pose_count(bearings: Any, points: Any) -> int:
     Like :func:`exact_poses` without computing the poses: the data are taken at their
     exact rational values. Raises ValueError for infinitely many solutions.
     """
-    return len(_exact_physical_solutions(bearings, points)[2])
+    return exact.pose_count(*_checked_rows(bearings, points))
 
 
 def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
@@ -296,19 +225,4 @@ def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
     in interval arithmetic at ``bits`` bits before rounding to float64. Raises
     ValueError if the instance has infinitely many solutions.
     """
-    v, X, solutions = _exact_physical_solutions(bearings, points)
-    poses = []
-    with ctx.workprec(bits + 40):
-        va = [[arb(c) for c in row] for row in v]
-        Xa = [[arb(c) for c in row] for row in X]
-        d_ac = _dot(_sub(Xa[2], Xa[0]), _sub(Xa[2], Xa[0]))
-        for sol in solutions:
-            bx, by = sol.point.refine(bits)
-            diff = [bx * va[0][k] - va[2][k] for k in range(3)]
-            mu_c = (d_ac / _dot(diff, diff)).sqrt()
-            cam = [[bx * mu_c * c for c in va[0]], [by * mu_c * c for c in va[1]], [mu_c * c for c in va[2]]]
-            R, t = _pose_from_camera_points(cam, Xa, lambda z: z.sqrt())
-            Rf = np.array([[float(c.mid()) for c in row] for row in R])
-            tf = np.array([float(c.mid()) for c in t])
-            poses.append(Pose(Rf, tf, sol.multiplicity))
-    return poses
+    return [Pose(np.array(R), np.array(t), m) for R, t, m in exact.poses(*_checked_rows(bearings, points), bits)]
