@@ -26,26 +26,26 @@ from p3p.exact.system import P1_TEXT, P2_TEXT, Params
 BRANCHES = cgs.branches()
 SAMPLED = [b for b in BRANCHES if cgs.sample_branch(b, random.Random(0)) is not None]
 _XY = fmpz_mpoly_ctx.get(("y", "x"), "lex")  # y > x, as in the CGS
-_PAR = cgs._PAR
+_PAR = cgs.PARAMETER_RING
 
 
 def _members(point):
     """Branches and no-solution sets containing ``point`` (all of them, not the first)."""
-    brs, empty, _ = cgs._load()
+    brs, empty, _ = cgs.load()
     return [b.index for b in brs if b.contains(point)], sum(e.contains(point) for e in empty)
 
 
 def _check_point(point, branch=None):
     hits, empties = _members(point)
     assert len(hits) + empties == 1, (point, hits, empties)
-    located = cgs.locate(point)
+    located = cgs.locate(Params.unchecked(*point))
     if branch is not None:
         assert located is branch
     res = count_physical_solutions(Params.unchecked(*point))
     if isinstance(located, str):
         assert located == cgs.NO_SOLUTION and res.complex_count == 0
         return
-    counted = cgs.cgs_count(point)
+    counted = cgs.cgs_count(Params.unchecked(*point))
     assert res.complex_count == located.complex_count, point
     assert counted.count == res.count, (point, counted, res)
     assert counted.multiplicities == sorted(res.multiplicities, reverse=True), point
@@ -77,7 +77,7 @@ def _system_at(point):
     """p1 and p2 at ``point``, as integer polynomials in y, x."""
     out = []
     for text in (P1_TEXT, P2_TEXT):
-        g = parse(text, cgs._FULL).subs(dict(zip("abpqr", point)))
+        g = parse(text, cgs.FULL_RING).subs(dict(zip("abpqr", point)))
         terms = {(int(e[0]), int(e[1])): c for e, c in zip(g.monoms(), g.coeffs())}
         out.append(_integral(terms))
     return out
@@ -155,18 +155,19 @@ def test_zhou_wang_branch_5_is_ours():
         p = fmpq(rng.randint(-40, 40), rng.randint(1, 20))
         b = p * p / 4
         pt = (1 - b, b, p, fmpq(rng.randint(-40, 40), rng.randint(1, 20)), fmpq(0))
-        if pt[0] == 0 or b == 0 or cgs.locate(pt) == cgs.OUTSIDE_S:
+        if pt[0] == 0 or b == 0 or cgs.locate(Params.unchecked(*pt)) == cgs.OUTSIDE_S:
             continue
         assert _zhou_wang_printed_branch(pt) == [5]
-        assert cgs.branch_of(pt) == 5
+        assert cgs.branch_of(Params.unchecked(*pt)) == 5
         _check_point(pt)
 
 
-def test_20000_main_branch_points_and_near_its_walls():
+def test_5000_main_branch_points_and_near_its_walls():
+    # bench/cgs_bench.py compares the CGS count with the oracle on further random points.
     rng = random.Random(8)
     done = 0
     walls = [b for b in SAMPLED if b.E]
-    while done < 20000:
+    while done < 5000:
         if done % 2:
             pt = tuple(fmpq(rng.randint(1, 300), rng.randint(1, 100)) for _ in range(2)) + tuple(
                 fmpq(rng.randint(-200, 200), rng.randint(1, 100)) for _ in range(3)
@@ -176,7 +177,7 @@ def test_20000_main_branch_points_and_near_its_walls():
             i = rng.randrange(5)
             step = fmpq(rng.choice([-1, 1]), 10 ** rng.randint(3, 12))
             pt = tuple(v + step if k == i else v for k, v in enumerate(wall))
-        if cgs.locate(pt) == cgs.OUTSIDE_S:
+        if cgs.locate(Params.unchecked(*pt)) == cgs.OUTSIDE_S:
             continue
         _check_point(pt)
         done += 1
@@ -194,7 +195,7 @@ def test_families_from_the_oracle_suite():
 
 
 def test_outside_s_and_errors():
-    assert cgs.branch_of((0, 1, 0, 1, 0)) == cgs.OUTSIDE_S  # a = 0
+    assert cgs.branch_of(Params.unchecked(0, 1, 0, 1, 0)) == cgs.OUTSIDE_S  # a = 0 (algebraic point)
     assert cgs.branch_of((1, 1, 2, 2, 2)) == cgs.OUTSIDE_S  # coplanar: 4+4+4-8-4 = 0
     with pytest.raises(ValueError, match="outside"):
         cgs.count_by_cgs((1, 1, 2, 2, 2))
@@ -205,7 +206,7 @@ def test_outside_s_and_errors():
 
 
 def test_points_of_the_no_solution_sets_have_no_complex_solution():
-    _, empty, _ = cgs._load()
+    _, empty, _ = cgs.load()
     rng = random.Random(9)
     sampled = 0
     for e in empty:
@@ -219,7 +220,7 @@ def test_points_of_the_no_solution_sets_have_no_complex_solution():
             if pt is None:
                 continue
             sampled += 1
-            assert cgs.locate(pt) == cgs.NO_SOLUTION
+            assert cgs.locate(Params.unchecked(*pt)) == cgs.NO_SOLUTION
             assert count_physical_solutions(Params.unchecked(*pt)).complex_count == 0
     assert sampled >= 40
 
@@ -237,7 +238,7 @@ def _on_axis_points(rng, axis: str):
             b, (a, q, r) = s * s, other
             p = (1 - a) / s + s
         pt = (a, b, p, q, r)
-        if cgs.locate(pt) != cgs.OUTSIDE_S:
+        if cgs.locate(Params.unchecked(*pt)) != cgs.OUTSIDE_S:
             return pt
 
 

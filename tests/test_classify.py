@@ -35,10 +35,44 @@ def test_instance_with_rational_cosines():
 
 
 def test_algebraic_points_outside_the_geometric_box():
-    # a CGS is over C: b < 0 or |p| > 2 is still classified (against the oracle on Params.unchecked).
-    c = p3p.classify((2, -1, 3, "1/2", "1/3"))
-    assert c.params == Params.unchecked(2, -1, 3, "1/2", "1/3")
-    assert c.count == p3p.count_physical_solutions(c.params).count
+    # a CGS is over C: b < 0 or |p| > 2 is classified when asked for explicitly (Params.unchecked).
+    point = Params.unchecked(2, -1, 3, "1/2", "1/3")
+    c = p3p.classify(point)
+    assert c.params == point
+    assert c.count == p3p.count_physical_solutions(point).count == p3p.classify(point, method="oracle").count
+
+
+BAD_PARAMETERS = [
+    ((-1, 1, 1, 1, 1), "a must be > 0"),
+    ((1, 0, 1, 1, 1), "b must be > 0"),
+    ((1, 1, -3, 1, 1), "p must lie in"),
+    ((1, 1, 1, "5/2", 1), "q must lie in"),
+    ((1, 1, 1, 1, 2.5), "r must lie in"),
+    ((1, 1, float("nan"), 1, 1), "p must be finite"),
+    ((1, 1, "x", 1, 1), "p must be a rational"),
+    ((1, 1, 1, 1), "five parameters"),
+    ({"a": 1, "b": 1, "p": 1, "q": 1}, "missing"),
+]
+
+
+@pytest.mark.parametrize("values, message", BAD_PARAMETERS)
+def test_every_entry_point_raises_value_error_naming_the_argument(values, message):
+    from p3p.exact import cgs
+
+    entry_points = [
+        p3p.classify,
+        lambda v: p3p.classify(v, method="oracle"),
+        p3p.count_physical_solutions,
+        p3p.Params.of,
+        cgs.branch_of,
+        cgs.count_by_cgs,
+        cgs.cgs_count,
+        cgs.complex_count,
+        cgs.locate,
+    ]
+    for entry in entry_points:
+        with pytest.raises(ValueError, match=message):
+            entry(values)
 
 
 def test_errors():

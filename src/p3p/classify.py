@@ -56,13 +56,9 @@ class Classification:
 def _params_of(obj: Any) -> Params:
     if isinstance(obj, tuple) and len(obj) == 2 and all(np.shape(o) == (3, 3) for o in obj):
         return exact_params_from_correspondences(*obj)
-    if isinstance(obj, Params):
-        return obj
-    try:
-        return Params.of(obj)
-    except ValueError:
-        # Outside the geometric range (a CGS is over C): classify the algebraic instance.
-        return Params.unchecked(*cgs.rational_point(obj))
+    # The one parser: out-of-range values raise ValueError naming the argument. An explicit
+    # Params.unchecked(...) (an algebraic point outside the geometric range) passes as is.
+    return Params.of(obj)
 
 
 def classify(params_or_instance: Any, method: str = "cgs") -> Classification:

@@ -26,8 +26,14 @@ by exact counts of roots of f under sign conditions (:func:`~p3p.exact.sequences
 8
 >>> count_by_cgs({"a": 1, "b": 2, "p": "7/5", "q": "1/2", "r": "1/2"})
 2
->>> branch_of({"a": 1, "b": 1, "p": 0, "q": 1, "r": 0}), branch_of({"a": 0, "b": 1, "p": 0, "q": 1, "r": 0})
+>>> branch_of({"a": 1, "b": 1, "p": 0, "q": 1, "r": 0}), branch_of({"a": 1, "b": 1, "p": 2, "q": 2, "r": 2})
 (11, 'outside S')
+>>> branch_of(Params.unchecked(0, 1, 0, 1, 0))    # an algebraic point (a = 0), asked for explicitly
+'outside S'
+>>> branch_of((0, 1, 0, 1, 0))
+Traceback (most recent call last):
+...
+ValueError: a must be > 0 (a squared length ratio), got 0
 """
 
 from __future__ import annotations
@@ -37,13 +43,13 @@ import random
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p.exact.polytext import parse
 from p3p.exact.sequences import card_signs, proposition_3_7_with_lists, rsgdl, without_roots_of
-from p3p.exact.system import Params, to_rational
+from p3p.exact.system import Params
 
 __all__ = [
     "Branch",
@@ -51,13 +57,16 @@ __all__ = [
     "NO_SOLUTION",
     "OUTSIDE_S",
     "branches",
+    "EmptyCell",
+    "FULL_RING",
+    "PARAMETER_RING",
+    "load",
     "branch_of",
     "locate",
     "complex_count",
     "count_by_cgs",
     "cgs_count",
     "specialize",
-    "rational_point",
     "sample_branch",
     "rational_roots",
     "univariate",
@@ -91,7 +100,7 @@ class Branch:
 
 
 @dataclass(frozen=True)
-class _Empty:
+class EmptyCell:
     """Parameters of S with no complex solution: V(E) \\ V(N), where some of nonzero_any is non-zero."""
 
     E: tuple[fmpq_mpoly, ...]
@@ -107,14 +116,15 @@ class _Empty:
         )
 
 
-_PAR = fmpq_mpoly_ctx.get(_PARAMS, "degrevlex")
-_FULL = fmpq_mpoly_ctx.get(("y", "x") + _PARAMS, "lex")
+PARAMETER_RING = fmpq_mpoly_ctx.get(_PARAMS, "degrevlex")
+FULL_RING = fmpq_mpoly_ctx.get(("y", "x") + _PARAMS, "lex")
 
 
 @lru_cache(maxsize=1)
-def _load() -> tuple[tuple[Branch, ...], tuple[_Empty, ...], tuple[fmpq_mpoly, ...]]:
+def load() -> tuple[tuple[Branch, ...], tuple[EmptyCell, ...], tuple[fmpq_mpoly, ...]]:
+    """The derived table: (branches, cells with no complex solution, the conditions defining S)."""
     data = json.loads(DATA.read_text())
-    par = lambda ts: tuple(parse(t, _PAR) for t in ts)  # noqa: E731
+    par = lambda ts: tuple(parse(t, PARAMETER_RING) for t in ts)  # noqa: E731
     out = tuple(
         Branch(
             index=b["index"],
@@ -122,46 +132,38 @@ def _load() -> tuple[tuple[Branch, ...], tuple[_Empty, ...], tuple[fmpq_mpoly, .
             complex_count=b["complex_count"],
             E=par(b["E"]),
             N=par(b["N"]),
-            G=tuple(parse(t, _FULL) for t in b["G"]),
+            G=tuple(parse(t, FULL_RING) for t in b["G"]),
             leading_monomials=tuple(tuple(m) for m in b["leading_monomials"]),
             samples=tuple(b["samples"]),
         )
         for b in data["branches"]
     )
-    empty = tuple(_Empty(par(e["E"]), par(e["N"]), par(e["nonzero_any"]), tuple(e["samples"])) for e in data["empty"])
+    empty = tuple(EmptyCell(par(e["E"]), par(e["N"]), par(e["nonzero_any"]), tuple(e["samples"])) for e in data["empty"])
     return out, empty, par(data["nonzero"])
 
 
 @lru_cache(maxsize=1)
 def _by_dimension() -> tuple[Branch, ...]:
     """The branches, fewest equations first: where generic input is found first."""
-    return tuple(sorted(_load()[0], key=lambda b: len(b.E)))
+    return tuple(sorted(load()[0], key=lambda b: len(b.E)))
 
 
 def branches() -> tuple[Branch, ...]:
     """The branches with complex solutions, in derive/'s order."""
-    return _load()[0]
-
-
-def rational_point(params: Any) -> tuple[fmpq, ...]:
-    """Five exact rationals from a Params, mapping or sequence (any values: a CGS is over C)."""
-    if isinstance(params, Params):
-        return params.as_tuple()
-    if isinstance(params, Mapping):
-        missing = [k for k in _PARAMS if k not in params]
-        if missing or len(params) != 5:
-            raise ValueError(f"parameters need exactly the keys a, b, p, q, r; missing {missing}")
-        return tuple(to_rational(params[k], k) for k in _PARAMS)
-    vals = tuple(params)
-    if len(vals) != 5:
-        raise ValueError(f"expected five parameters (a, b, p, q, r), got {len(vals)}")
-    return tuple(to_rational(v, k) for v, k in zip(vals, _PARAMS))
+    return load()[0]
 
 
 def locate(params: Any) -> Branch | str:
-    """Our branch containing ``params``, or ``"no complex solution"`` / ``"outside S"``."""
-    pt = rational_point(params)
-    brs, empty, nonzero = _load()
+    """Our branch containing ``params``, or ``"no complex solution"`` / ``"outside S"``.
+
+    ``params`` goes through :meth:`Params.of` (out of range: ValueError); an algebraic point
+    outside the geometric range is located when given as ``Params.unchecked(...)``.
+    """
+    return _locate_point(Params.of(params).as_tuple())
+
+
+def _locate_point(pt: tuple[fmpq, ...]) -> Branch | str:
+    brs, empty, nonzero = load()
     if any(n(*pt) == 0 for n in nonzero):
         return OUTSIDE_S
     for b in _by_dimension():  # disjoint (tests/test_cgs.py checks it): the first hit is the one
@@ -198,7 +200,7 @@ def _grouped(index: int) -> tuple[tuple[tuple[tuple[int, int], fmpq_mpoly], ...]
         parts: dict[tuple[int, int], dict] = {}
         for exps, c in zip(g.monoms(), g.coeffs()):
             parts.setdefault((int(exps[0]), int(exps[1])), {})[tuple(exps[2:])] = c
-        out.append(tuple((k, _PAR.from_dict(v)) for k, v in parts.items()))
+        out.append(tuple((k, PARAMETER_RING.from_dict(v)) for k, v in parts.items()))
     return tuple(out)
 
 
@@ -286,8 +288,8 @@ def _count_quadratic(f, c2, c1, c0, out_lists) -> tuple[int, list[int]]:
 
 def cgs_count(params: Any) -> CGSCount:
     """Distinct real positive solutions by the CGS method, with multiplicities and sign lists."""
-    pt = rational_point(params)
-    b = locate(pt)
+    pt = Params.of(params).as_tuple()
+    b = _locate_point(pt)
     if b == OUTSIDE_S:
         raise ValueError("outside Zhou & Wang's parameter set S (a = 0, b = 0 or coplanar): use count_physical_solutions")
     if b == NO_SOLUTION:
@@ -381,7 +383,7 @@ def sample_branch(branch, rng: random.Random, tries: int = 200, height: int = 12
         return None
     for _ in range(tries):
         recipe = rng.choice(branch.samples)
-        rels = {v: parse(t, _PAR) for v, t in recipe["relations"].items()}
+        rels = {v: parse(t, PARAMETER_RING) for v, t in recipe["relations"].items()}
         vals: dict[str, fmpq] = {}
         for v in recipe["free"]:
             if draw is not None:
