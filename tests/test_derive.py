@@ -15,7 +15,7 @@ from flint import fmpq, fmpq_mpoly_ctx
 from p3p.derive.singular import Singular, SingularError, find_singular
 from p3p.exact import cgs
 from p3p.exact.polytext import parse, to_text
-from p3p.exact.system import P1_TEXT, P2_TEXT
+from p3p.exact.system import P1_TEXT, P2_TEXT, Params
 
 try:
     find_singular()
@@ -33,11 +33,36 @@ def singular():
         yield s
 
 
-def test_singular_session_reports_errors(singular):
+def test_singular_process_reports_errors(singular):
     assert singular.groebner(["a^2-1", "a-1"], ["a"], "dp") == ["a-1"]
     assert singular.groebner(["a", "a-1"], ["a"], "dp") == ["1"]
     with pytest.raises(SingularError, match="not defined"):
         singular.groebner(["a+zz"], ["a"], "dp")
+    assert singular.groebner(["a^2-1", "a-1"], ["a"], "dp") == ["a-1"]  # a fresh process answers
+
+
+def test_singular_request_that_never_completes_is_killed():
+    import time
+
+    with Singular(timeout=3) as s:
+        for script in ("ring R = 0, (x), dp; int k; for (k = 1; k < 3; k++) { print(k);", 'print("abc);'):
+            start = time.monotonic()
+            with pytest.raises(SingularError, match="did not finish within 3 s"):
+                s.run(script)
+            assert time.monotonic() - start < 10
+        assert s.groebner(["x^2-1"], ["x"], "dp") == ["x^2-1"]
+
+
+def test_singular_close_ends_the_process():
+    import os
+
+    s = Singular()
+    s.groebner(["x"], ["x"], "dp")
+    pid = s.pid
+    s.close()
+    assert s.pid is None
+    with pytest.raises(ProcessLookupError):
+        os.kill(pid, 0)
 
 
 def test_rederivation_gives_the_committed_file_byte_for_byte(tmp_path, singular):
@@ -161,7 +186,7 @@ def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
     from p3p.derive.zero_decomposition import FILENAME as ZD
 
     comps = json.loads((cgs.DATA.parent / ZD).read_text())["components"]
-    par = cgs._PAR
+    par = cgs.PARAMETER_RING
     rng = random.Random(11)
     checked = 0
     for br in cgs.branches():
@@ -196,7 +221,7 @@ def test_zero_decomposition_has_the_zeros_of_p1_p2(singular):
 def test_zhou_wang_map_is_the_committed_table(singular):
     from pathlib import Path
 
-    from p3p.derive.ksw import _KSW
+    from p3p.derive.ksw import KSW
     from p3p.derive.zhou_wang_2016 import PRINTED, WALLS
     from p3p.derive.zhou_wang_map import map_markdown, zhou_wang_map
 
@@ -207,7 +232,7 @@ def test_zhou_wang_map_is_the_committed_table(singular):
     assert sorted((m.theirs, m.ours) for m in meetings) == [(k, k) for k in range(1, 14)]
     assert all(m.equal is (True if m.theirs in PRINTED else None) for m in meetings)
     # Their 1 and 3 (E corrupted in print): their printed non-zero conditions hold on ours.
-    k = _KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
+    k = KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
     br = {b.index: b for b in cgs.branches()}
     for j in (1, 3):
         E, N = [parse(to_text(e), k.par) for e in br[j].E], [parse(to_text(n), k.par) for n in br[j].N]
@@ -231,9 +256,10 @@ def _ksw_branch(b, k):
 def test_their_branches_1_2_and_5_6_admit_one_basis(pair, singular):
     """Evidence for docs/errata.md: Zhou & Wang's system, whose partition ours follows, is
     not the coarsest — one verified basis serves their 1 ∪ 2 and their 5 ∪ 6."""
-    from p3p.derive.ksw import CGS, _KSW, merge_branches
+    from p3p.derive.ksw import CGS, KSW
+    from p3p.derive.refine import merge_branches
 
-    k = _KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
+    k = KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
     br = {b.index: b for b in cgs.branches()}
     system = CGS(("y", "x"), ("a", "b", "p", "q", "r"), [_ksw_branch(br[i], k) for i in pair], [])
     merge_branches(system, singular, [P1_TEXT, P2_TEXT])
@@ -245,9 +271,9 @@ def test_cut_and_merge_reproduce_their_bases_3_and_4(singular):
     tree's q = 0 branch) has their walls p and a r² − p² − 4a + 4 as its y-member's leading
     coefficient; our 4 (the cut-off part merged with the tree's p = q = 0, a = b − 1 branch)
     has their g₄ = (a − b − 1) r y + (b r² − 2a − 2b + 2) x."""
-    from p3p.derive.ksw import _KSW
+    from p3p.derive.ksw import KSW
 
-    k = _KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
+    k = KSW(singular, ("y", "x"), ("a", "b", "p", "q", "r"), "lp")
     br = {b.index: b for b in cgs.branches()}
     y3 = next(g for g, lm in zip(br[3].G, br[3].leading_monomials) if tuple(lm) == (1, 0))
     assert sorted(to_text(f) for f in k.factors(k.split_x(parse(to_text(y3), k.full))[1])) == ["a*r^2-p^2-4*a+4", "p"]
@@ -257,14 +283,14 @@ def test_cut_and_merge_reproduce_their_bases_3_and_4(singular):
 
 def test_a_point_of_zhou_wang_4_is_in_our_4():
     # (1, 9, 0, 0, 3): p = q = 0 and a b r^2 = (a + b - 1)^2 with Zhou & Wang's N_4 non-zero
-    # (session 3's CGS had it in its branch 3).
+    # (a CGS not held to their partition puts it in its branch 3).
     from p3p.derive.zhou_wang_2016 import PRINTED
 
     pt = (fmpq(1), fmpq(9), fmpq(0), fmpq(0), fmpq(3))
     ctx = fmpq_mpoly_ctx.get(("a", "b", "p", "q", "r"), "lex")
     E4, N4 = PRINTED[4]
     assert all(parse(e, ctx)(*pt) == 0 for e in E4) and all(parse(n, ctx)(*pt) != 0 for n in N4)
-    assert cgs.locate(pt).index == 4
+    assert cgs.locate(Params.unchecked(*pt)).index == 4
 
 
 def test_their_f1_with_content_and_its_misprint(singular):

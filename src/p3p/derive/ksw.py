@@ -39,9 +39,10 @@ __all__ = [
     "EmptyBranch",
     "CGS",
     "comprehensive_groebner_system",
-    "cut_branches",
-    "merge_branches",
+    "KSW",
+    "sort_key",
     "normalized",
+    "show",
     "standard_monomial_count",
 ]
 
@@ -62,7 +63,7 @@ def normalized(f: fmpq_mpoly) -> fmpq_mpoly:
     return f * scale
 
 
-def _sort_key(f: fmpq_mpoly) -> tuple:
+def sort_key(f: fmpq_mpoly) -> tuple:
     return (f.total_degree(), len(f.coeffs()), to_text(f))
 
 
@@ -121,7 +122,9 @@ class CGS:
     tree: list[str] = field(default_factory=list)
 
 
-class _KSW:
+class KSW:
+    """The KSW engine over one Singular process: conversions, Gröbner calls, emptiness tests, PGBMain."""
+
     def __init__(self, engine: Singular, X: tuple[str, ...], U: tuple[str, ...], x_order: str, trace=None):
         self.s = engine
         self.trace = trace
@@ -178,7 +181,7 @@ class _KSW:
         out = self.s.closure([to_text(e) for e in E], [to_text(n) for n in N], list(self.U))
         if out == ["1"]:
             return None
-        return sorted((normalized(parse(t, self.par)) for t in out), key=_sort_key)
+        return sorted((normalized(parse(t, self.par)) for t in out), key=sort_key)
 
     def consistent(self, E: list[fmpq_mpoly], N: list[fmpq_mpoly]) -> bool:
         """Whether ``V(E) \\ V(N)`` (all of N non-zero) has a complex point."""
@@ -198,13 +201,13 @@ class _KSW:
     def run(self, E, N, F, out: CGS, depth: int = 0) -> None:
         indent = "  " * depth
         if self.trace:
-            self.trace(f"{indent}visit E={_show(E)} N={_show(N)}")
+            self.trace(f"{indent}visit E={show(E)} N={show(N)}")
         if not self.consistent(E, N):
             return
         G = self.groebner_full(F + [self.to_full(e) for e in E])
         if any(g.is_constant() and not g.is_zero() for g in G):
             out.empty.append(EmptyBranch(E, N, []))
-            self.tree.append(f"{indent}E={_show(E)}  N+={_show(N)}: no solution")
+            self.tree.append(f"{indent}E={show(E)}  N+={show(N)}: no solution")
             return
         nx = len(self.X)
         Gr_raw = [self.to_par(g) for g in G if all(all(e == 0 for e in m[:nx]) for m in g.monoms())]
@@ -212,7 +215,7 @@ class _KSW:
         Gr = self.closure(Gr_raw, N)
         if Gr is None:  # V(G_r) \ V(N) is empty: nowhere in V(E) \ V(N) is there a solution
             out.empty.append(EmptyBranch(E, N, []))
-            self.tree.append(f"{indent}E={_show(E)}  N+={_show(N)}: no solution")
+            self.tree.append(f"{indent}E={show(E)}  N+={show(N)}: no solution")
             return
         if Gr and any(self.consistent(E, N + [g]) for g in Gr):
             out.empty.append(EmptyBranch(E, N, Gr))
@@ -223,7 +226,7 @@ class _KSW:
         minimal = {lm for lm in lms if not any(o != lm and all(a <= b for a, b in zip(o, lm)) for o in lms)}
         Gm = []
         for lm in sorted(minimal, key=self.x_key, reverse=True):
-            g, _, lc = min((t for t in split if t[1] == lm), key=lambda t: (_sort_key(t[2]), _sort_key(t[0])))
+            g, _, lc = min((t for t in split if t[1] == lm), key=lambda t: (sort_key(t[2]), sort_key(t[0])))
             Gm.append((g, lm, lc))
         known = {to_text(n) for n in N}
         hs: list[fmpq_mpoly] = []
@@ -231,7 +234,7 @@ class _KSW:
             for h in self.factors(lc):
                 if to_text(h) not in known and all(h != o for o in hs):
                     hs.append(h)
-        hs.sort(key=_sort_key)
+        hs.sort(key=sort_key)
         if self.consistent(Gr, N + hs):
             leading = [lm for _, lm, _ in Gm]
             Eb = self.closure(Gr, N + hs) if Gr else []  # the branch's own points only
@@ -239,7 +242,7 @@ class _KSW:
                 Branch(Eb, N + hs, [normalized(g) for g, _, _ in Gm], leading, standard_monomial_count(leading))
             )
             self.tree.append(
-                f"{indent}E={_show(Gr)}  N+={_show(hs)}: branch {len(out.branches)}, "
+                f"{indent}E={show(Gr)}  N+={show(hs)}: branch {len(out.branches)}, "
                 f"LM_X={leading}, complex count {out.branches[-1].complex_count}"
             )
         for i, h in enumerate(hs):
@@ -248,7 +251,7 @@ class _KSW:
                 self.run(sub, N + hs[:i], F, out, depth + 1)
 
 
-def _show(polys: list[fmpq_mpoly]) -> str:
+def show(polys: list[fmpq_mpoly]) -> str:
     text = "{" + ", ".join(to_text(p) for p in polys) + "}"
     return text if len(text) < 100 else text[:97] + "..."
 
@@ -271,7 +274,7 @@ def comprehensive_groebner_system(
     own = engine is None
     s = engine or Singular()
     try:
-        k = _KSW(s, tuple(X), tuple(U), x_order)
+        k = KSW(s, tuple(X), tuple(U), x_order)
         start = time.perf_counter()
         E0 = [normalized(parse(e, k.par)) for e in E]
         N0: list[fmpq_mpoly] = []
@@ -314,176 +317,10 @@ def sampling_recipe(E: list[fmpq_mpoly], U: tuple[str, ...], engine: Singular) -
                     continue
                 rel = [parse(t, par) for t in engine.eliminate(texts, list(U), list(S) + [v])]
                 vi = U.index(v)
-                relations[v] = min(rel, key=lambda g: (g.degrees()[vi], _sort_key(g)))
+                relations[v] = min(rel, key=lambda g: (g.degrees()[vi], sort_key(g)))
             cost = sum(g.degrees()[U.index(v)] for v, g in relations.items())
             if best is None or cost < best[0]:
                 best = (cost, list(S), {v: to_text(g) for v, g in relations.items()})
         if best is not None:
             return {"free": best[1], "relations": best[2]}
     raise AssertionError("the empty set is always independent on a proper variety")
-
-
-def cut_branches(cgs: CGS, engine: Singular, parts, walls) -> CGS:
-    """Cut branches along walls until each lies in a single part of a reference partition.
-
-    ``parts(branch)``: the parts of a reference partition of the parameter set (another
-    CGS's branches, say) that the branch meets; ``walls(branch)``: polynomials (text) whose
-    zero sets may separate them. A branch B that meets more than one part is cut along the
-    first irreducible factor h of a wall that vanishes on part of B but not all of it, into
-    ``V(E_B) \\ V(N_B ∪ {h})`` and ``V(E_B + h) \\ V(N_B)`` (its E the closure of its points);
-    both keep B's basis (a basis that specialises well on B does so on each subset), and the
-    pieces are cut again until every one meets a single part. A branch no wall separates
-    raises: the reference partition is then not reachable this way.
-    """
-    k = _KSW(engine, cgs.variables, cgs.parameters, "lp")
-    out: list[Branch] = []
-    work = list(reversed(cgs.branches))
-    while work:
-        br = work.pop()
-        if len(parts(br)) <= 1:
-            out.append(br)
-            continue
-        cut = next(
-            (
-                h
-                for w in walls(br)
-                for h in k.factors(parse(w, k.par))
-                if all(h != n for n in br.N) and k.consistent(br.E + [h], br.N) and k.consistent(br.E, br.N + [h])
-            ),
-            None,
-        )
-        if cut is None:
-            raise AssertionError(f"branch E={_show(br.E)} meets parts {parts(br)} and no wall separates them")
-        inside = k.closure(br.E + [cut], br.N)
-        work.append(Branch(inside, br.N, br.G, br.leading_monomials, br.complex_count))
-        work.append(Branch(br.E, br.N + [cut], br.G, br.leading_monomials, br.complex_count))
-    cgs.branches = out
-    return cgs
-
-
-def merge_branches(cgs: CGS, engine: Singular, system: list[str], label=None) -> CGS:
-    """Merge two branches into one when one basis serves both and their union is V(E) \\ V(N).
-
-    KSW's tree separates sets because a factor appeared higher up in the tree (a point of
-    ``q = 0`` inside ``r = 0, a + b = 1``, say), not always because the bases differ. Two
-    branches A, B with the same leading monomials merge into ``M = V(E) \\ V(N')`` with
-    ``E`` the ideal of ``V(E_A) ∪ V(E_B)`` and ``N'`` factors of ``N_A ∪ N_B`` (or of their
-    normal forms modulo E, finer walls on V(E)) that vanish on neither, when (all exact
-    Gröbner computations):
-    * ``M = A ∪ B``: A and B lie in M, and ``V(E_A + h) \\ V(N')`` lies in B for every factor h of
-      N_A left out of N' (and symmetrically);
-    * a basis G (A's or B's) lies in ``⟨F ∪ E_A⟩`` and in ``⟨F ∪ E_B⟩`` and its leading
-      coefficients vanish nowhere on M: then at each point of M, ``σ(G) ⊂ σ⟨F⟩`` has as many
-      standard monomials as ``σ⟨F⟩`` has solutions, so σ(G) is a Gröbner basis of it
-      (failing A's and B's bases, a basis of the union's own KSW node is tried).
-    ``label(branch)``, if given, restricts merges to branches with equal labels (P3P uses
-    the Zhou–Wang branch containing each, after :func:`cut_branches`, so that the merged
-    system has their partition); merged branches keep the label.
-    """
-    k = _KSW(engine, cgs.variables, cgs.parameters, "lp")
-    U = list(cgs.parameters)
-    XU = list(cgs.variables + cgs.parameters)
-    text = lambda ps: [to_text(p) for p in ps]  # noqa: E731
-
-    def union_ideal(A: Branch, B: Branch) -> list[fmpq_mpoly]:
-        if not A.E or not B.E:
-            return []
-        script = (
-            f"ring R = 0, ({','.join(U)}), dp; short = 0;\n"
-            f"ideal A = {','.join(text(A.E))}; ideal B = {','.join(text(B.E))};\n"
-            "ideal J = std(intersect(A, B)); int k; for (k = 1; k <= size(J); k++) { print(string(J[k])); }"
-        )
-        return sorted((normalized(parse(t, k.par)) for t in engine.run(script) if t.strip()), key=_sort_key)
-
-    def vanishes_on(n: fmpq_mpoly, E: list[fmpq_mpoly]) -> bool:
-        return bool(E) and engine.in_ideal([to_text(n)], text(E), U)[0]
-
-    def inside(X: list[fmpq_mpoly], keep: list[fmpq_mpoly], B: Branch) -> bool:
-        """Whether V(X) \\ V(keep) lies in branch B."""
-        if B.E and not all(engine.in_ideal(text(B.E), text(X), U)):
-            return False
-        return not any(k.consistent(X + [n], keep) for n in B.N)
-
-    def is_union(A: Branch, B: Branch, keep: list[fmpq_mpoly]) -> bool:
-        """Whether V(E_A ∩ E_B) \\ V(keep) is exactly A ∪ B."""
-        for X, Y in ((A, B), (B, A)):
-            if any(k.consistent(X.E + [n], X.N) for n in keep):
-                return False  # part of X is not in M
-            for h in X.N:
-                if any(h == o for o in keep):
-                    continue
-                extra = k.closure(X.E + [h], keep)
-                if extra is not None and not inside(extra, keep, Y):
-                    return False  # M has points outside A and B
-        return True
-
-    def try_merge(A: Branch, B: Branch) -> Branch | None:
-        if A.leading_monomials != B.leading_monomials:
-            return None
-        E = union_ideal(A, B)
-        # Candidate non-zero conditions: the factors of N_A and N_B that vanish on neither
-        # variety, or those of only one of them (natural when one variety holds the other).
-        # On V(E) a condition n != 0 reads NF(n) != 0, whose factors can be finer walls than
-        # n's own (on p = q = 0, a*p*q + ... - a^2*r + ... + r is -r*(a-b-1)*(a-b+1)).
-        def restricted(N: list[fmpq_mpoly]) -> list[fmpq_mpoly]:
-            out: list[fmpq_mpoly] = []
-            for t in engine.reduce(text(N), text(E), U) if E and N else []:
-                if t != "0":
-                    out += [h for h in k.factors(parse(t, k.par)) if all(h != o for o in out)]
-            return out
-
-        rA, rB = restricted(A.N), restricted(B.N)
-        candidates = []
-        for pool in (A.N + B.N, A.N, B.N, A.N + rA, B.N + rB, A.N + B.N + rA + rB):
-            keep = []
-            for n in pool:
-                if all(n != o for o in keep) and not vanishes_on(n, A.E) and not vanishes_on(n, B.E):
-                    keep.append(n)
-            if all(keep != c for c in candidates):
-                candidates.append(keep)
-        keep = next((c for c in candidates if is_union(A, B, c)), None)
-        if keep is None:
-            return None
-        def lc_nonzero_on_m(g) -> bool:
-            return not any(k.consistent(X.E + [h], keep) for h in k.factors(k.split_x(k.to_full(g))[1]) for X in (A, B))
-
-        for G in (A.G, B.G):
-            members = text(G)
-            if not all(engine.in_ideal(members, system + text(A.E), XU)) or not all(engine.in_ideal(members, system + text(B.E), XU)):
-                continue
-            if all(lc_nonzero_on_m(g) for g in G):
-                return Branch(E, keep, G, A.leading_monomials, A.complex_count)
-        # A basis of the union itself: from the reduced basis of F ∪ E (E the union's ideal),
-        # per leading monomial the simplest member whose leading coefficient vanishes nowhere
-        # on M (KSW's theorem at the node E).
-        full = k.groebner_full([k.to_full(parse(f, k.full)) for f in system] + [k.to_full(e) for e in E])
-        by_lm: dict[tuple[int, ...], list] = {}
-        for g in full:
-            if any(any(e for e in m[: len(cgs.variables)]) for m in g.monoms()):
-                by_lm.setdefault(k.split_x(g)[0], []).append(g)
-        G = []
-        for lm in A.leading_monomials:
-            pick = next((g for g in sorted(by_lm.get(tuple(lm), []), key=_sort_key) if lc_nonzero_on_m(g)), None)
-            if pick is None:
-                return None
-            G.append(normalized(pick))
-        return Branch(E, keep, G, A.leading_monomials, A.complex_count)
-
-    branches = list(cgs.branches)
-    labels = [label(b) if label else None for b in branches]
-    merged = True
-    while merged:
-        merged = False
-        # Larger varieties (fewer generators) absorb smaller ones first.
-        order = sorted(range(len(branches)), key=lambda i: (len(branches[i].E), i))
-        for i, j in itertools.permutations(order, 2):
-            if labels[i] != labels[j] or order.index(i) > order.index(j):
-                continue
-            new = try_merge(branches[i], branches[j])
-            if new is not None:
-                branches[i] = new
-                del branches[j], labels[j]
-                merged = True
-                break
-    cgs.branches = branches
-    return cgs

@@ -4,9 +4,9 @@
 unknowns ``y ≻ x`` in lex order (Zhou & Wang 2016, Sec. 4) over the parameter set
 ``S = {a·b·(p²+q²+r²−pqr−4) ≠ 0}`` (each branch's E the closure of its own points, so
 the tree's branches are irreducible), cuts each branch that meets two of Zhou & Wang's
-along one of their printed non-zero conditions (:func:`p3p.derive.ksw.cut_branches`;
+along one of their printed non-zero conditions (:func:`p3p.derive.refine.cut_branches`;
 :mod:`p3p.derive.zhou_wang_2016`), merges the pieces inside each of theirs where one
-verified basis serves the union (:func:`p3p.derive.ksw.merge_branches`), checks that the
+verified basis serves the union (:func:`p3p.derive.refine.merge_branches`), checks that the
 result is their 13 branches one-to-one, and adds, per irreducible component, a recipe for
 drawing rational points. The paper decides only *which* CGS (a CGS is not unique): every
 condition and basis written is computed here and checked (tests/test_cgs.py).
@@ -19,7 +19,8 @@ import json
 import time
 from pathlib import Path
 
-from p3p.derive.ksw import comprehensive_groebner_system, cut_branches, merge_branches, sampling_recipe
+from p3p.derive.ksw import comprehensive_groebner_system, sampling_recipe
+from p3p.derive.refine import cut_branches, merge_branches
 from p3p.derive.singular import Singular
 from p3p.derive.zhou_wang_2016 import COMPLEX_COUNT, PRINTED, WALLS
 from p3p.derive.zhou_wang_map import ZhouWangCells

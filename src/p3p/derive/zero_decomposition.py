@@ -30,7 +30,7 @@ from pathlib import Path
 
 from flint import fmpq_mpoly_ctx
 
-from p3p.derive.ksw import _sort_key, normalized
+from p3p.derive.ksw import normalized, sort_key
 from p3p.derive.singular import Singular
 from p3p.exact.polytext import parse, to_text
 
@@ -80,7 +80,7 @@ class _Decomposer:
         for g in self.lex_basis(P):
             by_class.setdefault(_class(g, self.names), []).append(g)
         return [
-            sorted(by_class[cls], key=lambda g, v=ORDER[cls]: (_degree_in(g, self.names, v), _sort_key(g)))
+            sorted(by_class[cls], key=lambda g, v=ORDER[cls]: (_degree_in(g, self.names, v), sort_key(g)))
             for cls in sorted(by_class)
         ]
 

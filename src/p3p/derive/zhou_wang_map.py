@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from p3p.derive.ksw import _KSW
+from p3p.derive.ksw import KSW
 from p3p.derive.singular import Singular
 from p3p.derive.zhou_wang_2016 import COMPLEX_COUNT, PRINTED
 from p3p.exact import cgs
@@ -56,7 +56,7 @@ class ZhouWangCells:
 
     def __init__(self, engine: Singular):
         self.s = engine
-        self._ksw = _KSW(engine, ("y", "x"), tuple(PARAMETERS), "lp")  # for its emptiness test
+        self._ksw = KSW(engine, ("y", "x"), tuple(PARAMETERS), "lp")  # for its emptiness test
 
     def nonempty(self, E: list[str], N: list[str]) -> bool:
         k = self._ksw
