@@ -1,8 +1,10 @@
 """The seed papers' numbered examples, classified by the exact oracle.
 
 Each row: (label, (a, b, p, q, r), paper's claimed count, our exact count). Where the
-two differ the test asserts ours; docs/errata.md gives the evidence.
+two differ the test asserts ours, and docs/errata.md has a row for exactly those examples.
 """
+
+from pathlib import Path
 
 import pytest
 
@@ -46,6 +48,26 @@ def test_paper_example(label, params, claimed, exact):
     res = count_physical_solutions(params)
     assert res.count == exact
     assert count_physical_solutions(params, eliminate="x").count == exact
+
+
+ERRATA = Path(__file__).resolve().parents[1] / "docs" / "errata.md"
+
+
+def _errata_rows() -> dict[str, tuple[str, str]]:
+    """The 'Example claims' table of docs/errata.md: label -> (paper claims, exact count)."""
+    text = ERRATA.read_text()
+    table = text.split("## Example claims", 1)[1].split("\n## ", 1)[0]
+    rows = {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 5 and cells[0] not in ("example", "---"):
+            rows[cells[0]] = (cells[2], cells[3].strip("*"))
+    return rows
+
+
+def test_errata_rows_are_exactly_the_examples_whose_claim_is_wrong():
+    wrong = {label: (str(claimed), str(exact)) for label, _, claimed, exact in EXAMPLES if claimed is not None and claimed != exact}
+    assert _errata_rows() == wrong
 
 
 def test_zw_5_8_p1_real_solution_is_not_physical():
