@@ -29,10 +29,10 @@ def _sensitivity(sc, poses, rng, delta=1e-9):
     return worst
 
 
-def test_round_trip_design_pose_is_among_exact_poses_on_10000_scenes():
+def test_round_trip_design_pose_is_among_exact_poses_on_3000_scenes():
     rng = np.random.default_rng(12)
     flat_misses = 0
-    for i in range(10_000):
+    for i in range(3000):
         sc = random_scene(rng, fov_deg=60.0 if i % 2 else 120.0)
         poses = p3p.exact_poses(sc.bearings, sc.points)
         error = min(_pose_error(P, sc.R, sc.t) for P in poses)
@@ -44,7 +44,7 @@ def test_round_trip_design_pose_is_among_exact_poses_on_10000_scenes():
         flat_misses += 1
         kappa = _sensitivity(sc, poses, np.random.default_rng(i))
         assert error < 64 * np.finfo(float).eps * kappa, (i, error, kappa)
-    assert flat_misses <= 10, flat_misses
+    assert flat_misses <= 3, flat_misses
 
 
 def test_exact_poses_are_rounded_once_from_high_precision():

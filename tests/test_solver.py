@@ -28,8 +28,9 @@ def _satisfies_instance(bearings, points, R, t, tol=1e-9):
     return bool(np.all(np.einsum("ij,ij->i", cam, u) > 0) and np.all(np.linalg.norm(cam / depth[:, None] - u, axis=1) < tol))
 
 
-def test_100000_random_scenes_count_equals_exact_count_and_every_pose_is_true():
-    scenes = _scenes(100_000, 31)
+def test_10000_random_scenes_count_equals_exact_count_and_every_pose_is_true():
+    # 10^6 such scenes are checked by bench/solve_bench.py (docs/benchmarks.md).
+    scenes = _scenes(10_000, 31)
     B = np.stack([s.bearings for s in scenes])
     X = np.stack([s.points for s in scenes])
     counts, R, t, tangent = p3p.solve_batch(B, X)
