@@ -19,6 +19,9 @@ if(SKBUILD)
   nanobind_add_module(_core NB_STATIC NOMINSIZE src/p3p/_core.cpp)
   target_link_libraries(_core PRIVATE p3p::p3p)
   install(TARGETS _core LIBRARY DESTINATION p3p)
+  # Type stubs for editors (nanobind's stubgen imports the built module).
+  nanobind_add_stub(_core_stub MODULE _core OUTPUT _core.pyi PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION p3p)
 endif()
 
 option(P3P_BUILD_TESTS "Build the C++ consumer tests" OFF)

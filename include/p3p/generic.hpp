@@ -12,7 +12,9 @@
 // contract as p3p::solve. Floating-point T (double, long double; solve() runs float input
 // through double).
 //
-// Method (derived for p3p, the conics of solve.hpp's contract comment). With unit bearings,
+// Method (derived for p3p on the pencil of pencil.hpp; the line construction from the
+// adjugate of one degenerate member follows Ding et al. 2023, "Revisiting the P3P
+// problem", CVPR). With unit bearings,
 // b_ij = x_i.x_j and d_ij = |X_i - X_j|^2 (divided by their maximum), the depths L solve
 //   L^T D1 L = L^T D2 L = 0,  D1 = d13 M12 - d12 M13,  D2 = d23 M13 - d13 M23
 // (Gao et al. 2003 eq. (2) / Zhou & Wang 2016 (4.1) with x = l1/l3, y = l2/l3), plus one
@@ -46,9 +48,9 @@
 //   * a candidate with a depth near 0 (its sign decided by rounding), or a solution whose
 //     refined residual is above the contract's tolerance, or a pose that overflows.
 // Each solution is refined by at most two Newton steps on the three distance equations and
-// the pose follows in closed form from the two congruent triangles:
-//   R [e01 e02 e01 x e02] = [y01 y02 y01 x y02],  e0k = X0 - Xk,  y0k = l0 x0 - lk xk,
-// with the world matrix inverted once by its cross products.
+// the pose follows in closed form from the two congruent triangles (pencil.hpp's
+// refined and pose_from_depths, shared with the complete solver). Every threshold below
+// is named where it is used, with the reason for its value.
 #pragma once
 
 #include <algorithm>
@@ -56,6 +58,7 @@
 #include <cmath>
 #include <limits>
 
+#include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
 
@@ -72,28 +75,16 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
 
   const T n0 = dot(bearings[0], bearings[0]), n1 = dot(bearings[1], bearings[1]), n2 = dot(bearings[2], bearings[2]);
   if (!(std::min(n0, std::min(n1, n2)) > T(0) && std::max(n0, std::max(n1, n2)) <= huge)) return -1;
-  const Vec3<T> x[3] = {(T(1) / sqrt(n0)) * bearings[0], (T(1) / sqrt(n1)) * bearings[1], (T(1) / sqrt(n2)) * bearings[2]};
-  const T b12 = dot(x[0], x[1]), b13 = dot(x[0], x[2]), b23 = dot(x[1], x[2]);
-  const Vec3<T> e01 = points[0] - points[1], e02 = points[0] - points[2], e12 = points[1] - points[2];
-  const T a12 = dot(e01, e01), a13 = dot(e02, e02), a23 = dot(e12, e12);
-  const Vec3<T> normal = cross(e01, e02);
-  const T nn = dot(normal, normal);
-  const T dmax = std::max(a12, std::max(a13, a23));
-  if (!(nn > T(1e4) * eps * a12 * a13 && dmax <= huge)) return -1;  // collinear or not finite
-  const T inv = T(1) / dmax;
-  const T d12 = a12 * inv, d13 = a13 * inv, d23 = a23 * inv;
+  const Pencil<T> P = make_pencil(bearings, points);
+  // Collinear within what the pose tolerates: the world matrix's inverse grows like
+  // 1 / sin(angle at A), and sin^2 > 1e4 eps (angle > ~1.5e-6) keeps R's rounding,
+  // eps / sin^2 relative, below 1e-4 of the contract's residual tolerance.
+  constexpr T collinear_sin2 = T(1e4) * eps;
+  if (!(P.normal_sq > collinear_sin2 * P.a12 * P.a13 && P.scale <= huge)) return -1;
 
-  // D1 = [[p0, p1, p2], [p1, p3, 0], [p2, 0, p4]],  D2 = [[q0, 0, q2], [0, q3, q5], [q2, q5, q4]].
-  const T p0 = d13 - d12, p1 = -d13 * b12, p2 = d12 * b13, p3 = d13, p4 = -d12;
-  const T q0 = d23, q2 = -d23 * b13, q3 = -d13, q4 = d23 - d13, q5 = d13 * b23;
-  // det(D1 + g D2) = c3 g^3 + c2 g^2 + c1 g + c0: c0 = det D1, c3 = det D2,
-  // c1 = tr(D2 adj D1), c2 = tr(D1 adj D2), written out with the zero entries dropped.
-  const T c0 = p0 * p3 * p4 - p1 * p1 * p4 - p2 * p2 * p3;
-  const T c3 = q0 * (q3 * q4 - q5 * q5) - q2 * q2 * q3;
-  const T c1 = q0 * p3 * p4 + q3 * (p0 * p4 - p2 * p2) + q4 * (p0 * p3 - p1 * p1) + T(2) * p2 * (p1 * q5 - q2 * p3);
-  const T c2 = p0 * (q3 * q4 - q5 * q5) + p3 * (q0 * q4 - q2 * q2) + p4 * q0 * q3 + T(2) * q2 * (p1 * q5 - p2 * q3);
-  const bool in_g = fabs(c3) >= fabs(c0);
-  const T lead = in_g ? c3 : c0;
+  const Cubic<T> c = pencil_cubic(P);
+  const bool in_g = fabs(c.c3) >= fabs(c.c0);
+  const T lead = in_g ? c.c3 : c.c0;
   // Error bound of the c_k. Every entry of D1, D2 lies in [-1, 1] (distances are scaled
   // to at most 1 and |b_ij| <= 1) and is off by at most ~8 eps absolute (the rounding of
   // the squared distances, their scaling and one subtraction); a c_k is a sum of products
@@ -102,13 +93,18 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // must stand clear of it: both (nearly) zero is the pencil with a (nearly) shared line,
   // where the cubic is rounding noise.
   const T c_error = T(512) * eps;
-  if (!(fabs(lead) > T(1e4) * c_error)) return -1;
+  // The monic cubic's coefficients are c_k / lead: with |lead| > 1e4 c_error their
+  // relative error stays below 1e-4, so coef_error below is a first-order bound.
+  constexpr T lead_margin = T(1e4);
+  if (!(fabs(lead) > lead_margin * c_error)) return -1;
   T root;
   const T il = T(1) / lead;
   const T coef_error = c_error * fabs(il);
-  const int real_roots = in_g ? separated_root_monic_cubic(c2 * il, c1 * il, c0 * il, coef_error, T(1e3) * eps, root)
-                              : separated_root_monic_cubic(c1 * il, c2 * il, c3 * il, coef_error, T(1e3) * eps, root);
-  if (real_roots == 0) return -1;
+  // The discriminant's own rounding: a few products of terms of size `size`, ~1e3 eps.
+  constexpr T discriminant_rounding = T(1e3) * eps;
+  const CubicRoots roots = in_g ? separated_root_monic_cubic(c.c2 * il, c.c1 * il, c.c0 * il, coef_error, discriminant_rounding, root)
+                                : separated_root_monic_cubic(c.c1 * il, c.c2 * il, c.c3 * il, coef_error, discriminant_rounding, root);
+  if (roots == CubicRoots::unseparated) return -1;
   // The member M = g1 D1 + g2 D2 (g = g2 / g1), scaled so that max(|g1|, |g2|) = 1: its
   // entries are then O(1) (the largest distance is 1 and, by the triangle inequality, the
   // largest entry of D1 and of D2 is at least 1/4), so rounding in M is O(eps) absolute.
@@ -118,111 +114,69 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
     g1 = in_g ? ir : T(1);
     g2 = in_g ? T(1) : ir;
   }
-  const T m00 = g1 * p0 + g2 * q0, m11 = g1 * p3 + g2 * q3, m22 = g1 * p4 + g2 * q4;
-  const T m01 = g1 * p1, m02 = g1 * p2 + g2 * q2, m12 = g2 * q5;
+  const Sym3<T> M = pencil_member(P, g1, g2);
   // On M's lines D1 and D2 restrict to proportional quadratics; K is the larger one.
   const bool use_d1 = fabs(g2) >= fabs(g1);
-  const T K[3][3] = {{use_d1 ? p0 : q0, use_d1 ? p1 : T(0), use_d1 ? p2 : q2},
-                     {use_d1 ? p1 : T(0), use_d1 ? p3 : q3, use_d1 ? T(0) : q5},
-                     {use_d1 ? p2 : q2, use_d1 ? T(0) : q5, use_d1 ? p4 : q4}};
 
-  // M is a real line pair (l m^T + m l^T) / 2 iff adj M = -w w^T / 4 with w = l x m, the
-  // vertex, real: the most negative diagonal entry of adj M picks w's largest component i
-  // and w is adj M's column i. det M = 0 to working precision certifies the root (M is
-  // evaluated from the conics' entries directly, so this does not trust the cubic).
-  const T ad00 = m11 * m22 - m12 * m12, ad11 = m00 * m22 - m02 * m02, ad22 = m00 * m11 - m01 * m01;
-  const T ad01 = m02 * m12 - m01 * m22, ad02 = m01 * m12 - m02 * m11, ad12 = m01 * m02 - m00 * m12;
-  if (!(fabs(m00 * ad00 + m01 * ad01 + m02 * ad02) <= T(100) * c_error)) return -1;  // not degenerate
-  int i = 0;
-  T aii = ad00;
-  if (ad11 < aii) i = 1, aii = ad11;
-  if (ad22 < aii) i = 2, aii = ad22;
-  if (!(aii < T(-1e8) * eps)) return -1;  // not a real pair of separate lines
-  const Vec3<T> w = i == 0 ? Vec3<T>{ad00, ad01, ad02} : (i == 1 ? Vec3<T>{ad01, ad11, ad12} : Vec3<T>{ad02, ad12, ad22});
-  // Each line meets the coordinate line L_i = 0 (w_i != 0 is off it) in a point P with
-  // M_jj P_j^2 + 2 M_jk P_j P_k + M_kk P_k^2 = 0, whose discriminant is -adj(M)_ii.
-  const T mjj = i == 0 ? m11 : m00, mkk = i == 2 ? m11 : m22, mjk = i == 0 ? m12 : (i == 1 ? m02 : m01);
-  const T sq = sqrt(-aii);
-  const T qq = mjk >= T(0) ? -(mjk + sq) : sq - mjk;
-  Vec3<T> P[2];
-  const int j = i == 0 ? 1 : 0, k = i == 2 ? 1 : 2;  // P_i = 0
-  P[0][j] = qq, P[0][k] = mjj;
-  P[1][j] = mkk, P[1][k] = qq;
+  // M is a real line pair iff adj M = -w w^T / 4 with w, the vertex, real (pencil.hpp).
+  // det M = 0 to working precision certifies the root (M is evaluated from the conics'
+  // entries directly, so this does not trust the cubic): M's entries carry at most twice
+  // the D's error, so det M's error is below ~4 c_error; 100 c_error is that with a margin
+  // wide enough for the root's own error.
+  const Sym3<T> A = M.adj();
+  constexpr T member_det_margin = T(100);
+  if (!(fabs(M.det_with(A)) <= member_det_margin * c_error)) return -1;  // not degenerate
+  const int axis = most_negative_diagonal(A);
+  // A separate real pair: -adj(M)_ii = |w_i|^2 / 4 is the squared sine of the lines' angle
+  // (times O(1) norms); below 1e8 eps (angle < ~1.5e-4) the two lines, and the points on
+  // them, are decided by rounding, and the complete solver's careful split takes over.
+  constexpr T separate_lines = T(1e8) * eps;
+  if (!(A.diagonal(axis) < -separate_lines)) return -1;
+  const LinePair<T> lines = split_line_pair(M, A, axis);
+  const Vec3<T>& w = lines.vertex;
 
-  const T dsum = d12 + d13 + d23;
   // Points of the line w + P with K: qa al^2 + 2 qb al be + qc be^2 = 0 for L = al w + be P,
   // with qb = (K w).P and qc = K(P) over P's two non-zero coordinates j, k. qa = K(w) is
-  // shared; it is not small, or the vertex would be a (double) intersection point.
-  const T kw[3] = {K[0][0] * w.x + K[0][1] * w.y + K[0][2] * w.z, K[1][0] * w.x + K[1][1] * w.y + K[1][2] * w.z,
-                   K[2][0] * w.x + K[2][1] * w.y + K[2][2] * w.z};
-  const T qa = kw[0] * w.x + kw[1] * w.y + kw[2] * w.z;
-  if (!(fabs(qa) > T(1e-8) * dot(w, w))) return -1;
-  const T kjj = K[j][j], kjk = K[j][k], kkk = K[k][k], kwj = kw[j], kwk = kw[k];
-
-  // Poses: R = [y01 y02 y01 x y02] [e01 e02 normal]^-1, whose inverse has the rows
-  // (e02 x normal) / nn, (normal x e01) / nn and normal / nn; R's third column is the
-  // cross product of the first two. |R| stays below 1 / sin(angle of the world triangle)
-  // (< 1e6 by the collinearity check), so only t can overflow (a point near the largest
-  // float).
-  const T inn = T(1) / nn;
-  const Vec3<T> w1 = inn * cross(e02, normal), w2 = inn * cross(normal, e01), w3 = inn * normal;
-  const T unit = sqrt(dmax);
+  // shared; it is not small, or the vertex would be a (double) intersection point: |K(w)|
+  // above 1e-8 |w|^2 keeps the vertex 1e-4 (relative) off the conic.
+  constexpr T vertex_off_conic = T(1e-8);
+  const Vec3<T> kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
+  const T qa = dot(kw, w);
+  if (!(fabs(qa) > vertex_off_conic * dot(w, w))) return -1;
+  // K's entries as values (a reference to D1 or D2 would keep the pencil in memory).
+  const T kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
+  const T kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
+  const T kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
+  const T kwj = axis == 0 ? kw.y : kw.x, kwk = axis == 2 ? kw.y : kw.z;
+  // The line quadratic's discriminant has rounding ~4 eps (qb^2 + |qa qc|) from its own
+  // products, plus the members' error amplified by the pair's conditioning (up to ~1e8
+  // from separate_lines): 1e10 eps relative keeps its sign certain; nearer pairs (the
+  // danger cylinder) go to the complete solver's pair fit.
+  constexpr T line_discriminant_margin = T(1e10) * eps;
+  // A depth ratio below 1e-9 (a solution within ~1e-9 of x = 0 or y = 0, the physical
+  // boundary) has a sign within reach of the roots' rounding (~1e10 eps relative).
+  constexpr T depth_near_zero = T(1e-9);
   int n = 0;
   for (int which = 0; which < 2; ++which) {
-    const Vec3<T>& Pl = P[which];
-    const T pj = which == 0 ? qq : mkk, pk = which == 0 ? mjj : qq;
+    const Vec3<T>& Pl = lines.point[which];
+    const T pj = lines.pj[which], pk = lines.pk[which];
     const T qb = kwj * pj + kwk * pk, qc = (kjj * pj + T(2) * kjk * pk) * pj + kkk * pk * pk;
     const T disc = qb * qb - qa * qc;
-    if (!(fabs(disc) > T(1e10) * eps * (qb * qb + fabs(qa * qc)))) return -1;  // a near pair
+    if (!(fabs(disc) > line_discriminant_margin * (qb * qb + fabs(qa * qc)))) return -1;  // a near pair
     if (disc < T(0)) continue;  // the line through a conjugate pair
     const T q = qb >= T(0) ? -(qb + sqrt(disc)) : sqrt(disc) - qb;
     const T ab[2][2] = {{q, qa}, {qc, q}};
     for (const auto& r : ab) {
-      const T c[3] = {r[0] * w.x + r[1] * Pl.x, r[0] * w.y + r[1] * Pl.y, r[0] * w.z + r[1] * Pl.z};
-      const T a0 = fabs(c[0]), a1 = fabs(c[1]), a2 = fabs(c[2]);
-      if (!(std::min(a0, std::min(a1, a2)) > T(1e-9) * std::max(a0, std::max(a1, a2)))) return -1;  // a depth near 0
-      if (!(c[0] * c[1] > T(0) && c[0] * c[2] > T(0))) continue;  // depths of mixed signs
-      // Scale to the sum of the three distance equations; the residuals of the scaled point
-      // u = f c follow from the unscaled squared distances without recomputing them.
-      const T s0 = c[0] * c[0], s1 = c[1] * c[1], s2 = c[2] * c[2];
-      const T h12 = s0 + s1 - T(2) * b12 * c[0] * c[1], h13 = s0 + s2 - T(2) * b13 * c[0] * c[2];
-      const T h23 = s1 + s2 - T(2) * b23 * c[1] * c[2];
-      const T f2 = dsum / (h12 + h13 + h23);
-      T r1 = f2 * h12 - d12, r2 = f2 * h13 - d13, r3 = f2 * h23 - d23;
-      T f = sqrt(f2);
-      if (c[0] < T(0)) f = -f;
-      T u0 = f * c[0], u1 = f * c[1], u2 = f * c[2];
-      const T size = T(1) + f2 * (s0 + s1 + s2);
-      T err = std::max(fabs(r1), std::max(fabs(r2), fabs(r3)));
-      for (int it = 0; it < 2 && err > T(4) * eps * size; ++it) {
-        // Jacobian rows / 2: g1 = (al, be, 0), g2 = (ga, 0, de), g3 = (0, ep, ze).
-        const T al = u0 - b12 * u1, be = u1 - b12 * u0, ga = u0 - b13 * u2, de = u2 - b13 * u0;
-        const T ep = u1 - b23 * u2, ze = u2 - b23 * u1;
-        const T h = T(0.5) / (al * de * ep + be * ga * ze);  // -1 / (2 det): L -= J^-1 r
-        u0 += h * (-r1 * de * ep - r2 * ze * be + r3 * be * de);
-        u1 += h * (-r1 * ga * ze + r2 * ze * al - r3 * al * de);
-        u2 += h * (r1 * ga * ep - r2 * ep * al - r3 * be * ga);
-        r1 = u0 * u0 + u1 * u1 - T(2) * b12 * u0 * u1 - d12;
-        r2 = u0 * u0 + u2 * u2 - T(2) * b13 * u0 * u2 - d13;
-        r3 = u1 * u1 + u2 * u2 - T(2) * b23 * u1 * u2 - d23;
-        err = std::max(fabs(r1), std::max(fabs(r2), fabs(r3)));
-      }
-      if (!(err <= T(1e4) * eps * size)) return -1;
-      const Vec3<T> c0 = (unit * u0) * x[0];
-      const Vec3<T> y01 = c0 - (unit * u1) * x[1], y02 = c0 - (unit * u2) * x[2];
-      const Vec3<T> y3 = cross(y01, y02);
-      Mat3<T>& R = cam_from_world[n].R;
-      for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 2; ++col) R.m[row][col] = y01[row] * w1[col] + y02[row] * w2[col] + y3[row] * w3[col];
-      R.m[0][2] = R.m[1][0] * R.m[2][1] - R.m[2][0] * R.m[1][1];
-      R.m[1][2] = R.m[2][0] * R.m[0][1] - R.m[0][0] * R.m[2][1];
-      R.m[2][2] = R.m[0][0] * R.m[1][1] - R.m[1][0] * R.m[0][1];
-      const Vec3<T> t = c0 - R * points[0];
-      if (!(t.x + t.y + t.z - (t.x + t.y + t.z) == T(0))) return -1;  // Inf or NaN
-      cam_from_world[n].t = t;
+      const Vec3<T> L = r[0] * w + r[1] * Pl;
+      const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
+      if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
+      if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs
+      const Depths<T> d = refined(P, scaled_to_distances(P, L), 2);
+      if (!solves_distance_equations(d)) return -1;
+      if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
       ++n;
     }
-    if (real_roots == 1) break;  // one real root: the other line holds a conjugate pair
+    if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair
   }
   return n;
 }

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include "p3p/inline.hpp"
+
 namespace p3p {
 
 // Real cube root. For double a bit-level first guess (exponent / 3), one division and
@@ -22,7 +24,12 @@ template <class T>
 inline T cube_root(T x) {
   using std::cbrt;
   if constexpr (std::is_same<T, double>::value) {
-    if (!(x != 0.0) || !std::isfinite(x) || std::fabs(x) < 1e-290 || std::fabs(x) > 1e290) return std::cbrt(x);
+    // The bit-level guess divides the biased exponent by 3, and a*r^3 below must neither
+    // overflow nor lose bits to subnormals: |x| within 1e+-290 keeps a r^3 ~ 1 and every
+    // intermediate (a * r^3, r ~ a^(-1/3)) far inside double's range; libm takes the rest.
+    constexpr double cube_root_range = 1e290;
+    if (!(x != 0.0) || !std::isfinite(x) || std::fabs(x) < 1.0 / cube_root_range || std::fabs(x) > cube_root_range)
+      return std::cbrt(x);
     const double a = std::fabs(x);
     std::uint64_t bits;
     std::memcpy(&bits, &a, sizeof bits);
@@ -109,10 +116,15 @@ inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
   return n;
 }
 
+// What separated_root_monic_cubic certified about the cubic's real roots.
+enum class CubicRoots {
+  unseparated,       // two roots closer than the coefficients can tell apart: no root given
+  one_real,          // exactly one real root, by a margin (D > 1e3 times its noise)
+  maybe_three_real,  // three real roots, or one not by that margin: treat as three
+};
+
 // One real root of the monic cubic t^3 + A t^2 + B t + C, for the generic-position path
-// of the solver (generic.hpp). Returns the number of real roots (1 or 3), or 0 when the
-// roots are not certified well separated; 3 also stands for "one real root, but not by a
-// margin that excludes three" (the caller then treats it as three).
+// of the solver (generic.hpp), and what is certain about the others (CubicRoots).
 //
 // With t = u - A/3 the cubic is u^3 - 3 Q u + 2 R, Q = (A/3)^2 - B/3,
 // R = (A/3)^3 - (A/3) B / 2 + C / 2, and D = R^2 - Q^3 decides the real roots: D > 0 one
@@ -121,12 +133,12 @@ inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
 // v0 = 1 + sqrt(2 (1 + z) / 3) - 0.07 (1 + z) lies above it by at most 0.016 on all of
 // [-1, 1] (checked on a 2e6-point grid), so three Newton steps converge from above
 // without trigonometry). The root is not polished: the solver refines what it leads to.
-// Refused (0): |D| within 64 times what errors of `coef_error` (absolute, in each of A, B,
+// Refused (unseparated): |D| within 64 times what errors of `coef_error` (absolute, in each of A, B,
 // C) can move it, or within `separation` times the size of its own terms: two roots
 // closer than the coefficients can tell apart, or a triple root. There the rounding
 // decides how many roots are real, and the caller must not guess.
 template <class T>
-inline int separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation, T& root) {
+P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation, T& root) {
   using std::fabs;
   using std::sqrt;
   const T a3 = A / T(3);
@@ -140,7 +152,7 @@ inline int separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation,
   const T size = q_size * q_size * q_size + r_size * r_size;
   const T moved = coef_error * (T(2) * fabs(R) * fabs(a3 * a3 - B / T(6)) + T(2) * Q * Q * fabs(a3) + fabs(a3 * R) + Q * Q + fabs(R));
   const T noise = separation * size + T(64) * moved;
-  if (!(fabs(D) > noise)) return 0;
+  if (!(fabs(D) > noise)) return CubicRoots::unseparated;
   T u;
   if (D > T(0)) {
     T S = cube_root(fabs(R) + sqrt(D));
@@ -155,8 +167,10 @@ inline int separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation,
     u = sq * v;
   }
   root = u - a3;
-  if (!(root == root)) return 0;
-  return D > T(1e3) * noise ? 1 : 3;
+  if (!(root == root)) return CubicRoots::unseparated;
+  // One real root only with D a thousand times its noise: the caller then skips the second
+  // line of the member (it holds the complex pair), a decision that must not be near.
+  return D > T(1e3) * noise ? CubicRoots::one_real : CubicRoots::maybe_three_real;
 }
 
 }  // namespace p3p

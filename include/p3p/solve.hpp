@@ -57,79 +57,27 @@
 
 #include "p3p/ddouble.hpp"
 #include "p3p/generic.hpp"
+#include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
 
 namespace p3p {
 namespace detail {
 
-// Symmetric 3x3 matrix stored as its 6 distinct entries: 00 11 22 01 02 12.
+// The instance for the complete solver: the pencil, the input as given (the double-double
+// re-solve starts from it, not from rounded unit bearings) and the conics' sizes.
 template <class T>
-struct Sym3 {
-  T a00, a11, a22, a01, a02, a12;
-
-  Sym3 operator+(const Sym3& o) const {
-    return {a00 + o.a00, a11 + o.a11, a22 + o.a22, a01 + o.a01, a02 + o.a02, a12 + o.a12};
-  }
-  Sym3 scaled(T s) const { return {s * a00, s * a11, s * a22, s * a01, s * a02, s * a12}; }
-  Vec3<T> mul(const Vec3<T>& v) const {
-    return {a00 * v.x + a01 * v.y + a02 * v.z, a01 * v.x + a11 * v.y + a12 * v.z, a02 * v.x + a12 * v.y + a22 * v.z};
-  }
-  T det() const {
-    return a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) + a02 * (a01 * a12 - a11 * a02);
-  }
-  Sym3 adj() const {
-    return {a11 * a22 - a12 * a12, a00 * a22 - a02 * a02, a00 * a11 - a01 * a01,
-            a02 * a12 - a01 * a22, a01 * a12 - a02 * a11, a01 * a02 - a00 * a12};
-  }
-  // tr(this * o) for symmetric matrices.
-  T trace_product(const Sym3& o) const {
-    return a00 * o.a00 + a11 * o.a11 + a22 * o.a22 + T(2) * (a01 * o.a01 + a02 * o.a02 + a12 * o.a12);
-  }
-  T max_abs() const {
-    using std::fabs;
-    return std::max({fabs(a00), fabs(a11), fabs(a22), fabs(a01), fabs(a02), fabs(a12)});
-  }
-  T at(int i, int j) const {
-    if (i > j) std::swap(i, j);
-    if (i == j) return i == 0 ? a00 : (i == 1 ? a11 : a22);
-    return (i == 0 && j == 1) ? a01 : ((i == 0) ? a02 : a12);
-  }
-};
-
-template <class T>
-struct Problem {
-  Vec3<T> x_in[3];    // bearings as given
-  Vec3<T> x[3];       // unit bearings
-  Vec3<T> X[3];       // world points
-  T b12, b13, b23;    // bearing cosines
-  T d12, d13, d23;    // squared distances, divided by `scale`
-  T scale;            // max squared distance
-  Sym3<T> D1, D2;     // the two homogeneous conics (see the contract comment)
-  T D1_max, D2_max;   // largest |entry| of D1 and D2
+struct Problem : Pencil<T> {
+  std::array<Vec3<T>, 3> bearings_in, points_in;
+  T D1_max, D2_max;  // largest |entry| of D1 and D2
 };
 
 template <class T>
 Problem<T> make_problem(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
   Problem<T> P;
-  for (int i = 0; i < 3; ++i) {
-    P.x_in[i] = bearings[i];
-    P.x[i] = normalized(bearings[i]);
-    P.X[i] = points[i];
-  }
-  P.b12 = dot(P.x[0], P.x[1]);
-  P.b13 = dot(P.x[0], P.x[2]);
-  P.b23 = dot(P.x[1], P.x[2]);
-  const Vec3<T> e12 = P.X[0] - P.X[1], e13 = P.X[0] - P.X[2], e23 = P.X[1] - P.X[2];
-  const T d12 = dot(e12, e12), d13 = dot(e13, e13), d23 = dot(e23, e23);
-  P.scale = std::max({d12, d13, d23});
-  P.d12 = d12 / P.scale;
-  P.d13 = d13 / P.scale;
-  P.d23 = d23 / P.scale;
-  // D1 = d13 M12 - d12 M13 and D2 = d23 M13 - d13 M23, written out (entries 00 11 22 01 02 12).
-  const T z = T(0);
-  P.D1 = {P.d13 - P.d12, P.d13, -P.d12, -P.d13 * P.b12, P.d12 * P.b13, z};
-  P.D2 = {P.d23, -P.d13, P.d23 - P.d13, z, -P.d23 * P.b13, P.d13 * P.b23};
+  static_cast<Pencil<T>&>(P) = make_pencil(bearings, points);
+  P.bearings_in = bearings;
+  P.points_in = points;
   P.D1_max = P.D1.max_abs();
   P.D2_max = P.D2.max_abs();
   return P;
@@ -146,99 +94,42 @@ struct DepthSolutions {
   bool ill_conditioned = false;
 };
 
-// L^T M_AB L, L^T M_AC L, L^T M_BC L: the squared camera-frame distances (M_ij are sparse,
-// so these are written out rather than taken through Sym3).
-template <class T>
-Vec3<T> squared_distances(const Problem<T>& P, const Vec3<T>& L) {
-  const T aa = L.x * L.x, bb = L.y * L.y, cc = L.z * L.z;
-  return {aa + bb - T(2) * P.b12 * L.x * L.y, aa + cc - T(2) * P.b13 * L.x * L.z, bb + cc - T(2) * P.b23 * L.y * L.z};
-}
+// Newton steps the complete solver allows a candidate: from a root of a line quadratic a
+// simple solution converges quadratically in one or two; four cover the slower, linear
+// convergence next to a double solution, and `refined` keeps the best iterate anyway.
+constexpr int complete_newton_steps = 4;
 
-// Residuals of the three distance equations (scaled units).
-template <class T>
-Vec3<T> residual(const Problem<T>& P, const Vec3<T>& L) {
-  const Vec3<T> q = squared_distances(P, L);
-  return {q.x - P.d12, q.y - P.d13, q.z - P.d23};
-}
+// Two solutions within 1e-10 (relative, max-norm) are one: the rounding of a simple
+// solution is ~1e-15, so only the same solution reached from both lines through the
+// vertex, or a multiple solution reached twice, comes this close.
+constexpr double same_solution = 1e-10;
 
-// Halved gradients M_ij L of the three squared distances (the Jacobian's rows over 2).
-template <class T>
-void half_gradients(const Problem<T>& P, const Vec3<T>& L, Vec3<T>& g1, Vec3<T>& g2, Vec3<T>& g3) {
-  g1 = {L.x - P.b12 * L.y, L.y - P.b12 * L.x, T(0)};
-  g2 = {L.x - P.b13 * L.z, T(0), L.z - P.b13 * L.x};
-  g3 = {T(0), L.y - P.b23 * L.z, L.z - P.b23 * L.y};
-}
-
-template <class T>
-T max_abs3(const Vec3<T>& v) {
-  using std::fabs;
-  return std::max({fabs(v.x), fabs(v.y), fabs(v.z)});
-}
-
-template <class T>
-struct Refined {
-  Vec3<T> L;
-  T err;  // max |residual| at L
-};
-
-// Newton steps on the three distance equations (a square system). Near a double root a
-// step may first raise the residual before converging, so all steps are taken and the
-// iterate with the smallest residual is returned: refinement never harms a solution.
-template <class T>
-Refined<T> refine_depths(const Problem<T>& P, Vec3<T> L) {
-  using std::fabs;
-  Refined<T> best{L, max_abs3(residual(P, L))};
-  // Residuals at this level are rounding: further steps cannot improve the solution.
-  const T floor = T(4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
-  for (int it = 0; it < 4 && best.err > floor; ++it) {
-    const Vec3<T> r = residual(P, L);
-    Vec3<T> g1, g2, g3;  // the Jacobian's rows are 2 g1, 2 g2, 2 g3
-    half_gradients(P, L, g1, g2, g3);
-    const Vec3<T> c23 = cross(g2, g3), c31 = cross(g3, g1), c12 = cross(g1, g2);
-    const T det = dot(g1, c23);
-    if (!(fabs(det) > std::numeric_limits<T>::epsilon() * dot(L, L) * dot(L, L) * dot(L, L) / T(8))) break;
-    // The inverse of the matrix with rows g1, g2, g3 has columns c23, c31, c12 over det.
-    L = L - (T(0.5) / det) * (r.x * c23 + r.y * c31 + r.z * c12);
-    const T err = max_abs3(residual(P, L));
-    if (!(err == err)) break;  // NaN: keep the best so far
-    if (err < best.err) best = {L, err};
-  }
-  return best;
-}
+// A Jacobian with det^2 < 1e-12 gram (relative determinant below 1e-6: another solution
+// within ~1e-6 relative) may have had its neighbour decided from another line by rounding,
+// so the instance is re-solved in double-double. There, det^2 < 1e-24 gram (another
+// solution within ~1e-12, below what double output can separate) makes it one multiple
+// solution.
+constexpr double near_other_det2 = 1e-12;
+constexpr double multiple_det2 = 1e-24;
 
 // Scale a projective solution to the distances and keep it if all depths are positive.
 template <class T>
 void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T>& out) {
-  using std::fabs;
-  using std::sqrt;
   // Physical only if all depths share a sign (checked before any scaling work).
   if (L.x + L.y + L.z < T(0)) L = T(-1) * L;
   if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
-  const Vec3<T> sq = squared_distances(P, L);
-  const T den = sq.x + sq.y + sq.z;
-  if (!(den > T(0))) return;
-  const Refined<T> refined = refine_depths(P, sqrt((P.d12 + P.d13 + P.d23) / den) * L);
-  L = refined.L;
-  if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;
-  // A solution satisfies the equations to working precision, or it is not one.
-  const T tol = T(1e4) * std::numeric_limits<T>::epsilon() * (T(1) + dot(L, L));
-  if (!(refined.err <= tol)) return;
-  // Relative determinant of the Jacobian: about the relative distance to another solution
-  // (0 for a multiple one). Below 1e-6 the two may have been found from different lines,
-  // each decided by rounding, so the instance is re-solved in double-double.
-  Vec3<T> g1, g2, g3;
-  half_gradients(P, L, g1, g2, g3);
-  const T det = dot(g1, cross(g2, g3));
-  const T gram = dot(g1, g1) * dot(g2, g2) * dot(g3, g3);
-  const bool near_other = det * det < T(1e-12) * gram;
+  const Depths<T> d = refined(P, scaled_to_distances(P, L), complete_newton_steps);
+  L = d.u;
+  if (!(L.x > T(0) && L.y > T(0) && L.z > T(0))) return;  // also NaN (a zero scale)
+  if (!solves_distance_equations(d)) return;
+  const HalfJacobian<T> J = half_jacobian(P, L);
+  const T det = J.minus_det(), gram = J.gram();
+  const bool near_other = det * det < T(near_other_det2) * gram;
   if (near_other) out.ill_conditioned = true;
-  // In double-double (the final precision of ill-conditioned instances) a Jacobian this
-  // singular means another solution within ~1e-12 relative: one multiple solution in
-  // double output.
-  if (std::is_same<T, ddouble>::value && det * det < T(1e-24) * gram) tangent = true;
+  if (std::is_same<T, ddouble>::value && det * det < T(multiple_det2) * gram) tangent = true;
   for (int k = 0; k < out.n; ++k) {
     const Vec3<T> diff = out.L[k] - L;
-    if (max_abs3(diff) <= T(1e-10) * max_abs3(L)) {
+    if (max_abs3(diff) <= T(same_solution) * max_abs3(L)) {
       // The same solution again: from the other line through the pair's vertex (simple),
       // or a multiple solution reached twice (then the Jacobian is nearly singular).
       out.tangent[k] = out.tangent[k] || tangent || near_other;
@@ -295,6 +186,14 @@ struct PairFit {
   T s_error = T(0);  // bound on the rounding error of s (|row 7 of A^-1|_1 * residual floor)
 };
 
+// Newton on the pair system converges quadratically from a guess near the pair: 12
+// iterations are far more than it needs; from the 7th on, an iteration that does not
+// reduce the residual means it has stalled at its rounding level (accepted within 1e3
+// times the floor, else the guess was not near a pair).
+constexpr int pair_fit_iterations = 12;
+constexpr int pair_fit_stall_after = 6;
+constexpr double pair_fit_accept = 1e3;
+
 template <class T>
 bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
   using std::fabs;
@@ -305,7 +204,7 @@ bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
   const Vec3<T> n0 = fit.n;
   const T nn0 = dot(n0, n0);
   T last = std::numeric_limits<T>::infinity();
-  for (int it = 0; it < 12; ++it) {
+  for (int it = 0; it < pair_fit_iterations; ++it) {
     T G[7], A[7][7] = {}, z[7];
     for (int k = 0; k < 3; ++k) {
       const Vec3<T> Mm = M[k]->mul(fit.m), Mn = M[k]->mul(fit.n);
@@ -323,9 +222,11 @@ bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
     for (int c = 0; c < 3; ++c) A[6][3 + c] = n0[c];
     T err = T(0);
     for (T g : G) err = std::max(err, fabs(g));
+    // The pair system's entries are sums of up to ~8 rounded products of O(1 + |m|^2):
+    // its rounding level is below 16 eps (1 + |m|^2).
     const T floor = T(16) * std::numeric_limits<T>::epsilon() * (T(1) + dot(fit.m, fit.m));
-    const bool converged = err <= floor || (it > 6 && !(err < last));
-    if (converged && !(err <= T(1e3) * floor)) return false;
+    const bool converged = err <= floor || (it > pair_fit_stall_after && !(err < last));
+    if (converged && !(err <= T(pair_fit_accept) * floor)) return false;
     last = err;
     if (converged) {
       // How well s is known: the rounding level of the residual (floor) propagated
@@ -352,9 +253,6 @@ bool fit_pair(const Problem<T>& P, PairFit<T>& fit) {
   return false;
 }
 
-template <class T>
-void add_solution(const Problem<T>& P, Vec3<T> L, bool tangent, DepthSolutions<T>& out);
-
 // Scalar conversions between the precisions the solver escalates through (all exact
 // when widening: float -> double -> long double -> double-double).
 template <class U, class T>
@@ -378,10 +276,17 @@ template <class U, class T>
 Problem<U> widened(const Problem<T>& P) {
   std::array<Vec3<U>, 3> b, X;
   for (int i = 0; i < 3; ++i) {
-    b[i] = convert<U>(P.x_in[i]);
-    X[i] = convert<U>(P.X[i]);
+    b[i] = convert<U>(P.bearings_in[i]);
+    X[i] = convert<U>(P.points_in[i]);
   }
   return make_problem(b, X);
+}
+
+// Whether s is told apart from 0: beyond 16 times its propagated rounding bound plus the
+// rounding of n's scale (64 eps |m|^2 / |n|^2); s^(1/2) n is then a resolved offset.
+template <class T>
+T pair_noise(const PairFit<T>& fit) {
+  return T(16) * fit.s_error + T(64) * std::numeric_limits<T>::epsilon() * dot(fit.m, fit.m) / dot(fit.n, fit.n);
 }
 
 // Resolve a near-double pair guessed at midpoint m0 along direction n0 (both scaled
@@ -391,7 +296,7 @@ bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, Dep
   using std::sqrt;
   PairFit<T> fit{m0, n0, T(0)};
   if (!fit_pair(P, fit)) return false;
-  const T noise = T(16) * fit.s_error + T(64) * std::numeric_limits<T>::epsilon() * dot(fit.m, fit.m) / dot(fit.n, fit.n);
+  const T noise = pair_noise(fit);
   if (fit.s < -noise) return true;  // a complex pair: no real solution here
   if (fit.s > noise) {
     const Vec3<T> off = sqrt(fit.s) * fit.n;
@@ -406,8 +311,7 @@ bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, Dep
     const ddouble to_w = sqrt(convert<ddouble>(P.scale) / W.scale);
     PairFit<ddouble> wide{to_w * convert<ddouble>(fit.m), convert<ddouble>(fit.n), convert<ddouble>(fit.s)};
     if (fit_pair(W, wide)) {
-      const ddouble wnoise = ddouble(16) * wide.s_error +
-                             ddouble(64) * std::numeric_limits<ddouble>::epsilon() * dot(wide.m, wide.m) / dot(wide.n, wide.n);
+      const ddouble wnoise = pair_noise(wide);
       if (wide.s < -wnoise) return true;
       if (wide.s > wnoise) {
         const Vec3<ddouble> off = sqrt(wide.s) * wide.n;
@@ -421,6 +325,14 @@ bool resolve_pair(const Problem<T>& P, const Vec3<T>& m0, const Vec3<T>& n0, Dep
   add_solution(P, fit.m, true, out);
   return true;
 }
+
+// A conic restriction at least 1e-2 of the conic's size is solved as it is (below, the
+// other conic's restriction is tried: one of them is large unless the line lies on both).
+constexpr double restriction_is_large = 1e-2;
+// Roots on a line with |disc| <= 1e-4 (b^2 + |ac|) are within ~1e-2 relative of each other:
+// close enough that the rounding of the line (~1e-12 near a degenerate member) could move
+// disc across 0, so the pair fit decides them instead of disc's sign.
+constexpr double close_roots_on_line = 1e-4;
 
 // Points of the line n.L = 0 on both conics. On the line, D1 and D2 restrict to
 // proportional quadratics unless one of them contains the line; the larger restriction
@@ -460,12 +372,14 @@ void intersect_line(const Problem<T>& P, const Vec3<T>& n, DepthSolutions<T>& ou
       Cc = c;
       size = rel;
     }
-    if (size > T(1e-2)) break;  // D1 restricts well: D2 gives a proportional quadratic
+    // D1 restricts well (its restriction at least 1e-2 of its size, so relative rounding
+    // stays ~1e2 eps): D2 gives a proportional quadratic and is not needed.
+    if (size > T(restriction_is_large)) break;
   }
   if (!(size > T(0))) return;  // the line lies on both conics: not a finite solution set
   T disc = B * B - A * Cc;
   const T spread = B * B + fabs(A * Cc);
-  if (fabs(disc) <= T(1e-4) * spread) {
+  if (fabs(disc) <= T(close_roots_on_line) * spread) {
     // The roots on the line are close (or a nearly real complex pair): resolve the pair
     // from its midpoint, where rounding cannot decide it from disc alone.
     const Vec3<T> mid = fabs(A) >= fabs(Cc) ? (-B) * u + A * v : Cc * u + (-B) * v;
@@ -504,11 +418,13 @@ void solve_on_degenerate(const Problem<T>& P, const Sym3<T>& C, DepthSolutions<T
   using std::sqrt;
   const Sym3<T> B = C.adj();
   const T cmax = C.max_abs();
+  // adj C's entries are 2x2 minors of C: rounding below ~4 eps cmax^2, 64 eps with a
+  // margin; below that C is of rank <= 1 to working precision.
   const T tiny = T(64) * std::numeric_limits<T>::epsilon() * cmax * cmax;
   int i = 0;
-  if (fabs(B.a11) > fabs(B.at(i, i))) i = 1;
-  if (fabs(B.a22) > fabs(B.at(i, i))) i = 2;
-  const T bii = B.at(i, i);
+  if (fabs(B.a11) > fabs(B.diagonal(i))) i = 1;
+  if (fabs(B.a22) > fabs(B.diagonal(i))) i = 2;
+  const T bii = B.diagonal(i);
   if (fabs(bii) <= tiny) {
     // Rank <= 1: a double line; its row of largest norm is the line.
     int r = 0;
@@ -529,30 +445,11 @@ void solve_on_degenerate(const Problem<T>& P, const Sym3<T>& C, DepthSolutions<T
     add_solution(P, w, true, out);
     return;
   }
-  // Real pair: C = (l m^T + m l^T)/2, adj C = -w w^T/4 with w = l x m; then
-  // l m^T = C - [w]x / 2 is of rank one.
-  const T wi = T(2) * sqrt(-bii);
-  const Vec3<T> w = (T(-4) / wi) * Vec3<T>{B.at(0, i), B.at(1, i), B.at(2, i)};
-  T Lm[3][3];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) Lm[r][c] = C.at(r, c);
-  Lm[0][1] += w.z / T(2);
-  Lm[0][2] -= w.y / T(2);
-  Lm[1][2] += w.x / T(2);
-  Lm[1][0] -= w.z / T(2);
-  Lm[2][0] += w.y / T(2);
-  Lm[2][1] -= w.x / T(2);
-  int br = 0, bc = 0;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      if (fabs(Lm[r][c]) > fabs(Lm[br][bc])) {
-        br = r;
-        bc = c;
-      }
-  const Vec3<T> l{Lm[0][bc], Lm[1][bc], Lm[2][bc]};
-  const Vec3<T> m{Lm[br][0], Lm[br][1], Lm[br][2]};
-  intersect_line(P, l, out);
-  intersect_line(P, m, out);
+  // A real pair (all of adj C's diagonal <= 0, so i is its most negative entry): the
+  // lines through the vertex and the points of pencil.hpp's split.
+  const LinePair<T> lines = split_line_pair(C, B, i);
+  intersect_line(P, cross(lines.vertex, lines.point[0]), out);
+  intersect_line(P, cross(lines.vertex, lines.point[1]), out);
 }
 
 template <class T>
@@ -562,8 +459,8 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
   const Sym3<T>& D1 = P.D1;
   const Sym3<T>& D2 = P.D2;
   // det(D1 + g D2) = c3 g^3 + c2 g^2 + c1 g + c0.
-  const T c3 = D2.det(), c0 = D1.det();
-  const T c2 = D1.trace_product(D2.adj()), c1 = D2.trace_product(D1.adj());
+  const Cubic<T> c = pencil_cubic(P);
+  const T c0 = c.c0, c1 = c.c1, c2 = c.c2, c3 = c.c3;
   const bool in_g = fabs(c3) >= fabs(c0);
   T roots[3];
   int nroots = 0;
@@ -581,11 +478,11 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
   int count = 0;
   if (fabs(lead) > T(0)) {
     nroots = in_g ? real_roots_cubic(c3, c2, c1, c0, roots) : real_roots_cubic(c0, c1, c2, c3, roots);
-    for (int k = 0; k < nroots; ++k) members[count++] = in_g ? D1 + D2.scaled(roots[k]) : D1.scaled(roots[k]) + D2;
+    for (int k = 0; k < nroots; ++k) members[count++] = in_g ? pencil_member(P, T(1), roots[k]) : pencil_member(P, roots[k], T(1));
   } else {
     members[count++] = D1;
     members[count++] = D2;
-    if (c2 != T(0)) members[count++] = D1 + D2.scaled(-c1 / c2);
+    if (c2 != T(0)) members[count++] = pencil_member(P, T(1), -c1 / c2);
   }
   // Pick the member whose lines are best separated: most negative (normalised) sum of
   // principal 2x2 minors, i.e. a clearly indefinite pair. Any real pair holds every real
@@ -603,30 +500,6 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
   }
   solve_on_degenerate(P, best, out);
   return out;
-}
-
-// Orthonormal frame of a triangle: e1 along p0 -> p1, e2 in its plane, e3 = e1 x e2.
-template <class T>
-struct Frame {
-  Vec3<T> e1, e2, e3;
-};
-
-template <class T>
-Frame<T> triangle_frame(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
-  const Vec3<T> e1 = normalized(p1 - p0);
-  const Vec3<T> w = p2 - p0;
-  const Vec3<T> e2 = normalized(w - dot(w, e1) * e1);
-  return {e1, e2, cross(e1, e2)};
-}
-
-// The rotation taking frame `world` onto frame `cam`: R = F E^T = sum_k f_k e_k^T.
-template <class T>
-Mat3<T> rotation_between(const Frame<T>& cam, const Frame<T>& world) {
-  Mat3<T> R;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      R.m[i][j] = cam.e1[i] * world.e1[j] + cam.e2[i] * world.e2[j] + cam.e3[i] * world.e3[j];
-  return R;
 }
 
 }  // namespace detail
@@ -655,22 +528,11 @@ inline int solve_complete(const std::array<Vec3<T>, 3>& bearings_in_cam, const s
       depths.n = wide.n;
     }
   }
-  const detail::Frame<T> world = detail::triangle_frame(P.X[0], P.X[1], P.X[2]);
-  const T unit = sqrt(P.scale);
   int n = 0;
   for (int k = 0; k < depths.n && n < 4; ++k) {
-    const Vec3<T> L = unit * depths.L[k];
-    const Vec3<T> c0 = L.x * P.x[0], c1 = L.y * P.x[1], c2 = L.z * P.x[2];
-    Pose<T> pose;
-    pose.R = detail::rotation_between(detail::triangle_frame(c0, c1, c2), world);
-    pose.t = c0 - pose.R * P.X[0];
-    // NaN and Inf propagate into this sum, so one test covers all twelve entries.
-    T sum = pose.t.x + pose.t.y + pose.t.z;
-    for (int i = 0; i < 3; ++i) sum += pose.R.m[i][0] + pose.R.m[i][1] + pose.R.m[i][2];
-    using std::isfinite;
-    if (!isfinite(sum)) continue;
+    if (!detail::pose_from_depths(P, depths.L[k], points_in_world[0], cam_from_world[n])) continue;
     if (tangent) (*tangent)[n] = depths.tangent[k];
-    cam_from_world[n++] = pose;
+    ++n;
   }
   return n;
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -53,17 +54,34 @@ void parallel_for(size_t n, int threads, F body) {
   for (auto& th : pool) th.join();
 }
 
-template <class T, class... Dims>
-nb::ndarray<nb::numpy, T> owned(T* data, std::initializer_list<size_t> shape) {
-  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<T*>(p); });
-  return nb::ndarray<nb::numpy, T>(data, shape, owner);
-}
+// An output buffer owned here until it is handed to numpy: if anything throws before
+// then (a later allocation, the capsule itself), the unique_ptr frees it.
+template <class T>
+class Buffer {
+ public:
+  explicit Buffer(size_t n) : data_(new T[n]) {}
+  T* get() const { return data_.get(); }
+  // A capsule that frees the buffer when the last array viewing it goes.
+  nb::capsule release_to_capsule() {
+    nb::capsule owner(data_.get(), [](void* p) noexcept { delete[] static_cast<T*>(p); });
+    data_.release();
+    return owner;
+  }
+  nb::ndarray<nb::numpy, T> release_as_array(std::initializer_list<size_t> shape) {
+    T* data = data_.get();
+    return nb::ndarray<nb::numpy, T>(data, shape, release_to_capsule());
+  }
+
+ private:
+  std::unique_ptr<T[]> data_;
+};
 
 // (N,6) array: columns a, b, p, q, r, coplanarity.
 nb::ndarray<nb::numpy, double> params_batch(Batch33<double> bearings, Batch33<double> points) {
   const size_t n = bearings.shape(0);
   check_same_n(n, points.shape(0));
-  double* out = new double[n * 6];
+  Buffer<double> buffer(n * 6);
+  double* out = buffer.get();
   const double* bp = bearings.data();
   const double* pp = points.data();
   {
@@ -79,7 +97,7 @@ nb::ndarray<nb::numpy, double> params_batch(Batch33<double> bearings, Batch33<do
       o[5] = prm.coplanarity;
     }
   }
-  return owned(out, {n, 6});
+  return buffer.release_as_array({n, 6});
 }
 
 template <class T>
@@ -88,10 +106,13 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
   check_same_n(n, points.shape(0));
   // Uninitialised here: each worker writes every slot of its own rows (unused ones zero),
   // so the outputs are touched once, in parallel, outside the GIL.
-  int32_t* counts = new int32_t[n];
-  T* R = new T[n * 4 * 9];
-  T* t = new T[n * 4 * 3];
-  bool* tangent = new bool[n * 4];
+  Buffer<int32_t> counts_buffer(n);
+  Buffer<T> R_buffer(n * 4 * 9), t_buffer(n * 4 * 3);
+  Buffer<bool> tangent_buffer(n * 4);
+  int32_t* counts = counts_buffer.get();
+  T* R = R_buffer.get();
+  T* t = t_buffer.get();
+  bool* tangent = tangent_buffer.get();
   const T* bp = bearings.data();
   const T* pp = points.data();
   {
@@ -114,7 +135,8 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
       }
     });
   }
-  return nb::make_tuple(owned(counts, {n}), owned(R, {n, 4, 3, 3}), owned(t, {n, 4, 3}), owned(tangent, {n, 4}));
+  return nb::make_tuple(counts_buffer.release_as_array({n}), R_buffer.release_as_array({n, 4, 3, 3}),
+                        t_buffer.release_as_array({n, 4, 3}), tangent_buffer.release_as_array({n, 4}));
 }
 
 using Mat33 = nb::ndarray<const double, nb::shape<3, 3>, nb::device::cpu>;
@@ -143,8 +165,11 @@ void check_instance(const std::array<p3p::Vec3<double>, 3>& b, const std::array<
     if (d.x == 0 && d.y == 0 && d.z == 0)
       throw std::invalid_argument(std::string("world points ") + abc[pr[0]] + " and " + abc[pr[1]] + " coincide");
   }
+  // Collinear to working precision: the sine of the angle at A below 1e-14 (~50 ulps, what
+  // the rounding of the coordinates alone can produce). p3p.geometry uses the same bound.
+  constexpr double collinear_sine = 1e-14;
   const p3p::Vec3<double> e1 = X[1] - X[0], e2 = X[2] - X[0];
-  if (p3p::norm(p3p::cross(e1, e2)) <= 1e-14 * p3p::norm(e1) * p3p::norm(e2))
+  if (p3p::norm(p3p::cross(e1, e2)) <= collinear_sine * p3p::norm(e1) * p3p::norm(e2))
     throw std::invalid_argument("world points A, B, C are collinear");
 }
 
@@ -158,8 +183,8 @@ nb::tuple solve_one(Mat33 bearings, Mat33 points) {
   nb::list out;
   if (n == 0) return nb::tuple(out);
   // One buffer (R then t, 12 doubles per pose) owned by one capsule that every array shares.
-  double* buf = new double[12 * n];
-  nb::capsule owner(buf, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  Buffer<double> buffer(size_t(12) * n);
+  double* buf = buffer.get();
   for (int k = 0; k < n; ++k) {
     double* R = buf + 12 * k;
     double* t = R + 9;
@@ -167,6 +192,11 @@ nb::tuple solve_one(Mat33 bearings, Mat33 points) {
       for (int c = 0; c < 3; ++c) R[3 * r + c] = poses[k].R.m[r][c];
       t[r] = poses[k].t[r];
     }
+  }
+  nb::capsule owner = buffer.release_to_capsule();
+  for (int k = 0; k < n; ++k) {
+    double* R = buf + 12 * k;
+    double* t = R + 9;
     out.append(nb::make_tuple(nb::ndarray<nb::numpy, double>(R, {3, 3}, owner), nb::ndarray<nb::numpy, double>(t, {3}, owner),
                               tangent[k] ? 2 : 1));
   }

@@ -13,7 +13,13 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-int call(double r1, double r2, double r3, double& root) {  // monic cubic with roots r1, r2, r3
+using p3p::CubicRoots;
+
+const char* name(CubicRoots k) {
+  return k == CubicRoots::unseparated ? "unseparated" : (k == CubicRoots::one_real ? "one_real" : "maybe_three_real");
+}
+
+CubicRoots call(double r1, double r2, double r3, double& root) {  // monic cubic with roots r1, r2, r3
   const double A = -(r1 + r2 + r3), B = r1 * r2 + r1 * r3 + r2 * r3, C = -r1 * r2 * r3;
   return p3p::separated_root_monic_cubic(A, B, C, 16 * eps, 1e3 * eps, root);
 }
@@ -25,9 +31,9 @@ void three_real_roots() {
     double r[3] = {u(rng), u(rng), u(rng)};
     if (std::fabs(r[0] - r[1]) < 0.1 || std::fabs(r[0] - r[2]) < 0.1 || std::fabs(r[1] - r[2]) < 0.1) continue;
     double root = 0;
-    const int n = call(r[0], r[1], r[2], root);
+    const CubicRoots n = call(r[0], r[1], r[2], root);
     const double largest = std::max(r[0], std::max(r[1], r[2]));
-    CHECK(n == 3, "roots %g %g %g: reported %d real roots", r[0], r[1], r[2], n);
+    CHECK(n == CubicRoots::maybe_three_real, "roots %g %g %g: reported %s", r[0], r[1], r[2], name(n));
     CHECK(std::fabs(root - largest) < 1e-9, "roots %g %g %g: returned %.17g", r[0], r[1], r[2], root);
   }
 }
@@ -40,18 +46,21 @@ void one_real_root() {
     const double r = u(rng), m = u(rng), w = 0.1 + std::fabs(u(rng));
     const double A = -(r + 2 * m), B = 2 * m * r + m * m + w * w, C = -r * (m * m + w * w);
     double root = 0;
-    const int n = p3p::separated_root_monic_cubic(A, B, C, 16 * eps, 1e3 * eps, root);
-    CHECK(n == 1 || n == 3, "one real root %g: refused", r);
+    const CubicRoots n = p3p::separated_root_monic_cubic(A, B, C, 16 * eps, 1e3 * eps, root);
+    CHECK(n != CubicRoots::unseparated, "one real root %g: refused", r);
     CHECK(std::fabs(root - r) < 1e-9, "one real root %g: returned %.17g", r, root);
   }
 }
 
 void multiple_roots_are_refused() {
   double root = 0;
-  CHECK(call(1, 1, 2, root) == 0, "a double root was not refused");
-  CHECK(call(0.5, 0.5, 0.5, root) == 0, "a triple root was not refused");
-  CHECK(call(1, 1 + 1e-9, 2, root) == 0, "roots 1e-9 apart were not refused");
-  CHECK(call(1, 1 + 1e-2, 2, root) == 3, "roots 1e-2 apart were refused");
+  CHECK(call(1, 1, 2, root) == CubicRoots::unseparated, "a double root was not refused");
+  CHECK(call(0.5, 0.5, 0.5, root) == CubicRoots::unseparated, "a triple root was not refused");
+  CHECK(call(1, 1 + 1e-9, 2, root) == CubicRoots::unseparated, "roots 1e-9 apart were not refused");
+  CHECK(call(1, 1 + 1e-2, 2, root) == CubicRoots::maybe_three_real, "roots 1e-2 apart were refused");
+  // Far from three real roots: (t - 1)(t^2 + 1) is certified to have one.
+  CHECK(p3p::separated_root_monic_cubic(-1.0, 1.0, -1.0, 16 * eps, 1e3 * eps, root) == CubicRoots::one_real,
+        "t^3 - t^2 + t - 1 not certified to have one real root");
 }
 
 }  // namespace

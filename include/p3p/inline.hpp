@@ -1,0 +1,15 @@
+// p3p/inline.hpp — P3P_INLINE: force-inlining for the steps of the lean solver path.
+//
+// The lean path (generic.hpp) is one straight run through pencil.hpp and roots.hpp; GCC's
+// heuristics otherwise call several of those steps out of line, passing the Pencil and
+// Depths structs by value: measured with callgrind on bench/solve_bench.cpp, 1,724
+// instead of ~1,410 instructions per solve.
+#pragma once
+
+#if defined(__GNUC__) || defined(__clang__)
+#define P3P_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define P3P_INLINE __forceinline
+#else
+#define P3P_INLINE inline
+#endif
