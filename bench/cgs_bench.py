@@ -16,8 +16,9 @@ import random
 import time
 
 import numpy as np
-
 from flint import fmpq
+
+from report import add_docs_argument, publish, table
 
 from p3p.exact import cgs
 from p3p.exact.oracle import count_physical_solutions
@@ -27,6 +28,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--n", type=int, default=2000)
     ap.add_argument("--json", action="store_true")
+    add_docs_argument(ap)
     args = ap.parse_args()
     rng = random.Random(7)
     pts = []
@@ -38,7 +40,7 @@ def main() -> None:
             fmpq(rng.randint(-200, 200), 100),
             fmpq(rng.randint(-200, 200), 100),
         )
-        if cgs.branch_of(pt) == 8:
+        if cgs.branch_of(pt) == 8:  # (in range: |p|, |q|, |r| <= 2, a, b > 0)
             pts.append(pt)
     times_cgs, times_oracle, agree = [], [], 0
     for pt in pts:
@@ -60,10 +62,21 @@ def main() -> None:
     if args.json:
         print(json.dumps(out))
         return
-    print(f"{len(pts)} random main-branch points (Zhou-Wang branch 8)")
-    print(f"  count_by_cgs   median {out['cgs_median_us']:7.1f} us   p99 {out['cgs_p99_us']:7.1f} us")
-    print(f"  oracle         median {out['oracle_median_us']:7.1f} us")
-    print(f"  agreement with the oracle: {agree}/{len(pts)}")
+    body = (
+        f"{len(pts)} random main-branch points (Zhou–Wang branch 8; a, b in (0, 3], p, q, r in [−2, 2], "
+        "denominators 100), classified by `p3p.exact.cgs.cgs_count` (branch location, specialisation of the "
+        "branch basis, Proposition 3.7 from four revised sign lists) and by the oracle on the same points in "
+        "the same run.\n\n"
+        + table(
+            ["", "median", "p99"],
+            [
+                ["`cgs_count`", f"{out['cgs_median_us']:.0f} µs", f"{out['cgs_p99_us']:.0f} µs"],
+                ["`count_physical_solutions`", f"{out['oracle_median_us']:.0f} µs", "—"],
+            ],
+        )
+        + f"\n\nAgreement with the oracle: {agree}/{len(pts)}."
+    )
+    publish("cgs_bench", "CGS classification", body, args.write_docs)
 
 
 if __name__ == "__main__":

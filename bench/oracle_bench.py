@@ -23,6 +23,7 @@ from flint import fmpq, fmpq_mpoly_ctx
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 from families import generic  # noqa: E402
+from report import add_docs_argument, publish, table  # noqa: E402
 
 from p3p.exact import count_physical_solutions  # noqa: E402
 
@@ -65,6 +66,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=10_000)
     ap.add_argument("--json", action="store_true")
+    add_docs_argument(ap)
     args = ap.parse_args()
     rng = np.random.default_rng(1)
     points = [generic(rng) for _ in range(args.n)]
@@ -85,11 +87,19 @@ def main() -> None:
     if args.json:
         print(json.dumps(row))
         return
-    print(f"count_physical_solutions on {args.n} random rational points (same points, one run)")
-    print(f"{'':28s}{'median us':>12s}{'p99 us':>12s}")
-    print(f"{'p3p oracle':28s}{row['oracle_median_us']:12.1f}{row['oracle_p99_us']:12.1f}")
-    print(f"{'resultant + arb baseline':28s}{row['baseline_median_us']:12.1f}{row['baseline_p99_us']:12.1f}")
-    print(f"median speed-up {row['speedup_median']:.2f}x; baseline agrees on {agree}/1000 generic points")
+    body = (
+        f"`count_physical_solutions` on {args.n} random rational points, side by side with a straightforward "
+        "resultant + arb baseline on the same points in the same run.\n\n"
+        + table(
+            ["", "median", "p99"],
+            [
+                ["p3p oracle", f"{row['oracle_median_us']:.0f} µs", f"{row['oracle_p99_us']:.0f} µs"],
+                ["resultant + arb baseline", f"{row['baseline_median_us']:.0f} µs", f"{row['baseline_p99_us']:.0f} µs"],
+            ],
+        )
+        + f"\n\nThe baseline agrees on {agree}/{min(args.n, 1000)} generic points (it does not handle the degenerate ones)."
+    )
+    publish("oracle_bench", "Oracle", body, args.write_docs)
 
 
 if __name__ == "__main__":

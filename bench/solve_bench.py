@@ -33,6 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
+from report import add_docs_argument, publish, table
+
 import p3p
 from p3p.accuracy import Score, score_poses
 from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
@@ -197,34 +199,56 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller counts (for a smoke run)")
     ap.add_argument("--json", action="store_true", help="print one JSON object")
+    add_docs_argument(ap)
     args = ap.parse_args()
     problems, per_family, random_n = (20_000, 100, 20_000) if args.quick else (100_000, 1000, 1_000_000)
     speed = cpp_speed(problems, 10)
     if args.json:
         print(json.dumps(speed))
         return
-    print(f"C++ p3p::solve, {problems} random problems, median of 10 runs (g++ -O3 -std=c++17):")
-    print(f"  {speed['ns_per_solve']:.1f} ns/solve, {speed.get('instructions_per_solve', float('nan')):.0f} instructions/solve, "
-          f"{speed['solutions_per_problem']:.4f} solutions/problem")
+    start = time.perf_counter()
     py = python_speed(100_000 if args.quick else 1_000_000, 2_000 if args.quick else 10_000)
-    print(f"\nPython (one run, same machine): solve_batch {py['solve_batch_per_s'] / 1e6:.2f} M solves/s on {py['threads']} cores "
-          f"(N = {py['solve_batch_n']})")
-    for key in ("p3p.solve_us", "poselib.p3p_us", "cv2.solveP3P_us"):
-        if key in py:
-            print(f"  {key[:-3]:16s} {py[key]:7.2f} us per call")
     rows, summary = accuracy(per_family, random_n)
-    print(f"\nRandom scenes (half 60°, half 120° field of view): {summary['random_scenes']} solved by solve_batch; "
-          f"design pose found in {summary['design_pose_found']}; count equals the exact count in "
-          f"{summary['count_equals_exact']} (fewer {summary['fewer_than_exact']}, more {summary['more_than_exact']}); "
-          f"{summary['true_poses']} true poses")
-    print(f"\nAccuracy vs exact ground truth, {per_family} scenes per row (found/true, missed, spurious, NaN):")
+    per_call = [f"{py[k]:.2f} µs (`{k[:-3]}`)" if k in py else "—" for k in ("p3p.solve_us", "poselib.p3p_us", "cv2.solveP3P_us")]
+    body = [
+        "Speed (C++: `bench/solve_bench.cpp`, g++ -O3 -std=c++17, no -march; "
+        f"{problems} random 60° problems, median of 10 repetitions; instructions by callgrind on 2·10^4):",
+        "",
+        table(
+            ["measure", "p3p", "PoseLib", "OpenCV"],
+            [
+                ["C++ ns per solve", f"{speed['ns_per_solve']:.1f}", "see the side-by-side section", "—"],
+                ["C++ instructions per solve", f"{speed.get('instructions_per_solve', float('nan')):,.0f}", "see the side-by-side section", "—"],
+                ["Python, per call (same scenes, one run)", *per_call],
+                [f"Python batch, N = {py['solve_batch_n']:,}, {py['threads']} cores",
+                 f"{py['solve_batch_per_s'] / 1e6:.2f} M solves/s (`p3p.solve_batch`)", "—", "—"],
+            ],
+        ),
+        "",
+        f"Random scenes (half 60°, half 120° field of view), {summary['random_scenes']:,} solved by `solve_batch`: "
+        f"design pose found in {summary['design_pose_found']:,}; pose count equal to the exact count in "
+        f"{summary['count_equals_exact']:,} (fewer {summary['fewer_than_exact']}, more {summary['more_than_exact']}); "
+        f"{summary['true_poses']:,} true poses.",
+        "",
+        f"Accuracy against the exact poses of the float data, {per_family} scenes per row (the camera moved off "
+        "the layout by δ, relative); a true pose is found if a returned pose is within 1e-6 rad and 1e-6 relative "
+        "translation. Cells: found/true, missed, spurious, NaN.",
+        "",
+    ]
     names = list(rows[0][2])
-    print(f"{'layout':30s}{'delta':>8s}  " + "".join(f"{n:>30s}" for n in names))
-    for layout, delta, scores in rows:
-        cells = "".join(
-            f"{s['found']:>9d}/{s['true_poses']:<6d}{s['missed']:>5d}{s['spurious']:>5d}{s['nan']:>5d}" for s in scores.values()
+    body.append(
+        table(
+            ["layout", "δ"] + names,
+            [
+                [layout, f"{delta:.0e}"]
+                + [f"{c['found']}/{c['true_poses']}, {c['missed']}, {c['spurious']}, {c['nan']}" for c in scores.values()]
+                for layout, delta, scores in rows
+            ],
         )
-        print(f"{layout:30s}{delta:8.0e}  {cells}")
+    )
+    body.append(f"\nWall time of this run: {time.perf_counter() - start:.0f} s.")
+    publish("solve_bench_quick" if args.quick else "solve_bench", "Solver" + (" (quick run)" if args.quick else ""),
+            "\n".join(body), args.write_docs)
 
 
 if __name__ == "__main__":

@@ -16,8 +16,9 @@
 
 namespace p3p {
 
-// Real cube root. For double a bit-level first guess (exponent / 3), one division and
-// four division-free Newton steps: about 100 instructions fewer per solve than libm's
+// Real cube root. For double a bit-level first guess (exponent / 3, within ~5%), one
+// division and four division-free Newton steps (each squares the relative error:
+// 5e-2, 3e-3, 6e-6, 4e-11, 2e-21, so four reach double precision and three do not): about 100 instructions fewer per solve than libm's
 // cbrt (at about the same speed) and within a few ulps of it; the
 // callers polish the cubic's roots by Newton steps on the cubic itself in any case.
 template <class T>

@@ -10,24 +10,21 @@
 // positive depths and satisfies the three distance equations to working precision.
 //
 // Method (derived for p3p; it is the pencil-of-conics idea of Persson & Nordberg 2018,
-// "Lambda Twist", with every branch made total). With depths L = (l1, l2, l3), unit
-// bearings and b_ij = x_i.x_j, d_ij = |X_i - X_j|^2, the equations
-//   L^T M_ij L = d_ij,   M_12 = [1 -b12 0; -b12 1 0; 0 0 0] (and likewise M_13, M_23)
-// give two homogeneous conics in the projective plane of L:
-//   D1 = d13 M12 - d12 M13,   D2 = d23 M13 - d13 M23,   L^T D1 L = L^T D2 L = 0,
-// the same solution set as the P3P system p1 = p2 = 0 of Gao et al. 2003 eq. (2) /
-// Zhou & Wang 2016 (4.1) (x = l1/l3, y = l2/l3). Every conic D1 + g D2 of the pencil
-// passes through the (up to four) solutions; a degenerate member (det = 0, a cubic in g)
-// is a pair of lines through them, and at least one such pair is real whenever a real
-// solution exists off the pair's vertex. Each real line meets D1 in the solutions on it
+// "Lambda Twist", with every branch made total). The conics D1, D2 of the depths
+// L = (l1, l2, l3) and the shared steps (cubic, members, adjugate split, scaling, Newton
+// refinement, pose from depths) are pencil.hpp's, used by both paths. Every conic
+// D1 + g D2 of the pencil passes through the (up to four) solutions; a degenerate member
+// (det = 0, a cubic in g) is a pair of lines through them, and at least one such pair is
+// real whenever a real solution exists off the pair's vertex. Each real line meets D1 in the solutions on it
 // (a quadratic); the scale follows from the distances. Branches, each needed and tested
 // (tests/test_solver.py, tests/cpp/test_solve.cpp):
 //   * the cubic is solved in g or in 1/g, whichever has the larger leading coefficient,
 //     so det D2 = 0 or det D1 = 0 are ordinary roots; if both vanish, D1, D2 and the root
 //     g = -c1/c2 of what is left are the members;
-//   * the pair is split with the adjugate (adj C = -w w^T / 4, w = vertex), so a double
-//     line (rank 1) and a pair of complex lines (only the real vertex can be a solution)
-//     are handled without eigenvectors; a line lying on D1 is intersected with D2;
+//   * the pair is split with the adjugate (adj C = -w w^T / 4, w = vertex; pencil.hpp's
+//     split_line_pair), so a double line (rank 1) and a pair of complex lines (only the
+//     real vertex can be a solution) are handled without eigenvectors; a line lying on
+//     D1 is intersected with D2;
 //   * two nearly coincident roots on a line (near the danger cylinder) are decided by the
 //     regular "pair" system F(m) + s Q(n) = 0, J(m) n = 0 (s = tau^2: real pair, complex
 //     pair or a multiple solution), not by the rounding of the line's discriminant;
@@ -36,8 +33,9 @@
 //     there is one multiple solution, returned once and flagged;
 //   * solutions found on both lines (the vertex) are merged, as are duplicates within 1e-10.
 // Each solution is refined by Newton steps on the three distance equations (the best
-// iterate is kept, so refinement never harms it) and the pose is taken from the frames of
-// the two congruent triangles. double and long double run this code as they are; float
+// iterate is kept, so refinement never harms it) and the pose follows in closed form from
+// the two congruent triangles. Every threshold is named where it is defined, with the
+// reason for its value. double and long double run this code as they are; float
 // input is solved in double and the poses rounded to float once (solve() below); the
 // Python binding uses double (and that float route for float32 batches).
 //
@@ -45,8 +43,9 @@
 // no escalation; in double for float input), which answers only when its checks certify
 // the instance far from every configuration above where solutions merge or rounding
 // decides; otherwise, and for ddouble, solve_complete() (this file's solver) answers. On
-// random scenes the lean path answers > 99.8% (tests/cpp/test_generic.cpp compares the
-// two on 42,000 random scenes and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
+// random scenes the lean path answers all but about one in a thousand
+// (tests/cpp/test_generic.cpp prints the share, and compares the two paths on 42,000
+// random scenes and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
 #pragma once
 
 #include <algorithm>

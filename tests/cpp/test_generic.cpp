@@ -96,6 +96,8 @@ void random_scenes(unsigned seed, int count, double half_fov_deg, double tol) {
   // Refusals cost speed, not correctness; on random scenes they are rare.
   CHECK(answered >= count * 99 / 100, "random scenes (fov %g): lean path answered %d of %d", 2 * half_fov_deg, answered,
         count);
+  std::printf("random scenes, fov %g, %s: lean path answered %d of %d\n", 2 * half_fov_deg,
+              std::is_same<T, double>::value ? "double" : "long double", answered, count);
 }
 
 // The symmetric layouts where other solvers lose poses, at perturbations 0 ... 1e-3 of the

@@ -227,6 +227,14 @@ class Singular:
         setup = f"ideal J = std(intersect(ideal({','.join(first)}), ideal({','.join(second)})));"
         return self._basis(variables, "dp", setup, "J")
 
+    def saturation_equals(self, polys: list[str], by: str, ideal: list[str], variables: list[str]) -> bool:
+        """Whether ``⟨polys⟩ : by^∞`` (Singular's ``sat``) equals ``⟨ideal⟩``."""
+        setup = (
+            f"ideal C = {','.join(polys) or '0'}; ideal P = std(ideal({','.join(ideal) or '0'}));\n"
+            f"ideal S = std(sat(C, {by})); ideal Same = (size(reduce(S, P)) == 0 && size(reduce(P, S)) == 0);"
+        )
+        return self._basis(variables, "dp", setup, "Same") == ["1"]
+
     def dimension(self, polys: list[str], variables: list[str]) -> int:
         """Krull dimension of the variety V(polys) (-1 when it is empty)."""
         setup = f"ideal I = std(ideal({','.join(polys) if polys else '0'})); ideal D = dim(I);"

@@ -87,13 +87,7 @@ class _Decomposer:
     def saturates_to(self, chain: list, initials: list, P: list[str]) -> bool:
         self.checks += 1
         prod = "*".join(f"({to_text(i)})" for i in initials) or "1"
-        script = (
-            f"ring R = 0, ({','.join(_PAR_HIGH_FIRST)}), dp; short = 0;\n"
-            f"ideal C = {','.join(to_text(c) for c in chain) or '0'}; ideal P = std(ideal({','.join(P) or '0'}));\n"
-            f"ideal S = std(sat(C, {prod}));\n"
-            "print(string(size(reduce(S, P)) == 0 && size(reduce(P, S)) == 0));"
-        )
-        return self.s.run(script)[-1].strip() == "1"
+        return self.s.saturation_equals([to_text(c) for c in chain], prod, P, list(_PAR_HIGH_FIRST))
 
     def parameter_pieces(self, E: list[str], N: list[str]):
         """``Zero(E) \\ Zero(N)`` as disjoint pieces ``(chain, nonzero)`` (both lists of polys)."""

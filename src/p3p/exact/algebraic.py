@@ -36,9 +36,10 @@ EVAL_PREC_BITS = 64
 
 #: Target precision (bits) of the first isolation; doubled while a check fails. 40 bits
 #: measured fastest for the whole oracle (narrower balls save bisections in sign_of).
-#: The hand-written route this replaces (float Cardano/Ferrari guesses, Sturm bisection)
-#: was 1.2-1.5x faster on bench/oracle_bench.py (135 us vs 160-205 us median, noisy runs),
-#: short of a gain worth ~150 lines, and its bisection could return touching intervals.
+#: A hand-written route (float Cardano/Ferrari guesses certified by exact signs, Sturm
+#: bisection, ~150 lines) measured 1.1-1.2x faster for the whole oracle, side by side on
+#: one machine (bench/oracle_bench.py: 141 vs 156 us median; bench/cgs_bench.py's points:
+#: 190 vs 233 us): short of a gain worth its lines, so the library decides.
 ISOLATION_PREC_BITS = 40
 
 
