@@ -76,9 +76,10 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   const T n0 = dot(bearings[0], bearings[0]), n1 = dot(bearings[1], bearings[1]), n2 = dot(bearings[2], bearings[2]);
   if (!(std::min(n0, std::min(n1, n2)) > T(0) && std::max(n0, std::max(n1, n2)) <= huge)) return -1;
   const Pencil<T> P = make_pencil(bearings, points);
-  // Collinear within what the pose tolerates: the world matrix's inverse grows like
-  // 1 / sin(angle at A), and sin^2 > 1e4 eps (angle > ~1.5e-6) keeps R's rounding,
-  // eps / sin^2 relative, below 1e-4 of the contract's residual tolerance.
+  // Nearly collinear: the world matrix's inverse grows like 1 / sin(angle at A), and R
+  // inherits the depths' error (<= 1e4 eps, solves_distance_equations) times that. With
+  // sin^2 > 1e4 eps (angle > ~1.5e-6 rad) the factor stays below ~7e5 and R's error below
+  // ~1.5e-6; flatter triangles go to the complete solver.
   constexpr T collinear_sin2 = T(1e4) * eps;
   if (!(P.normal_sq > collinear_sin2 * P.a12 * P.a13 && P.scale <= huge)) return -1;
 
@@ -138,7 +139,8 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // Points of the line w + P with K: qa al^2 + 2 qb al be + qc be^2 = 0 for L = al w + be P,
   // with qb = (K w).P and qc = K(P) over P's two non-zero coordinates j, k. qa = K(w) is
   // shared; it is not small, or the vertex would be a (double) intersection point: |K(w)|
-  // above 1e-8 |w|^2 keeps the vertex 1e-4 (relative) off the conic.
+  // above 1e-8 |w|^2 keeps the vertex at least ~1e-8 (relative) off the conic, where the
+  // line quadratics below are still far from degenerate.
   constexpr T vertex_off_conic = T(1e-8);
   const Vec3<T> kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
   const T qa = dot(kw, w);
@@ -149,12 +151,13 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   const T kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
   const T kwj = axis == 0 ? kw.y : kw.x, kwk = axis == 2 ? kw.y : kw.z;
   // The line quadratic's discriminant has rounding ~4 eps (qb^2 + |qa qc|) from its own
-  // products, plus the members' error amplified by the pair's conditioning (up to ~1e8
-  // from separate_lines): 1e10 eps relative keeps its sign certain; nearer pairs (the
-  // danger cylinder) go to the complete solver's pair fit.
+  // products, plus the member's error amplified by the pair's conditioning (up to ~1e4
+  // from separate_lines): 1e10 eps relative (~2e-6) keeps its sign certain with a wide
+  // margin; nearer pairs (the danger cylinder) go to the complete solver's pair fit.
   constexpr T line_discriminant_margin = T(1e10) * eps;
-  // A depth ratio below 1e-9 (a solution within ~1e-9 of x = 0 or y = 0, the physical
-  // boundary) has a sign within reach of the roots' rounding (~1e10 eps relative).
+  // A depth below 1e-9 of the largest puts the solution within ~1e-9 of the physical
+  // boundary x = 0 or y = 0 (the camera nearly on a world point): its sign would rest on
+  // the rounding of the pencil's root, so the complete solver decides it.
   constexpr T depth_near_zero = T(1e-9);
   int n = 0;
   for (int which = 0; which < 2; ++which) {
