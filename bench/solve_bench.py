@@ -164,7 +164,7 @@ def _family_scores(args):
 def _random_counts(args):
     n, seed, fov = args
     B, X, R, t = vectorised_scenes(n, seed, fov)
-    counts, Rs, ts, _ = p3p.solve_batch(B, X, threads=1)
+    counts, Rs, ts, _, _ = p3p.solve_batch(B, X, threads=1)
     exact = np.array([p3p.exact_pose_count(B[i], X[i]) for i in range(n)])
     # The design pose is found if some returned slot matches it (1e-6 rad, 1e-6 relative).
     slot = np.arange(4)[None, :] < counts[:, None]

@@ -33,7 +33,8 @@ def test_10000_random_scenes_count_equals_exact_count_and_every_pose_is_true():
     scenes = _scenes(10_000, 31)
     B = np.stack([s.bearings for s in scenes])
     X = np.stack([s.points for s in scenes])
-    counts, R, t, tangent = p3p.solve_batch(B, X)
+    counts, R, t, tangent, status = p3p.solve_batch(B, X)
+    assert np.all(status == np.where(counts > 0, p3p.Status.OK, p3p.Status.NO_SOLUTION))
     design_found = 0
     for i, sc in enumerate(scenes):
         got = _returned(counts, R, t, i)
@@ -111,10 +112,10 @@ def test_solve_batch_dtypes_threads_and_validation():
     scenes = _scenes(3000, 33)
     B = np.stack([s.bearings for s in scenes])
     X = np.stack([s.points for s in scenes])
-    c64, R64, t64, _ = p3p.solve_batch(B, X)
-    c1, R1, t1, _ = p3p.solve_batch(B, X, threads=1)
+    c64, R64, t64, _, _ = p3p.solve_batch(B, X)
+    c1, R1, t1, _, _ = p3p.solve_batch(B, X, threads=1)
     assert np.array_equal(c64, c1) and np.array_equal(R64, R1) and np.array_equal(t64, t1)
-    c32, R32, t32, _ = p3p.solve_batch(B.astype(np.float32), X.astype(np.float32))
+    c32, R32, t32, _, _ = p3p.solve_batch(B.astype(np.float32), X.astype(np.float32))
     assert R32.dtype == np.float32
     agree = np.mean(c32 == c64)
     assert agree > 0.97, agree
@@ -122,12 +123,41 @@ def test_solve_batch_dtypes_threads_and_validation():
         p3p.solve_batch(B[:, :2], X[:, :2])
     with pytest.raises(ValueError, match="instances"):
         p3p.solve_batch(B[:5], X[:6])
-    with pytest.raises(ValueError, match="NaN"):
-        bad = B[:2].copy()
-        bad[0, 0, 0] = np.nan
-        p3p.solve_batch(bad, X[:2])
     with pytest.raises(ValueError, match="threads"):
         p3p.solve_batch(B, X, threads=0)
+    with pytest.raises(TypeError, match="threads"):
+        p3p.solve_batch(B, X, threads=2.7)
+
+
+def test_one_bad_row_is_a_status_and_leaves_the_others_bit_identical():
+    scenes = _scenes(600, 35)
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    clean = p3p.solve_batch(B, X)
+    bad_B, bad_X = B.copy(), X.copy()
+    bad_B[3, 0, 0] = np.nan
+    bad_B[10, 1] = 0.0
+    bad_X[20, 2] = bad_X[20, 1]
+    bad_X[30, 1, 2] = np.inf
+    bad_X[40, 2] = 2 * bad_X[40, 1] - bad_X[40, 0]  # collinear
+    bad_B[50] = bad_B[50, 0]  # three bearings along one ray
+    got = p3p.solve_batch(bad_B, bad_X)
+    expected = {3: p3p.Status.NON_FINITE_BEARING, 10: p3p.Status.ZERO_BEARING, 20: p3p.Status.COINCIDENT_POINTS,
+                30: p3p.Status.NON_FINITE_POINT, 40: p3p.Status.COLLINEAR_POINTS, 50: p3p.Status.PARALLEL_BEARINGS}
+    for row, status in expected.items():
+        assert got.status[row] == status and got.counts[row] == 0, (row, got.status[row])
+    keep = np.setdiff1d(np.arange(len(B)), list(expected))
+    for a, b in zip(clean, got):
+        assert np.array_equal(a[keep], b[keep])
+
+
+def test_mixed_dtypes_are_solved_in_float64():
+    scenes = _scenes(50, 36)
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    mixed = p3p.solve_batch(B.astype(np.float32), X)
+    assert mixed.R.dtype == np.float64
+    assert np.array_equal(mixed.counts, p3p.solve_batch(B.astype(np.float32).astype(np.float64), X).counts)
 
 
 def test_solve_returns_pose_objects_with_conventions():
@@ -151,7 +181,7 @@ def test_wild_inputs_never_give_nan_or_nonpositive_depths():
     X = rng.normal(size=(n, 3, 3)) * 10.0 ** rng.uniform(-8, 8, (n, 1, 1))
     X[:500, 2] = X[:500, 0] + 0.5 * (X[:500, 1] - X[:500, 0]) + 1e-9 * rng.normal(size=(500, 3))
     B[500:1000, 1] = B[500:1000, 0] + 1e-9 * rng.normal(size=(500, 3))
-    counts, R, t, _ = p3p.solve_batch(B, X)
+    counts, R, t, _, _ = p3p.solve_batch(B, X)
     assert np.isfinite(R).all() and np.isfinite(t).all()
     assert counts.max() <= 4 and counts.sum() > 0
     U = B / np.linalg.norm(B, axis=2, keepdims=True)

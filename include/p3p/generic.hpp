@@ -58,6 +58,7 @@
 #include <cmath>
 #include <limits>
 
+#include "p3p/invariant.hpp"
 #include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
@@ -72,16 +73,21 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   using std::sqrt;
   constexpr T eps = std::numeric_limits<T>::epsilon();
   constexpr T huge = std::numeric_limits<T>::max();
+  // Squared lengths and areas must be normal numbers with room to spare (a subnormal one
+  // has lost bits, and its reciprocal may overflow): below min / eps the input goes to the
+  // complete solver, which rescales it exactly first (input.hpp).
+  constexpr T safe_min = std::numeric_limits<T>::min() / eps;
 
   const T n0 = dot(bearings[0], bearings[0]), n1 = dot(bearings[1], bearings[1]), n2 = dot(bearings[2], bearings[2]);
-  if (!(std::min(n0, std::min(n1, n2)) > T(0) && std::max(n0, std::max(n1, n2)) <= huge)) return -1;
+  if (!(std::min(n0, std::min(n1, n2)) >= safe_min && std::max(n0, std::max(n1, n2)) <= huge)) return -1;
   const Pencil<T> P = make_pencil(bearings, points);
   // Nearly collinear: the world matrix's inverse grows like 1 / sin(angle at A), and R
   // inherits the depths' error (<= 1e4 eps, solves_distance_equations) times that. With
   // sin^2 > 1e4 eps (angle > ~1.5e-6 rad) the factor stays below ~7e5 and R's error below
   // ~1.5e-6; flatter triangles go to the complete solver.
   constexpr T collinear_sin2 = T(1e4) * eps;
-  if (!(P.normal_sq > collinear_sin2 * P.a12 * P.a13 && P.scale <= huge)) return -1;
+  // (normal_sq <= a12 a13, so a normal normal_sq keeps both distances normal too.)
+  if (!(P.normal_sq > collinear_sin2 * P.a12 * P.a13 && P.normal_sq >= safe_min && P.scale <= huge)) return -1;
 
   const Cubic<T> c = pencil_cubic(P);
   const bool in_g = fabs(c.c3) >= fabs(c.c0);
@@ -159,6 +165,7 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // boundary x = 0 or y = 0 (the camera nearly on a world point): its sign would rest on
   // the rounding of the pencil's root, so the complete solver decides it.
   constexpr T depth_near_zero = T(1e-9);
+  const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
@@ -176,6 +183,12 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs
       const Depths<T> d = refined(P, scaled_to_distances(P, L), 2);
       if (!solves_distance_equations(d)) return -1;
+      // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
+      // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
+      // (pose_from_depths), the depths' signs were checked before scaling, and the bearings
+      // are matched by construction (R maps X0 - Xk onto c0 - ck up to rounding, and t
+      // puts A on its ray). A pose failing any of it goes to the complete solver.
+      if (!(max_abs3(d.r) <= rotation_residual)) return -1;
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
       ++n;
     }

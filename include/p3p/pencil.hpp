@@ -305,7 +305,8 @@ P3P_INLINE bool solves_distance_equations(const Depths<T>& d) {
 // (e0k = X0 - Xk, y0k = c0 - ck) with the world matrix inverted once (Pencil::world_inverse);
 // R's third column is the cross product of the first two. Returns false for a pose that
 // is not finite (t overflows for points near the largest float). |R| stays below
-// 1 / sin(smallest angle of the world triangle), so R itself is finite for finite input.
+// 1 / sin(smallest angle of the world triangle), so R itself is finite for finite input;
+// how far it is from a rotation follows from the residuals (residual_for_rotation).
 template <class T>
 P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec3<T>& X0, Pose<T>& pose) {
   using std::sqrt;
@@ -324,6 +325,22 @@ P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec
   // NaN and Inf propagate into the sum (R's entries are bounded when t is finite).
   const T s = pose.t.x + pose.t.y + pose.t.z;
   return s - s == T(0);
+}
+
+// The largest distance residual (max |r|, scaled units) for which pose_from_depths' R is
+// certified a rotation within `tolerance` (|R^T R - I| entrywise; its third column is the
+// cross product of the first two, so twice the first two's deviation bounds it).
+// Derivation, in units of sqrt(scale): R = Y E^-1 with E = [e01 e02 n], Y = [y01 y02 y3],
+// so R^T R - I = E^-T (Y^T Y - E^T E) E^-1 and |R^T R - I| <= |D| / sigma_min(E)^2 with
+// D = Y^T Y - E^T E. The distance residuals give D's 2x2 block (D11 = r1, D22 = r2,
+// D12 = (r1 + r2 - r3) / 2), D13 = D23 = 0, and D33 = |y3|^2 - |n|^2 <= 5 max|r| to first
+// order (|e|^2 <= 1): |D|_F <= 6 max|r|. And sigma_min(E)^2 >= |n|^2 / 2 (the Gram
+// determinant of e01, e02 is |n|^2, its trace at most 2). So the deviation is at most
+// 12 max|r| / |n|^2, plus R's own rounding, below 64 eps / |n|^2.
+template <class T>
+P3P_INLINE T residual_for_rotation(const Pencil<T>& P, T tolerance) {
+  const T flatness = P.normal_sq / (P.scale * P.scale);  // |n|^2 in units of sqrt(scale)
+  return (T(0.5) * tolerance * flatness - T(64) * std::numeric_limits<T>::epsilon()) / T(12);
 }
 
 }  // namespace detail

@@ -56,6 +56,8 @@
 
 #include "p3p/ddouble.hpp"
 #include "p3p/generic.hpp"
+#include "p3p/input.hpp"
+#include "p3p/invariant.hpp"
 #include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
@@ -536,13 +538,57 @@ inline int solve_complete(const std::array<Vec3<T>, 3>& bearings_in_cam, const s
   return n;
 }
 
+namespace detail {
+
+// R with its first two columns made orthonormal (Gram-Schmidt) and the third their cross
+// product: the nearest rotation to first order, for a pose whose R carries the rounding of
+// a thin triangle.
 template <class T>
-inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
-                 std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+Mat3<T> orthonormalized(const Mat3<T>& R) {
+  const Vec3<T> c0 = normalized(R.col(0));
+  const Vec3<T> c1 = normalized(R.col(1) - dot(c0, R.col(1)) * c0);
+  return from_columns(c0, c1, cross(c0, c1));
+}
+
+// The complete solver on the exactly rescaled instance (input.hpp), every pose checked
+// against the pose invariant (invariant.hpp) before it is returned: a pose that fails it
+// is repaired once (R orthonormalised, t keeping A's camera point) and dropped if it still
+// fails, which sets `rejected`.
+template <class T>
+int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, bool& rejected) {
+  const NormalizedInstance<T> N = normalized_instance(bearings, points);
+  std::array<Pose<T>, 4> poses;
+  std::array<bool, 4> tan{};
+  const int m = solve_complete(N.bearings, N.points, poses, &tan);
+  int n = 0;
+  for (int k = 0; k < m; ++k) {
+    Pose<T> pose = pose_of_given(N, poses[k]);
+    if (!satisfies_pose_invariant(pose, bearings, points)) {
+      const Vec3<T> camera_A = pose.cam_from_world(points[0]);
+      pose.R = orthonormalized(pose.R);
+      pose.t = camera_A - pose.R * points[0];
+      if (!satisfies_pose_invariant(pose, bearings, points)) {
+        rejected = true;
+        continue;
+      }
+    }
+    if (tangent) (*tangent)[n] = tan[k];
+    cam_from_world[n++] = pose;
+  }
+  return n;
+}
+
+// solve() with the reason when there is no pose: the input's status, or whether a pose
+// was dropped by the invariant.
+template <class T>
+int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+                      std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, Status& status) {
   if constexpr (std::is_same<T, float>::value) {
     // float input is solved in double (the lean path's certificates need more than float's
     // 24 bits, and the complete solver is more accurate there) and the poses, exact to
-    // double precision, are rounded to float once; a pose outside float's range is dropped.
+    // double precision, are rounded to float once; a pose outside float's range, or one
+    // that its rounding takes out of the invariant, is dropped.
     std::array<Vec3<double>, 3> b, X;
     for (int i = 0; i < 3; ++i) {
       b[i] = {bearings_in_cam[i].x, bearings_in_cam[i].y, bearings_in_cam[i].z};
@@ -550,31 +596,71 @@ inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array
     }
     std::array<Pose<double>, 4> wide;
     std::array<bool, 4> wide_tangent{};
-    const int m = solve(b, X, wide, &wide_tangent);
+    const int m = solve_with_status(b, X, wide, &wide_tangent, status);
     int n = 0;
     for (int k = 0; k < m; ++k) {
       Pose<float> pose;
-      bool finite = true;
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<float>(wide[k].R.m[r][c]);
         pose.t[r] = static_cast<float>(wide[k].t[r]);
-        finite = finite && std::isfinite(pose.t[r]);
       }
-      if (!finite) continue;
+      if (!satisfies_pose_invariant(pose, bearings_in_cam, points_in_world)) {
+        status = Status::unresolved;
+        continue;
+      }
       if (tangent) (*tangent)[n] = wide_tangent[k];
       cam_from_world[n++] = pose;
     }
+    if (n > 0) status = Status::ok;
     return n;
-  } else if constexpr (std::is_floating_point<T>::value) {
-    // Instances certified generic (almost all real ones) take the lean path; it refuses,
-    // rather than guesses, everything near a degenerate or rounding-decided configuration.
-    const int n = detail::solve_generic(bearings_in_cam, points_in_world, cam_from_world);
-    if (n >= 0) {
-      if (tangent) tangent->fill(false);
-      return n;
+  } else {
+    if constexpr (std::is_floating_point<T>::value) {
+      // Instances certified generic (almost all real ones) take the lean path; it refuses,
+      // rather than guesses, everything near a degenerate or rounding-decided configuration.
+      const int n = solve_generic(bearings_in_cam, points_in_world, cam_from_world);
+      if (n > 0) {
+        if (tangent) tangent->fill(false);
+        status = Status::ok;
+        return n;
+      }
+      if (n == 0) {
+        status = Status::no_solution;
+        return 0;
+      }
     }
+    status = input_status(bearings_in_cam, points_in_world);
+    if (status != Status::ok) return 0;
+    bool rejected = false;
+    const int n = solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, rejected);
+    status = n > 0 ? Status::ok : (rejected ? Status::unresolved : Status::no_solution);
+    return n;
   }
-  return solve_complete(bearings_in_cam, points_in_world, cam_from_world, tangent);
+}
+
+}  // namespace detail
+
+// All poses, and the reason when there are none: Status::ok with n >= 1 poses, or
+// no_solution, or why the input is not a P3P instance (input.hpp), or unresolved (a pose
+// failed the pose invariant and was dropped). The poses are those of solve().
+template <class T>
+struct Solutions {
+  int count = 0;
+  Status status = Status::no_solution;
+};
+
+template <class T>
+inline Solutions<T> solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+                                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+  Solutions<T> out;
+  out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, out.status);
+  return out;
+}
+
+template <class T>
+inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+                 std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+  Status status;
+  return detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, status);
 }
 
 }  // namespace p3p

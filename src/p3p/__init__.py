@@ -6,7 +6,7 @@ are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang
 """
 
 from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
-from p3p.solver import solve, solve_batch
+from p3p.solver import BatchSolution, Status, solve, solve_batch
 from p3p.classify import Classification, classify
 from p3p.geometry import (
     FloatParams,
@@ -22,6 +22,7 @@ from p3p.geometry import (
 __version__ = "0.1.0"
 
 __all__ = [
+    "BatchSolution",
     "Classification",
     "classify",
     "FloatParams",
@@ -29,6 +30,7 @@ __all__ = [
     "Params",
     "PhysicalSolution",
     "Pose",
+    "Status",
     "bearings_from_pixels",
     "count_physical_solutions",
     "exact_params_from_correspondences",

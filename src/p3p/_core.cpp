@@ -5,6 +5,7 @@
 // nanobind's typed ndarray; a mismatch in N raises ValueError naming both shapes.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "p3p/input.hpp"
 #include "p3p/params.hpp"
 #include "p3p/solve.hpp"
 
@@ -109,6 +111,8 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
   Buffer<int32_t> counts_buffer(n);
   Buffer<T> R_buffer(n * 4 * 9), t_buffer(n * 4 * 3);
   Buffer<bool> tangent_buffer(n * 4);
+  Buffer<uint8_t> status_buffer(n);
+  uint8_t* status = status_buffer.get();
   int32_t* counts = counts_buffer.get();
   T* R = R_buffer.get();
   T* t = t_buffer.get();
@@ -121,8 +125,12 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
       std::array<p3p::Pose<T>, 4> poses;
       std::array<bool, 4> tan{};
       for (size_t i = begin; i < end; ++i) {
-        const int k = p3p::solve(rows_of(bp + 9 * i), rows_of(pp + 9 * i), poses, &tan);
+        // Each row on its own: its status never depends on another row (a bad row is a
+        // status, not an exception, and leaves the others bit-identical).
+        const auto solved = p3p::solve_checked(rows_of(bp + 9 * i), rows_of(pp + 9 * i), poses, &tan);
+        const int k = solved.count;
         counts[i] = k;
+        status[i] = static_cast<uint8_t>(solved.status);
         for (int s = 0; s < 4; ++s) {
           T* Ro = R + (i * 4 + s) * 9;
           T* to = t + (i * 4 + s) * 3;
@@ -136,50 +144,77 @@ nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
     });
   }
   return nb::make_tuple(counts_buffer.release_as_array({n}), R_buffer.release_as_array({n, 4, 3, 3}),
-                        t_buffer.release_as_array({n, 4, 3}), tangent_buffer.release_as_array({n, 4}));
+                        t_buffer.release_as_array({n, 4, 3}), tangent_buffer.release_as_array({n, 4}),
+                        status_buffer.release_as_array({n}));
 }
 
 using Mat33 = nb::ndarray<const double, nb::shape<3, 3>, nb::device::cpu>;
 
-std::array<p3p::Vec3<double>, 3> rows_checked(const Mat33& a, const char* name) {
+std::array<p3p::Vec3<double>, 3> rows_of(const Mat33& a) {
   std::array<p3p::Vec3<double>, 3> out;
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const double v = a(i, k);
-      if (!std::isfinite(v)) throw std::invalid_argument(std::string(name) + " contains NaN or inf");
-      out[i][k] = v;
-    }
+    for (int k = 0; k < 3; ++k) out[i][k] = a(i, k);
   return out;
 }
 
-// The checks of p3p.geometry.check_bearings / check_points, with the same messages, for
-// the single-instance fast path (numpy's per-call overhead would dominate a solve).
-void check_instance(const std::array<p3p::Vec3<double>, 3>& b, const std::array<p3p::Vec3<double>, 3>& X) {
+// The message of a rejected input, naming the row or the pair (the decision itself is
+// p3p::input_status's, so Python and C++ reject exactly the same inputs).
+std::string status_message(p3p::Status status, const std::array<p3p::Vec3<double>, 3>& b,
+                           const std::array<p3p::Vec3<double>, 3>& X) {
   const char* abc = "ABC";
-  for (int i = 0; i < 3; ++i)
-    if (p3p::dot(b[i], b[i]) == 0)
-      throw std::invalid_argument(std::string("bearing ") + abc[i] + " (row " + std::to_string(i) + ") is the zero vector");
-  const int pairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
-  for (const auto& pr : pairs) {
-    const p3p::Vec3<double> d = X[pr[0]] - X[pr[1]];
-    if (d.x == 0 && d.y == 0 && d.z == 0)
-      throw std::invalid_argument(std::string("world points ") + abc[pr[0]] + " and " + abc[pr[1]] + " coincide");
+  switch (status) {
+    case p3p::Status::non_finite_bearing:
+      return "bearings contains NaN or inf";
+    case p3p::Status::zero_bearing:
+      for (int i = 0; i < 3; ++i)
+        if (b[i].x == 0 && b[i].y == 0 && b[i].z == 0)
+          return std::string("bearing ") + abc[i] + " (row " + std::to_string(i) + ") is the zero vector";
+      break;
+    case p3p::Status::non_finite_point:
+      return "points contains NaN or inf";
+    case p3p::Status::coincident_points: {
+      const int pairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+      for (const auto& pr : pairs) {
+        if (p3p::coincident(X[pr[0]], X[pr[1]]))
+          return std::string("world points ") + abc[pr[0]] + " and " + abc[pr[1]] + " coincide";
+      }
+      break;
+    }
+    case p3p::Status::collinear_points:
+      return "world points A, B, C are collinear";
+    default:
+      break;
   }
-  // Collinear to working precision: the sine of the angle at A below 1e-14 (~50 ulps, what
-  // the rounding of the coordinates alone can produce). p3p.geometry uses the same bound.
-  constexpr double collinear_sine = 1e-14;
-  const p3p::Vec3<double> e1 = X[1] - X[0], e2 = X[2] - X[0];
-  if (p3p::norm(p3p::cross(e1, e2)) <= collinear_sine * p3p::norm(e1) * p3p::norm(e2))
-    throw std::invalid_argument("world points A, B, C are collinear");
+  return p3p::describe(status);
+}
+
+uint8_t input_status(Mat33 bearings, Mat33 points) {
+  return static_cast<uint8_t>(p3p::input_status(rows_of(bearings), rows_of(points)));
+}
+
+// The decision and message for bearings alone or points alone (p3p.geometry's checks).
+std::string bearing_problem(Mat33 bearings) {
+  const auto b = rows_of(bearings);
+  const p3p::Status s = p3p::bearing_status(b);
+  return s == p3p::Status::ok ? std::string() : status_message(s, b, b);
+}
+
+std::string point_problem(Mat33 points) {
+  const auto X = rows_of(points);
+  const p3p::Status s = p3p::point_status(X);
+  return s == p3p::Status::ok ? std::string() : status_message(s, X, X);
 }
 
 nb::tuple solve_one(Mat33 bearings, Mat33 points) {
-  const auto b = rows_checked(bearings, "bearings");
-  const auto X = rows_checked(points, "points");
-  check_instance(b, X);
+  const auto b = rows_of(bearings);
+  const auto X = rows_of(points);
   std::array<p3p::Pose<double>, 4> poses;
   std::array<bool, 4> tangent{};
-  const int n = p3p::solve(b, X, poses, &tangent);
+  const auto solved = p3p::solve_checked(b, X, poses, &tangent);
+  const p3p::Status st = solved.status;
+  if (st != p3p::Status::ok && st != p3p::Status::no_solution && st != p3p::Status::unresolved)
+    throw std::invalid_argument(status_message(st, b, X));
+  const int n = solved.count;
   nb::list out;
   if (n == 0) return nb::tuple(out);
   // One buffer (R then t, 12 doubles per pose) owned by one capsule that every array shares.
@@ -217,13 +252,22 @@ NB_MODULE(_core, m) {
       "All poses of N P3P instances (cam_from_world).\n\n"
       "bearings, points: C-contiguous arrays of shape (N,3,3), rows A, B, C, of one dtype.\n"
       "threads: 0 for all hardware threads. Returns (counts (N,), R (N,4,3,3), t (N,4,3),\n"
-      "tangent (N,4)); slots past counts[i] are zero. Inputs are not validated here:\n"
-      "use p3p.solve_batch for checked input.";
+      "tangent (N,4), status (N,) uint8 p3p::Status codes); slots past counts[i] are zero.\n"
+      "Every row is checked on its own (p3p::solve_checked).";
   m.def("solve_one", &solve_one, nb::arg("bearings"), nb::arg("points"),
         "All poses of one instance, validated: a tuple of (R (3,3), t (3,), multiplicity) per pose\n"
         "(multiplicity 2 for a tangent solution, else 1).\n"
         "bearings, points: float64 arrays of shape (3,3), rows A, B, C. Raises ValueError\n"
         "for NaN/inf, zero bearings, coincident or collinear points.");
+  m.def("input_status", &input_status, nb::arg("bearings"), nb::arg("points"),
+        "p3p::input_status of one instance: 0 (ok) or the Status code of what is wrong.");
+  m.def("bearing_problem", &bearing_problem, nb::arg("bearings"),
+        "What is wrong with (3,3) bearings by p3p::bearing_status, or '' if nothing.");
+  m.def("point_problem", &point_problem, nb::arg("points"),
+        "What is wrong with (3,3) world points by p3p::point_status, or '' if nothing.");
+  nb::list names;
+  for (int k = 0; k < p3p::status_count; ++k) names.append(p3p::describe(static_cast<p3p::Status>(k)));
+  m.attr("STATUS_DESCRIPTIONS") = names;
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
   m.def("solve_batch", &solve_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
 }

@@ -79,11 +79,6 @@ def quaternion_from_rotation(R: np.ndarray) -> np.ndarray:
     return q if q[0] >= 0 else -q
 
 
-#: Collinear to working precision: the sine of the angle at A below 1e-14 (~50 ulps, what
-#: the rounding of the coordinates alone can produce); the C++ binding uses the same bound.
-COLLINEAR_SINE = 1e-14
-
-
 class FloatParams(NamedTuple):
     """P3P parameters in floating point, and the coplanarity term p^2+q^2+r^2-pqr-4."""
 
@@ -104,29 +99,35 @@ def _as_array(values: Any, name: str, shape: tuple[int, ...]) -> np.ndarray:
         raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} contains NaN or inf")
-    return arr
+    return np.ascontiguousarray(arr)
 
 
 def check_bearings(bearings: Any) -> np.ndarray:
-    """Validated (3,3) float64 bearings, normalised to unit length (rows A, B, C)."""
+    """Validated (3,3) float64 bearings, normalised to unit length (rows A, B, C).
+
+    The decision is the C++ core's (``p3p::bearing_status``): finite and non-zero at any
+    scale; the normalisation first rescales each row by a power of two, so bearings of
+    1e-300 or 1e300 normalise exactly.
+    """
     arr = _as_array(bearings, "bearings", (3, 3))
-    norms = np.linalg.norm(arr, axis=1)
-    for i, n in enumerate(norms):
-        if n == 0:
-            raise ValueError(f"bearing {'ABC'[i]} (row {i}) is the zero vector")
-    return arr / norms[:, None]
+    problem = _core.bearing_problem(arr)
+    if problem:
+        raise ValueError(problem)
+    scale = np.ldexp(1.0, -np.frexp(np.abs(arr).max(axis=1))[1])
+    arr = arr * scale[:, None]
+    return arr / np.linalg.norm(arr, axis=1)[:, None]
 
 
 def check_points(points: Any) -> np.ndarray:
-    """Validated (3,3) float64 world points: distinct and not collinear (rows A, B, C)."""
+    """Validated (3,3) float64 world points: finite, distinct, not collinear (rows A, B, C).
+
+    The decision is the C++ core's (``p3p::point_status``), made on the translated and
+    rescaled points, so the same at every scale and position.
+    """
     arr = _as_array(points, "points", (3, 3))
-    for i, j in ((0, 1), (1, 2), (0, 2)):
-        if np.array_equal(arr[i], arr[j]):
-            raise ValueError(f"world points {'ABC'[i]} and {'ABC'[j]} coincide")
-    normal = np.cross(arr[1] - arr[0], arr[2] - arr[0])
-    scale = np.linalg.norm(arr[1] - arr[0]) * np.linalg.norm(arr[2] - arr[0])
-    if np.linalg.norm(normal) <= COLLINEAR_SINE * scale:
-        raise ValueError("world points A, B, C are collinear")
+    problem = _core.point_problem(arr)
+    if problem:
+        raise ValueError(problem)
     return arr
 
 

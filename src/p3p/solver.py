@@ -9,14 +9,16 @@ True
 
 from __future__ import annotations
 
-from typing import Any
+import enum
+import numbers
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from p3p import _core
 from p3p.geometry import Pose
 
-__all__ = ["solve", "solve_batch"]
+__all__ = ["BatchSolution", "Status", "solve", "solve_batch"]
 
 
 def solve(bearings: Any, points: Any) -> list[Pose]:
@@ -40,29 +42,72 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     return list(map(Pose._make, _core.solve_one(b, X)))
 
 
-def solve_batch(bearings: Any, points: Any, threads: int | None = None):
+class Status(enum.IntEnum):
+    """Why a row of :func:`solve_batch` has the poses it has (codes of ``p3p::Status``)."""
+
+    OK = 0  #: valid input, at least one pose
+    NO_SOLUTION = 1  #: valid input, no physical pose
+    NON_FINITE_BEARING = 2  #: a bearing has a NaN or inf component
+    ZERO_BEARING = 3  #: a bearing is the zero vector
+    NON_FINITE_POINT = 4  #: a world point has a NaN or inf coordinate
+    COINCIDENT_POINTS = 5  #: two world points are equal (within rounding)
+    COLLINEAR_POINTS = 6  #: the world points are collinear (to working precision)
+    PARALLEL_BEARINGS = 7  #: the three bearings lie on one line through the camera
+    NOT_REPRESENTABLE = 8  #: the points' differences or the pose overflow float64
+    UNRESOLVED = 9  #: a pose failed the pose invariant and was dropped
+
+    @property
+    def description(self) -> str:
+        return _core.STATUS_DESCRIPTIONS[self.value]
+
+
+class BatchSolution(NamedTuple):
+    """The poses of N instances: slot ``k`` of row ``i`` holds a pose iff ``k < counts[i]``.
+
+    ``counts`` (N,) int32, ``R`` (N,4,3,3), ``t`` (N,4,3), ``tangent`` (N,4) bool (a double
+    solution, returned once), ``status`` (N,) uint8 :class:`Status` codes; unused slots
+    are zero.
+    """
+
+    counts: np.ndarray
+    R: np.ndarray
+    t: np.ndarray
+    tangent: np.ndarray
+    status: np.ndarray
+
+
+def _batch_array(values: Any, name: str) -> np.ndarray:
+    arr = np.asarray(values)
+    if arr.dtype not in (np.float32, np.float64):
+        try:
+            arr = arr.astype(np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} must be a numeric array of shape (N, 3, 3)") from None
+    if arr.ndim != 3 or arr.shape[1:] != (3, 3):
+        raise ValueError(f"{name} must have shape (N, 3, 3), got {arr.shape}")
+    return arr
+
+
+def solve_batch(bearings: Any, points: Any, threads: int | None = None) -> BatchSolution:
     """All poses of N instances at once: arrays (N,3,3) of float32 or float64.
 
-    Returns ``(counts, R, t, tangent)`` with shapes (N,), (N,4,3,3), (N,4,3), (N,4);
-    slot ``k`` of instance ``i`` holds a pose iff ``k < counts[i]``; unused slots are zero.
-    The GIL is released and the batch is split over ``threads`` threads (default: all
-    cores). Inputs are checked for shape, dtype and finiteness; degenerate instances
-    (zero bearings, collinear points) return count 0 rather than raising, so one bad row
-    does not spoil a batch.
+    Returns a :class:`BatchSolution` ``(counts, R, t, tangent, status)``. Each row is
+    solved and checked on its own: a NaN, a zero bearing or coincident points in one row
+    give that row a :class:`Status` and count 0, and never change another row's result.
+    Both arrays float32 give float32 poses (solved in double, rounded once); any other
+    mix is solved in float64 (never a silent downcast). The GIL is released and the batch
+    is split over ``threads`` threads (default: all cores).
     """
-    b = np.asarray(bearings)
-    X = np.asarray(points)
-    if b.dtype not in (np.float32, np.float64):
-        b = b.astype(np.float64)
-    if X.dtype != b.dtype:
-        X = X.astype(b.dtype)
-    for name, arr in (("bearings", b), ("points", X)):
-        if arr.ndim != 3 or arr.shape[1:] != (3, 3):
-            raise ValueError(f"{name} must have shape (N, 3, 3), got {arr.shape}")
+    b = _batch_array(bearings, "bearings")
+    X = _batch_array(points, "points")
     if b.shape[0] != X.shape[0]:
         raise ValueError(f"bearings has {b.shape[0]} instances but points has {X.shape[0]}")
-    if not (np.all(np.isfinite(b)) and np.all(np.isfinite(X))):
-        raise ValueError("bearings or points contain NaN or inf")
-    if threads is not None and threads < 1:
-        raise ValueError(f"threads must be >= 1, got {threads}")
-    return _core.solve_batch(np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads))
+    if b.dtype != X.dtype:
+        b, X = b.astype(np.float64), X.astype(np.float64)
+    if threads is not None:
+        if isinstance(threads, bool) or not isinstance(threads, numbers.Integral):
+            raise TypeError(f"threads must be an int, got {type(threads).__name__}")
+        if threads < 1:
+            raise ValueError(f"threads must be >= 1, got {threads}")
+    out = _core.solve_batch(np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads))
+    return BatchSolution(*out)

@@ -1,0 +1,82 @@
+// p3p/invariant.hpp — the pose invariant: what every pose p3p returns satisfies.
+//
+// Contract. A pose (R, t) of bearings x_i (any non-zero length) and world points X_i
+// satisfies the invariant when
+//   * R is a rotation: |R^T R - I| <= rotation_tolerance entrywise and det R > 0;
+//   * t is finite;
+//   * every depth is positive and every bearing is matched: the camera-frame point
+//     R X_i + t lies in front of the camera (by more than its own rounding, and by more
+//     than depth_tolerance of the largest depth), within bearing_tolerance (radians) of the
+//     ray along x_i, plus the rounding of R X_i + t itself (8 eps (|X_i| + |t|) / |R X_i + t|:
+//     world coordinates far larger than the depths cannot carry finer directions).
+// `satisfies_pose_invariant` checks all of it; the solver runs it on every pose of the
+// complete path (the lean path checks R's orthonormality in pencil.hpp's pose_from_depths,
+// the rest following from its construction; generic.hpp) before anything is returned.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "p3p/input.hpp"
+#include "p3p/pose.hpp"
+
+namespace p3p {
+
+// Tolerances of the invariant: 1e-9 for double and wider types, far above the rounding
+// of a well-posed instance (~1e-15) and far below anything a user would take for a pose;
+// 16 eps (~2e-6) for float, whose rounding of a rotation alone is a few eps.
+template <class T>
+constexpr T rotation_tolerance() {
+  return std::numeric_limits<T>::epsilon() * 16 > T(1e-9) ? std::numeric_limits<T>::epsilon() * 16 : T(1e-9);
+}
+template <class T>
+constexpr T bearing_tolerance() {
+  return rotation_tolerance<T>();
+}
+// A depth below 1e-12 of the largest (~5e3 eps, above the solver's error near the physical
+// boundary, measured ~50 eps with a world point on the camera centre) is not positive.
+template <class T>
+constexpr T depth_tolerance() {
+  return T(1e-12);
+}
+
+template <class T>
+bool satisfies_pose_invariant(const Pose<T>& pose, const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+  using std::atan2;
+  using std::fabs;
+  using std::isfinite;
+  const Mat3<T>& R = pose.R;
+  if (!(isfinite(pose.t.x) && isfinite(pose.t.y) && isfinite(pose.t.z))) return false;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const T rtr = R.m[0][i] * R.m[0][j] + R.m[1][i] * R.m[1][j] + R.m[2][i] * R.m[2][j];
+      if (!(fabs(rtr - (i == j ? T(1) : T(0))) <= rotation_tolerance<T>())) return false;
+    }
+  const T det = dot(R.col(0), cross(R.col(1), R.col(2)));
+  if (!(det > T(0))) return false;
+  // Directions and sizes without squares, so that no magnitude of a valid input overflows.
+  const T tsize = detail::max_abs_component(pose.t);
+  Vec3<T> c[3];
+  T deepest = T(0);
+  for (int i = 0; i < 3; ++i) {
+    c[i] = pose.cam_from_world(points[i]);
+    deepest = std::fmax(deepest, detail::max_abs_component(c[i]));
+  }
+  for (int i = 0; i < 3; ++i) {
+    // c = R X + t itself is rounded by ~eps (|X| + |t|), and a depth below depth_tolerance
+    // of the largest is zero to the solver's precision (the camera on a world point, which
+    // the exact count excludes): neither is a positive depth. A direction cannot be checked
+    // (nor represented) more finely than the rounding relative to |c|.
+    const T rounding = T(8) * std::numeric_limits<T>::epsilon() * (detail::max_abs_component(points[i]) + tsize);
+    const T csize = detail::max_abs_component(c[i]);
+    const Vec3<T> uc = detail::unit_direction(c[i]), ub = detail::unit_direction(bearings[i]);
+    // The angle between c and x_i, accurate also when it is tiny: atan2(|c x x|, c . x).
+    const T along = dot(uc, ub);
+    if (!(along > T(0) && csize > rounding && csize > depth_tolerance<T>() * deepest)) return false;
+    if (!(atan2(norm(cross(uc, ub)), along) <= bearing_tolerance<T>() + T(2) * rounding / csize)) return false;
+  }
+  return true;
+}
+
+}  // namespace p3p

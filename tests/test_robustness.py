@@ -1,0 +1,215 @@
+"""Robustness of the solver: every returned pose is a true pose at any scale, bad input is
+a status (batch) or a clear ValueError (one instance), and the answers respect the
+problem's symmetries (docs/robustness.md has the table of input classes)."""
+
+import threading
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import p3p
+from p3p.scenes import random_scene
+
+X_DOC = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])  # R = I, t = 0 with bearings = X_DOC
+
+
+def unit(v):
+    v = np.asarray(v, dtype=float)
+    v = np.ldexp(v, -np.frexp(np.abs(v).max(axis=-1, keepdims=True))[1])
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def assert_invariant(pose, bearings, points, tol=1e-9, angle=1e-6):
+    """R a rotation, t finite, every depth positive, every bearing matched (scale-free)."""
+    R, t = np.asarray(pose.R, dtype=float), np.asarray(pose.t, dtype=float)
+    assert np.all(np.isfinite(R)) and np.all(np.isfinite(t))
+    assert np.abs(R.T @ R - np.eye(3)).max() <= tol
+    assert np.linalg.det(R) > 0
+    # Work in the points' own scale so that no square overflows.
+    k = np.frexp(np.abs(points - points[0]).max())[1]
+    cam = np.ldexp(np.asarray(points, dtype=float) @ R.T + t, -k)
+    for c, b in zip(cam, unit(bearings)):
+        cu = unit(c)
+        assert cu @ b > 0
+        assert np.arctan2(np.linalg.norm(np.cross(cu, b)), cu @ b) < angle
+
+
+# float32 poses: rounded once from double, so a rotation to ~4 ulps and directions to ~1e-5.
+FLOAT32_TOL = (4e-6, 1e-4)
+
+
+def same_rotations(a, b, tol=1e-9):
+    return len(a) == len(b) and all(min(np.abs(P.R - Q.R).max() for Q in b) < tol for P in a)
+
+
+@pytest.mark.parametrize("k", list(range(-300, 301, 23)))
+def test_points_at_any_scale_give_the_same_rotations(k):
+    base = p3p.solve(X_DOC, X_DOC)
+    scaled = p3p.solve(X_DOC, X_DOC * 10.0**k)
+    assert same_rotations(base, scaled)
+    for P in scaled:
+        assert_invariant(P, X_DOC, X_DOC * 10.0**k)
+
+
+@pytest.mark.parametrize("k", list(range(-300, 301, 23)))
+def test_bearings_at_any_scale_give_the_same_poses(k):
+    base = p3p.solve(X_DOC, X_DOC)
+    scaled = p3p.solve(X_DOC * 10.0**k, X_DOC)
+    assert same_rotations(base, scaled)
+    for P in scaled:
+        assert_invariant(P, X_DOC * 10.0**k, X_DOC)
+
+
+def test_batch_rows_at_extreme_scales_agree_with_solve():
+    scales = 10.0 ** np.arange(-300, 301, 50)
+    B = np.stack([X_DOC] * len(scales))
+    X = X_DOC[None] * scales[:, None, None]
+    out = p3p.solve_batch(B, X)
+    assert np.all(out.counts == 2) and np.all(out.status == p3p.Status.OK)
+    for i, s in enumerate(scales):
+        for k in range(out.counts[i]):
+            assert_invariant(p3p.Pose(out.R[i, k], out.t[i, k]), B[i], X[i])
+
+
+def test_degenerate_inputs_are_named():
+    three = np.array([[0.0, 0, 1], [0, 0, 2], [0, 0, 3]])
+    with pytest.raises(ValueError, match="one line through the camera"):
+        p3p.solve(three, X_DOC)
+    for d in (0.0, 1e-16):
+        Y = X_DOC.copy()
+        Y[2] = Y[1] + d
+        with pytest.raises(ValueError, match="B and C coincide"):
+            p3p.solve(X_DOC, Y)
+    with pytest.raises(ValueError, match="collinear"):
+        p3p.solve(X_DOC, np.array([[0.0, 0, 0], [1, 1, 1], [2, 2, 2]]) * 1e200)
+
+
+@pytest.mark.parametrize("d", [1e-15, 1e-14, 1e-13, 1e-12, 1e-9])
+def test_nearly_coincident_points_never_give_a_non_rotation(d):
+    Y = X_DOC.copy()
+    Y[2] = Y[1] + d
+    try:
+        poses = p3p.solve(X_DOC, Y)
+    except ValueError as exc:
+        assert "coincide" in str(exc) or "collinear" in str(exc)
+        return
+    for P in poses:
+        assert_invariant(P, X_DOC, Y)
+    out = p3p.solve_batch(X_DOC[None], Y[None])
+    assert out.counts[0] == len(poses)
+    assert out.status[0] in (p3p.Status.OK, p3p.Status.NO_SOLUTION, p3p.Status.UNRESOLVED)
+
+
+def test_a_world_point_on_the_camera_centre_has_the_exact_count():
+    X = np.array([[0.0, 0, 0], [1, 0, 5], [0, 1, 6]])
+    for bearing_of_A in ([0, 0, 1.0], [0.3, -0.2, 1.0], [1, 0, 0.0]):
+        B = X.copy()
+        B[0] = bearing_of_A
+        assert len(p3p.solve(B, X)) == p3p.exact_pose_count(B, X)
+
+
+def _scene_arrays(seed, n):
+    rng = np.random.default_rng(seed)
+    scenes = [random_scene(rng, fov_deg=120.0 if i % 2 else 60.0) for i in range(n)]
+    return np.stack([s.bearings for s in scenes]), np.stack([s.points for s in scenes])
+
+
+def test_concurrent_batches_agree_with_sequential_ones():
+    batches = [_scene_arrays(seed, 2000) for seed in range(4)]
+    sequential = [p3p.solve_batch(B, X) for B, X in batches]
+    results = [None] * len(batches)
+
+    def work(i):
+        results[i] = p3p.solve_batch(*batches[i])
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(batches))]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    for a, b in zip(sequential, results):
+        for x, y in zip(a, b):
+            assert np.array_equal(x, y)
+
+
+def _rotation(q):
+    q = np.asarray(q, dtype=float)
+    w, x, y, z = q / np.linalg.norm(q)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+scene_seeds = st.integers(0, 2**32 - 1)
+quaternions = st.lists(st.floats(-1, 1), min_size=4, max_size=4).filter(lambda q: np.linalg.norm(q) > 0.1)
+
+
+@settings(max_examples=150, deadline=None)
+@given(scene_seeds, st.permutations([0, 1, 2]))
+def test_permuting_the_correspondences_permutes_nothing_else(seed, perm):
+    sc = random_scene(np.random.default_rng(seed))
+    base = p3p.solve(sc.bearings, sc.points)
+    permuted = p3p.solve(sc.bearings[perm], sc.points[perm])
+    assert same_rotations(base, permuted, tol=1e-7)
+
+
+@settings(max_examples=150, deadline=None)
+@given(scene_seeds, quaternions, st.lists(st.floats(-1e3, 1e3), min_size=3, max_size=3))
+def test_a_rigid_motion_of_the_world_moves_the_poses(seed, q, shift):
+    sc = random_scene(np.random.default_rng(seed))
+    M, s = _rotation(q), np.array(shift)
+    moved = sc.points @ M.T + s  # X' = M X + s, so R' = R M^T, t' = t - R M^T s
+    base = p3p.solve(sc.bearings, sc.points)
+    got = p3p.solve(sc.bearings, moved)
+    expected = [p3p.Pose(P.R @ M.T, P.t - P.R @ M.T @ s) for P in base]
+    scale = 1 + np.abs(s).max()
+    assert len(got) == len(expected)
+    for P in expected:
+        assert min(np.abs(P.R - Q.R).max() + np.abs(P.t - Q.t).max() / scale for Q in got) < 1e-6
+
+
+@settings(max_examples=150, deadline=None)
+@given(scene_seeds, st.integers(-250, 250), st.sampled_from([np.float64, np.float32]))
+def test_scaling_keeps_rotations_and_scales_translations(seed, k, dtype):
+    sc = random_scene(np.random.default_rng(seed))
+    B, X = sc.bearings.astype(dtype), sc.points.astype(dtype)
+    if dtype == np.float32:
+        k = max(-30, min(30, k))
+    s = dtype(2.0**k)
+    base = p3p.solve_batch(B[None], X[None])
+    scaled = p3p.solve_batch(B[None], X[None] * s)
+    assert base.counts[0] == scaled.counts[0] <= 4
+    n = base.counts[0]
+    # A power of two scales the instance exactly; the paths may round differently (the lean
+    # path hands extreme magnitudes to the complete solver), so compare to rounding.
+    tol = 1e-9 if dtype == np.float64 else 1e-5
+    for i in range(n):  # the same set of poses, in any order
+        t_scale = float(s) * (1 + np.abs(base.t[0, i]).max())
+        assert min(
+            np.abs(base.R[0, i] - scaled.R[0, j]).max() + np.abs(base.t[0, i] * s - scaled.t[0, j]).max() / t_scale
+            for j in range(n)
+        ) < tol
+    for i in range(n):
+        assert_invariant(p3p.Pose(scaled.R[0, i], scaled.t[0, i]), B, X * s, *FLOAT32_TOL if dtype == np.float32 else ())
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.lists(st.floats(allow_nan=True, allow_infinity=True, width=64), min_size=18, max_size=18),
+    st.sampled_from([np.float64, np.float32]),
+)
+def test_any_input_gives_rotations_or_a_status(values, dtype):
+    arr = np.array(values, dtype=np.float64).reshape(2, 3, 3)
+    with np.errstate(over="ignore", invalid="ignore"):
+        B, X = arr[0].astype(dtype), arr[1].astype(dtype)
+    out = p3p.solve_batch(B[None], X[None])
+    assert 0 <= out.counts[0] <= 4
+    assert (out.counts[0] > 0) == (out.status[0] == p3p.Status.OK)
+    for i in range(out.counts[0]):
+        assert_invariant(p3p.Pose(out.R[0, i], out.t[0, i]), B.astype(float), X.astype(float), *FLOAT32_TOL if dtype == np.float32 else ())
