@@ -53,6 +53,24 @@ def baseline_count(params) -> int:
     return count
 
 
+def bit_size_table(rng) -> str:
+    """Cost against the size of the input's rationals: random points moved by a rational
+    with a d-digit denominator, so every value has about d-digit numerator and denominator."""
+    rows = []
+    for digits, n in ((10, 200), (100, 100), (1000, 20), (10000, 5)):
+        pts = []
+        for _ in range(n):
+            base = generic(rng).as_tuple()
+            den = 10**digits + int(rng.integers(1, 10**6))
+            pts.append(tuple(v + fmpq(int(rng.integers(1, 1000)), den) * (1 if v < 1 else -1) for v in base))
+        times = timed(count_physical_solutions, pts)
+        rows.append([f"{digits:,}", n, f"{np.median(times) / 1e3:.2f} ms"])
+    return (
+        "Cost against the size of the rationals (random points moved by a rational with a d-digit "
+        "denominator; floats never enter, so any size is exact):\n\n" + table(["digits", "points", "median"], rows)
+    )
+
+
 def timed(fn, points) -> np.ndarray:
     out = np.empty(len(points))
     for i, prm in enumerate(points):
@@ -99,6 +117,7 @@ def main() -> None:
         )
         + f"\n\nThe baseline agrees on {agree}/{min(args.n, 1000)} generic points (it does not handle the degenerate ones)."
     )
+    body += "\n\n" + bit_size_table(rng)
     publish("oracle_bench", "Oracle", body, args.write_docs)
 
 

@@ -210,6 +210,53 @@ def test_any_input_gives_rotations_or_a_status(values, dtype):
         B, X = arr[0].astype(dtype), arr[1].astype(dtype)
     out = p3p.solve_batch(B[None], X[None])
     assert 0 <= out.counts[0] <= 4
-    assert (out.counts[0] > 0) == (out.status[0] == p3p.Status.OK)
+    if out.status[0] == p3p.Status.OK:
+        assert out.counts[0] > 0
+    if out.counts[0] > 0:
+        assert out.status[0] in (p3p.Status.OK, p3p.Status.UNRESOLVED)
     for i in range(out.counts[0]):
         assert_invariant(p3p.Pose(out.R[0, i], out.t[0, i]), B.astype(float), X.astype(float), *FLOAT32_TOL if dtype == np.float32 else ())
+
+
+@pytest.mark.parametrize(
+    "bearings, points, message",
+    [
+        (np.where(np.eye(3, dtype=bool)[:1].repeat(3, 0), np.nan, X_DOC), X_DOC, "bearings contains NaN or inf"),
+        (np.vstack([X_DOC[:2], [[0, 0, 0]]]), X_DOC, "bearing C \\(row 2\\) is the zero vector"),
+        (X_DOC, np.vstack([X_DOC[:2], [[np.inf, 0, 0]]]), "points contains NaN or inf"),
+        (X_DOC, np.vstack([X_DOC[:2], X_DOC[1:2]]), "world points B and C coincide"),
+        (X_DOC, np.array([[-1e308, 0, 0], [1e308, 0, 0], [0, 1, 0]]), "overflow"),
+    ],
+)
+def test_each_rejected_input_has_its_message(bearings, points, message):
+    with pytest.raises(ValueError, match=message):
+        p3p.solve(bearings, points)
+    out = p3p.solve_batch(np.asarray(bearings, dtype=float)[None], np.asarray(points, dtype=float)[None])
+    assert out.counts[0] == 0 and out.status[0] not in (p3p.Status.OK, p3p.Status.NO_SOLUTION)
+
+
+@pytest.mark.parametrize("digits", [10, 100, 1000])
+def test_the_exact_side_takes_rationals_of_any_size(digits):
+    from fractions import Fraction
+
+    den = 10**digits + 7
+    point = (Fraction(3, 2) + Fraction(1, den), Fraction(5, 4) - Fraction(3, den), Fraction(1, 2), Fraction(-1, 3) + Fraction(1, den), Fraction(7, 5))
+    near = (Fraction(3, 2), Fraction(5, 4), Fraction(1, 2), Fraction(-1, 3), Fraction(7, 5))
+    assert p3p.count_physical_solutions(point).count == p3p.count_physical_solutions(near).count
+    for extreme in ((5e-324, 1, 1, 1, 1), (1e300, 1e300, 1, 1, 1), (1e200, 1, 1, 1, 1)):
+        assert p3p.count_physical_solutions(extreme).count in (0, 1, 2, 3, 4)
+
+
+def test_the_inputs_the_fuzzer_found():
+    # Each gave a pose that failed the invariant before its fix (docs/robustness.md).
+    from pathlib import Path
+
+    for path in sorted((Path(__file__).parent / "fuzz" / "regressions").iterdir()):
+        v = np.frombuffer(path.read_bytes()[:144], "<f8").reshape(2, 3, 3)
+        out = p3p.solve_batch(v[0][None], v[1][None])
+        for k in range(out.counts[0]):
+            assert_invariant(p3p.Pose(out.R[0, k], out.t[0, k]), v[0], v[1])
+    # The depth that refinement drove to 0: the exact count is 0, and no pose is returned.
+    v = np.frombuffer((Path(__file__).parent / "fuzz" / "regressions" / "depth_to_zero_in_refinement").read_bytes()[:144], "<f8")
+    v = v.reshape(2, 3, 3)
+    assert p3p.solve_batch(v[0][None], v[1][None]).counts[0] == p3p.exact_pose_count(v[0], v[1]) == 0

@@ -166,6 +166,13 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // the rounding of the pencil's root, so the complete solver decides it.
   constexpr T depth_near_zero = T(1e-9);
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
+  // The invariant wants every depth above the rounding of R X + t, 8 eps (|X_i| + |t|).
+  // With |X_i| <= sqrt(3) max|X0| + sqrt(scale) and |t| <= |c0| + sqrt(3) max|X0|, in scaled
+  // depths (units of sqrt(scale)) that is 8 eps (2 sqrt(3) max|X0| / sqrt(scale) + 1 + max u):
+  // the max u part is far below depth_near_zero max u, and the rest below
+  // 32 eps (max|X0| / sqrt(scale) + 1). World coordinates far beyond the scene's size
+  // thus refuse near-zero depths to the complete solver, which checks the whole invariant.
+  const T representable_depth = T(32) * eps * (max_abs3(points[0]) / sqrt(P.scale) + T(1));
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
@@ -181,8 +188,12 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
       if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
       if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs
-      const Depths<T> d = refined(P, scaled_to_distances(P, L), 2);
+      const Depths<T> d = refined<false>(P, scaled_to_distances(P, L), 2);
       if (!solves_distance_equations(d)) return -1;
+      // Refinement may have moved a depth towards 0 (or past it): the same bound again,
+      // and every depth above the rounding of R X + t (the invariant's positive depth).
+      const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
+      if (!(u_min > depth_near_zero * u_max + representable_depth)) return -1;
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
       // (pose_from_depths), the depths' signs were checked before scaling, and the bearings

@@ -7,8 +7,9 @@
 //   * every depth is positive and every bearing is matched: the camera-frame point
 //     R X_i + t lies in front of the camera (by more than its own rounding, and by more
 //     than depth_tolerance of the largest depth), within bearing_tolerance (radians) of the
-//     ray along x_i, plus the rounding of R X_i + t itself (8 eps (|X_i| + |t|) / |R X_i + t|:
-//     world coordinates far larger than the depths cannot carry finer directions).
+//     ray along x_i, plus the rounding of R X_i + t itself (8 (eps (|X_i| + |t|) + the
+//     smallest subnormal) / |R X_i + t|: world coordinates far larger than the depths, or
+//     subnormal ones, cannot carry finer directions).
 // `satisfies_pose_invariant` checks all of it; the solver runs it on every pose of the
 // complete path (the lean path checks R's orthonormality in pencil.hpp's pose_from_depths,
 // the rest following from its construction; generic.hpp) before anything is returned.
@@ -68,7 +69,8 @@ bool satisfies_pose_invariant(const Pose<T>& pose, const std::array<Vec3<T>, 3>&
     // of the largest is zero to the solver's precision (the camera on a world point, which
     // the exact count excludes): neither is a positive depth. A direction cannot be checked
     // (nor represented) more finely than the rounding relative to |c|.
-    const T rounding = T(8) * std::numeric_limits<T>::epsilon() * (detail::max_abs_component(points[i]) + tsize);
+    const T rounding = T(8) * (std::numeric_limits<T>::epsilon() * (detail::max_abs_component(points[i]) + tsize) +
+                               std::numeric_limits<T>::denorm_min());
     const T csize = detail::max_abs_component(c[i]);
     const Vec3<T> uc = detail::unit_direction(c[i]), ub = detail::unit_direction(bearings[i]);
     // The angle between c and x_i, accurate also when it is tiny: atan2(|c x x|, c . x).

@@ -256,35 +256,35 @@ P3P_INLINE HalfJacobian<T> half_jacobian(const Pencil<T>& P, const Vec3<T>& u) {
 }
 
 // Newton steps on the three distance equations (a square system), at most `max_steps`,
-// stopping at the rounding floor. Near a double root a step may first raise the residual
+// stopping at the rounding floor (of the starting point's size: the steps of a solution
+// that is accepted move it by far less than its size). Near a double root a step may first raise the residual
 // before converging, so the iterate with the smallest residual is kept: refinement never
 // harms a solution. The inverse of the halved Jacobian is written out with its zeros
-// dropped. A Jacobian singular to working precision (a multiple solution) stops it.
-template <class T>
+// dropped. keep_best = false takes every step (the lean path, whose certified simple
+// solutions converge quadratically and which refuses whatever ends above tolerance).
+template <bool keep_best = true, class T>
 P3P_INLINE Depths<T> refined(const Pencil<T>& P, Depths<T> best, int max_steps) {
-  using std::fabs;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
   T best_err = max_abs3(best.r);
   Depths<T> cur = best;
   for (int it = 0; it < max_steps && best_err > rounding_floor(best.size); ++it) {
     const T u0 = cur.u.x, u1 = cur.u.y, u2 = cur.u.z;
     const HalfJacobian<T> J = half_jacobian(P, cur.u);
     const T al = J.al, be = J.be, ga = J.ga, de = J.de, ep = J.ep, ze = J.ze;
-    const T det = J.minus_det();
-    // Singular to working precision: |det| below eps |u|^6 / 8 (for the scaled depths,
-    // |u| <= ~1, this is below the rounding of det's products of three O(|u|) factors).
-    const T uu = dot(cur.u, cur.u);
-    if (!(fabs(det) > eps * uu * uu * uu / T(8))) break;
-    const T h = T(0.5) / det;
+    // A singular Jacobian (a multiple solution) makes this step Inf or NaN, which the NaN
+    // test below stops at; a nearly singular one a long step, which keep-best discards.
+    const T h = T(0.5) / J.minus_det();
     const T r1 = cur.r.x, r2 = cur.r.y, r3 = cur.r.z;
     cur.u = {u0 + h * (-r1 * de * ep - r2 * ze * be + r3 * be * de), u1 + h * (-r1 * ga * ze + r2 * ze * al - r3 * al * de),
              u2 + h * (r1 * ga * ep - r2 * ep * al - r3 * be * ga)};
     const Vec3<T> s = squared_distances(P, cur.u);
     cur.r = {s.x - P.d12, s.y - P.d13, s.z - P.d23};
-    cur.size = T(1) + dot(cur.u, cur.u);
     const T err = max_abs3(cur.r);
-    if (!(err == err)) break;  // NaN: keep the best so far
-    if (err < best_err) best = cur, best_err = err;
+    if constexpr (keep_best) {
+      if (!(err == err)) break;  // NaN: keep the best so far
+      if (err < best_err) best = cur, best_err = err;
+    } else {
+      best = cur, best_err = err;  // NaN ends the loop (the comparison fails)
+    }
   }
   return best;
 }

@@ -597,6 +597,7 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     std::array<Pose<double>, 4> wide;
     std::array<bool, 4> wide_tangent{};
     const int m = solve_with_status(b, X, wide, &wide_tangent, status);
+    bool rejected = status == Status::unresolved;
     int n = 0;
     for (int k = 0; k < m; ++k) {
       Pose<float> pose;
@@ -605,13 +606,13 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
         pose.t[r] = static_cast<float>(wide[k].t[r]);
       }
       if (!satisfies_pose_invariant(pose, bearings_in_cam, points_in_world)) {
-        status = Status::unresolved;
+        rejected = true;
         continue;
       }
       if (tangent) (*tangent)[n] = wide_tangent[k];
       cam_from_world[n++] = pose;
     }
-    if (n > 0) status = Status::ok;
+    if (rejected) status = Status::unresolved;
     return n;
   } else {
     if constexpr (std::is_floating_point<T>::value) {
@@ -632,26 +633,28 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     if (status != Status::ok) return 0;
     bool rejected = false;
     const int n = solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, rejected);
-    status = n > 0 ? Status::ok : (rejected ? Status::unresolved : Status::no_solution);
+    // A dropped pose is reported even when others are returned: the count is then a
+    // lower bound, not the instance's number of poses.
+    status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
     return n;
   }
 }
 
 }  // namespace detail
 
-// All poses, and the reason when there are none: Status::ok with n >= 1 poses, or
-// no_solution, or why the input is not a P3P instance (input.hpp), or unresolved (a pose
-// failed the pose invariant and was dropped). The poses are those of solve().
-template <class T>
+// All poses, and their status: Status::ok with n >= 1 poses, or no_solution, or why the
+// input is not a P3P instance (input.hpp), or unresolved (a pose failed the pose invariant
+// and was dropped: the n poses returned, possibly none, are then only some of them). The
+// poses are those of solve().
 struct Solutions {
   int count = 0;
   Status status = Status::no_solution;
 };
 
 template <class T>
-inline Solutions<T> solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
+inline Solutions solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                                   std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
-  Solutions<T> out;
+  Solutions out;
   out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, out.status);
   return out;
 }

@@ -31,6 +31,7 @@ __all__ = [
     "exact_pose_count",
     "check_bearings",
     "check_points",
+    "check_instance",
     "rational_rows",
 ]
 
@@ -150,8 +151,7 @@ def params_from_correspondences(bearings: Any, points: Any) -> FloatParams:
 
     Bearings are normalised first; points must be distinct and not collinear.
     """
-    b = check_bearings(bearings)
-    X = check_points(points)
+    b, X = check_instance(bearings, points)
     out = _core.params_batch(np.ascontiguousarray(b[None]), np.ascontiguousarray(X[None]))
     return FloatParams(*(float(v) for v in out[0]))
 
@@ -203,9 +203,19 @@ def poses_from_solutions(bearings: Any, points: Any, solutions) -> list[Pose]:
     return out
 
 
+def check_instance(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Validated bearings (normalised) and points of one instance, by the core's
+    ``p3p::input_status``: the checks of :func:`check_bearings` and :func:`check_points`,
+    and three bearings on one line through the camera (no distinct points look so)."""
+    b, X = check_bearings(bearings), check_points(points)
+    status = _core.input_status(b, X)
+    if status:
+        raise ValueError(_core.STATUS_DESCRIPTIONS[status])
+    return b, X
+
+
 def _checked_rows(bearings: Any, points: Any) -> tuple[list[list[fmpq]], list[list[fmpq]]]:
-    check_bearings(bearings)
-    check_points(points)
+    check_instance(bearings, points)
     return _as_rows(bearings, "bearings"), _as_rows(points, "points")
 
 
