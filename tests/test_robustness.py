@@ -260,3 +260,20 @@ def test_the_inputs_the_fuzzer_found():
     v = np.frombuffer((Path(__file__).parent / "fuzz" / "regressions" / "depth_to_zero_in_refinement").read_bytes()[:144], "<f8")
     v = v.reshape(2, 3, 3)
     assert p3p.solve_batch(v[0][None], v[1][None]).counts[0] == p3p.exact_pose_count(v[0], v[1]) == 0
+
+
+def test_chunks_of_a_memory_mapped_batch_equal_the_whole_batch(tmp_path):
+    B, X = _scene_arrays(7, 2500)
+    np.save(tmp_path / "B.npy", B.astype(np.float32))
+    np.save(tmp_path / "X.npy", X.astype(np.float32))
+    Bm = np.load(tmp_path / "B.npy", mmap_mode="r")
+    Xm = np.load(tmp_path / "X.npy", mmap_mode="r")
+    whole = p3p.solve_batch(np.asarray(Bm), np.asarray(Xm))
+    starts = []
+    for start, part in p3p.solve_batch_chunks(Bm, Xm, chunk_size=1000):
+        starts.append(start)
+        for a, b in zip(whole, part):
+            assert np.array_equal(a[start : start + len(part.counts)], b)
+    assert starts == [0, 1000, 2000]
+    with pytest.raises(ValueError, match="chunk_size"):
+        next(p3p.solve_batch_chunks(Bm, Xm, chunk_size=0))

@@ -6,7 +6,7 @@ are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang
 """
 
 from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
-from p3p.solver import BatchSolution, Status, solve, solve_batch
+from p3p.solver import BatchSolution, Status, solve, solve_batch, solve_batch_chunks
 from p3p.classify import Classification, classify
 from p3p.geometry import (
     FloatParams,
@@ -40,4 +40,5 @@ __all__ = [
     "poses_from_solutions",
     "solve",
     "solve_batch",
+    "solve_batch_chunks",
 ]

@@ -18,7 +18,7 @@ import numpy as np
 from p3p import _core
 from p3p.geometry import Pose
 
-__all__ = ["BatchSolution", "Status", "solve", "solve_batch"]
+__all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunks"]
 
 
 def solve(bearings: Any, points: Any) -> list[Pose]:
@@ -111,3 +111,22 @@ def solve_batch(bearings: Any, points: Any, threads: int | None = None) -> Batch
             raise ValueError(f"threads must be >= 1, got {threads}")
     out = _core.solve_batch(np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads))
     return BatchSolution(*out)
+
+
+def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, threads: int | None = None):
+    """:func:`solve_batch` over consecutive chunks of (N,3,3) arrays, one chunk in memory at
+    a time: yields ``(start, BatchSolution)`` for rows ``start ... start + len - 1``.
+
+    For inputs larger than memory, e.g. ``np.load(path, mmap_mode="r")``: each chunk is
+    read, solved and released before the next, so memory stays at a few chunks whatever N
+    is (bench/stream_bench.py measures it). Rows keep their results bit for bit: chunking
+    changes nothing (every row is solved on its own).
+    """
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, numbers.Integral) or chunk_size < 1:
+        raise ValueError(f"chunk_size must be a positive int, got {chunk_size!r}")
+    n = len(bearings)
+    if len(points) != n:
+        raise ValueError(f"bearings has {n} instances but points has {len(points)}")
+    for start in range(0, n, chunk_size):
+        stop = min(n, start + chunk_size)
+        yield start, solve_batch(np.asarray(bearings[start:stop]), np.asarray(points[start:stop]), threads)
