@@ -201,6 +201,11 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       // puts A on its ray). A pose failing any of it goes to the complete solver.
       if (!(max_abs3(d.r) <= rotation_residual)) return -1;
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
+      // "Matched by construction" holds for the camera point of A exactly and for B and C up
+      // to the depths' error, which the residual bounds relative to the largest depth: for
+      // a depth far below the largest (the camera near a world point) that relative error
+      // can exceed the bearing tolerance, so such rare poses take the invariant's full check.
+      if (u_min < T(1e-3) * u_max && !satisfies_pose_invariant(cam_from_world[n], bearings, points)) return -1;
       ++n;
     }
     if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair

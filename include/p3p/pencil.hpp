@@ -38,25 +38,15 @@ template <class T>
 struct Sym3 {
   T a00, a11, a22, a01, a02, a12;
 
-  Sym3 operator+(const Sym3& o) const {
-    return {a00 + o.a00, a11 + o.a11, a22 + o.a22, a01 + o.a01, a02 + o.a02, a12 + o.a12};
-  }
-  Sym3 scaled(T s) const { return {s * a00, s * a11, s * a22, s * a01, s * a02, s * a12}; }
   Vec3<T> mul(const Vec3<T>& v) const {
     return {a00 * v.x + a01 * v.y + a02 * v.z, a01 * v.x + a11 * v.y + a12 * v.z, a02 * v.x + a12 * v.y + a22 * v.z};
   }
-  T quadratic_form(const Vec3<T>& v) const { return dot(v, mul(v)); }
   Sym3 adj() const {
     return {a11 * a22 - a12 * a12, a00 * a22 - a02 * a02, a00 * a11 - a01 * a01,
             a02 * a12 - a01 * a22, a01 * a12 - a02 * a11, a01 * a02 - a00 * a12};
   }
   // det by the first row against the adjugate's first column (callers have adj already).
   T det_with(const Sym3& adjugate) const { return a00 * adjugate.a00 + a01 * adjugate.a01 + a02 * adjugate.a02; }
-  T det() const { return det_with(adj()); }
-  // tr(this * o) for symmetric matrices.
-  T trace_product(const Sym3& o) const {
-    return a00 * o.a00 + a11 * o.a11 + a22 * o.a22 + T(2) * (a01 * o.a01 + a02 * o.a02 + a12 * o.a12);
-  }
   T max_abs() const {
     using std::fabs;
     return std::max({fabs(a00), fabs(a11), fabs(a22), fabs(a01), fabs(a02), fabs(a12)});
@@ -340,7 +330,7 @@ P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec
 template <class T>
 P3P_INLINE T residual_for_rotation(const Pencil<T>& P, T tolerance) {
   const T flatness = P.normal_sq / (P.scale * P.scale);  // |n|^2 in units of sqrt(scale)
-  return (T(0.5) * tolerance * flatness - T(64) * std::numeric_limits<T>::epsilon()) / T(12);
+  return flatness * (tolerance / T(24)) - (T(64) / T(12)) * std::numeric_limits<T>::epsilon();
 }
 
 }  // namespace detail
