@@ -168,11 +168,12 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   // The invariant wants every depth above the rounding of R X + t, 8 eps (|X_i| + |t|).
   // With |X_i| <= sqrt(3) max|X0| + sqrt(scale) and |t| <= |c0| + sqrt(3) max|X0|, in scaled
-  // depths (units of sqrt(scale)) that is 8 eps (2 sqrt(3) max|X0| / sqrt(scale) + 1 + max u):
-  // the max u part is far below depth_near_zero max u, and the rest below
-  // 32 eps (max|X0| / sqrt(scale) + 1). World coordinates far beyond the scene's size
-  // thus refuse near-zero depths to the complete solver, which checks the whole invariant.
-  const T representable_depth = T(32) * eps * (max_abs3(points[0]) / sqrt(P.scale) + T(1));
+  // depths (units of sqrt(scale)) that is below 8 eps (4 max|X0| / sqrt(scale) + 1 + max u).
+  // For world coordinates within 1e8 scene sizes, a depth of at least 1e-3 of the largest
+  // stands far above it (and smaller depths take the full check below); beyond 1e8, every
+  // instance goes to the complete solver, which checks the whole invariant.
+  constexpr T far_coordinates = T(1e8);
+  if (!(max_abs3(points[0]) <= far_coordinates * sqrt(P.scale))) return -1;
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
@@ -185,21 +186,24 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
     const T ab[2][2] = {{q, qa}, {qc, q}};
     for (const auto& r : ab) {
       const Vec3<T> L = r[0] * w + r[1] * Pl;
-      const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
-      if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
-      if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs
+      if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) {
+        // Depths of mixed signs: not physical, unless a depth is so near 0 that its sign is
+        // uncertain.
+        const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
+        if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
+        continue;
+      }
       const Depths<T> d = refined<false>(P, scaled_to_distances(P, L), 2);
       if (!solves_distance_equations(d)) return -1;
-      // Refinement may have moved a depth towards 0 (or past it): the same bound again,
-      // and every depth above the rounding of R X + t (the invariant's positive depth).
+      // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      if (!(u_min > depth_near_zero * u_max + representable_depth)) return -1;
+      if (!(u_min > depth_near_zero * u_max)) return -1;
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
       // (pose_from_depths), the depths' signs were checked before scaling, and the bearings
       // are matched by construction (R maps X0 - Xk onto c0 - ck up to rounding, and t
       // puts A on its ray). A pose failing any of it goes to the complete solver.
-      if (!(max_abs3(d.r) <= rotation_residual)) return -1;
+      if (!(d.err <= rotation_residual)) return -1;
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
       // "Matched by construction" holds for the camera point of A exactly and for B and C up
       // to the depths' error, which the residual bounds relative to the largest depth: for

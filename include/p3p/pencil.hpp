@@ -206,6 +206,7 @@ struct Depths {
   Vec3<T> u;
   Vec3<T> r;
   T size;
+  T err;  // max |r| (set by `refined`)
 };
 
 // A projective solution L (depths of one sign, any scale) scaled so that the three distance
@@ -218,7 +219,8 @@ P3P_INLINE Depths<T> scaled_to_distances(const Pencil<T>& P, const Vec3<T>& L) {
   const T f2 = (P.d12 + P.d13 + P.d23) / (h.x + h.y + h.z);
   T f = sqrt(f2);
   if (L.x < T(0)) f = -f;
-  return {f * L, {f2 * h.x - P.d12, f2 * h.y - P.d13, f2 * h.z - P.d23}, T(1) + f2 * dot(L, L)};
+  const Vec3<T> r = {f2 * h.x - P.d12, f2 * h.y - P.d13, f2 * h.z - P.d23};
+  return {f * L, r, T(1) + f2 * dot(L, L), max_abs3(r)};
 }
 
 // Residuals at this level are rounding: further Newton steps cannot improve a solution.
@@ -254,9 +256,8 @@ P3P_INLINE HalfJacobian<T> half_jacobian(const Pencil<T>& P, const Vec3<T>& u) {
 // solutions converge quadratically and which refuses whatever ends above tolerance).
 template <bool keep_best = true, class T>
 P3P_INLINE Depths<T> refined(const Pencil<T>& P, Depths<T> best, int max_steps) {
-  T best_err = max_abs3(best.r);
   Depths<T> cur = best;
-  for (int it = 0; it < max_steps && best_err > rounding_floor(best.size); ++it) {
+  for (int it = 0; it < max_steps && best.err > rounding_floor(best.size); ++it) {
     const T u0 = cur.u.x, u1 = cur.u.y, u2 = cur.u.z;
     const HalfJacobian<T> J = half_jacobian(P, cur.u);
     const T al = J.al, be = J.be, ga = J.ga, de = J.de, ep = J.ep, ze = J.ze;
@@ -268,12 +269,12 @@ P3P_INLINE Depths<T> refined(const Pencil<T>& P, Depths<T> best, int max_steps) 
              u2 + h * (r1 * ga * ep - r2 * ep * al - r3 * be * ga)};
     const Vec3<T> s = squared_distances(P, cur.u);
     cur.r = {s.x - P.d12, s.y - P.d13, s.z - P.d23};
-    const T err = max_abs3(cur.r);
+    cur.err = max_abs3(cur.r);
     if constexpr (keep_best) {
-      if (!(err == err)) break;  // NaN: keep the best so far
-      if (err < best_err) best = cur, best_err = err;
+      if (!(cur.err == cur.err)) break;  // NaN: keep the best so far
+      if (cur.err < best.err) best = cur;
     } else {
-      best = cur, best_err = err;  // NaN ends the loop (the comparison fails)
+      best = cur;  // NaN ends the loop (the comparison fails)
     }
   }
   return best;
@@ -287,7 +288,7 @@ P3P_INLINE Depths<T> refined(const Pencil<T>& P, Depths<T> best, int max_steps) 
 // spurious pose on any family of tests/test_solver.py and bench/solve_bench.py.
 template <class T>
 P3P_INLINE bool solves_distance_equations(const Depths<T>& d) {
-  return max_abs3(d.r) <= T(1e4) * std::numeric_limits<T>::epsilon() * d.size;
+  return d.err <= T(1e4) * std::numeric_limits<T>::epsilon() * d.size;
 }
 
 // The pose from scaled depths u and the world point X0 (of row A): the camera points c_i = sqrt(scale) u_i x_i form a
