@@ -195,21 +195,25 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       }
       const Depths<T> d = refined<false>(P, scaled_to_distances(P, L), 2);
       if (!solves_distance_equations(d)) return -1;
-      // The depths after refinement (which may have moved one towards 0, or past it).
+      // The depths after refinement (which may have moved one towards 0, or past it); a
+      // depth below 1e-3 of the largest (the camera near a world point) is rare and takes
+      // the careful checks.
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      if (!(u_min > depth_near_zero * u_max)) return -1;
+      const bool near_camera = !(u_min >= T(1e-3) * u_max);
+      if (near_camera && !(u_min > depth_near_zero * u_max)) return -1;
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
       // (pose_from_depths), the depths' signs were checked before scaling, and the bearings
       // are matched by construction (R maps X0 - Xk onto c0 - ck up to rounding, and t
       // puts A on its ray). A pose failing any of it goes to the complete solver.
-      if (!(d.err <= rotation_residual)) return -1;
+      // (d.err is computed: the true residual may be larger by its rounding, 4 eps size.)
+      if (!(d.err + rounding_floor(d.size) <= rotation_residual)) return -1;
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
       // "Matched by construction" holds for the camera point of A exactly and for B and C up
       // to the depths' error, which the residual bounds relative to the largest depth: for
       // a depth far below the largest (the camera near a world point) that relative error
       // can exceed the bearing tolerance, so such rare poses take the invariant's full check.
-      if (u_min < T(1e-3) * u_max && !satisfies_pose_invariant(cam_from_world[n], bearings, points)) return -1;
+      if (near_camera && !satisfies_pose_invariant(cam_from_world[n], bearings, points)) return -1;
       ++n;
     }
     if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair
