@@ -46,7 +46,11 @@
 //   * two intersections on a line closer than ~1e-3 relative (sign of the discriminant
 //     within reach of rounding: solve.hpp's pair fit decides those);
 //   * a candidate with a depth near 0 (its sign decided by rounding), or a solution whose
-//     refined residual is above the contract's tolerance, or a pose that overflows.
+//     refined residual is above the contract's tolerance, or a pose that overflows;
+//   * squared lengths or areas outside the comfortably normal range, world coordinates
+//     beyond 1e8 scene sizes, or a pose that the pose invariant (invariant.hpp) cannot be
+//     certified for: R a rotation by the residual bound, and the full check for the rare
+//     poses with a depth below 1e-3 of the largest.
 // Each solution is refined by at most two Newton steps on the three distance equations and
 // the pose follows in closed form from the two congruent triangles (pencil.hpp's
 // refined and pose_from_depths, shared with the complete solver). Every threshold below
