@@ -27,13 +27,17 @@ def assert_invariant(pose, bearings, points, tol=1e-9, angle=1e-6):
     assert np.all(np.isfinite(R)) and np.all(np.isfinite(t))
     assert np.abs(R.T @ R - np.eye(3)).max() <= tol
     assert np.linalg.det(R) > 0
-    # Work in the points' own scale so that no square overflows.
+    # Work in the points' own scale so that no square overflows. As the invariant states,
+    # a direction is checked to the rounding of R X + t relative to |R X + t| beyond `angle`.
+    points = np.asarray(points, dtype=float)
     k = np.frexp(np.abs(points - points[0]).max())[1]
-    cam = np.ldexp(np.asarray(points, dtype=float) @ R.T + t, -k)
-    for c, b in zip(cam, unit(bearings)):
+    cam = np.ldexp(points @ R.T + t, -k)
+    eps = np.finfo(R.dtype).eps
+    for X_i, c, b in zip(points, cam, unit(bearings)):
         cu = unit(c)
         assert cu @ b > 0
-        assert np.arctan2(np.linalg.norm(np.cross(cu, b)), cu @ b) < angle
+        rounding = 16 * eps * (np.abs(X_i).max() + np.abs(t).max()) / np.ldexp(np.abs(c).max(), k)
+        assert np.arctan2(np.linalg.norm(np.cross(cu, b)), cu @ b) < angle + rounding
 
 
 # float32 poses: rounded once from double, so a rotation to ~4 ulps and directions to ~1e-5.

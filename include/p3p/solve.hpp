@@ -56,6 +56,7 @@
 
 #include "p3p/ddouble.hpp"
 #include "p3p/generic.hpp"
+#include "p3p/inline.hpp"
 #include "p3p/input.hpp"
 #include "p3p/invariant.hpp"
 #include "p3p/pencil.hpp"
@@ -551,20 +552,46 @@ Mat3<T> orthonormalized(const Mat3<T>& R) {
 }
 
 // The complete solver on the exactly rescaled instance (input.hpp), every pose checked
-// against the pose invariant (invariant.hpp) before it is returned: a pose that fails it
-// is repaired once (R orthonormalised, t keeping A's camera point) and dropped if it still
-// fails, which sets `rejected`.
+// against the pose invariant (invariant.hpp) before it is returned. If a pose fails it,
+// the instance is solved again in double-double; a pose that still fails is repaired once
+// (R orthonormalised, t keeping A's camera point) and dropped if that fails too, which
+// sets `rejected`.
 template <class T>
-int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                   std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, bool& rejected) {
   const NormalizedInstance<T> N = normalized_instance(bearings, points);
   std::array<Pose<T>, 4> poses;
   std::array<bool, 4> tan{};
-  const int m = solve_complete(N.bearings, N.points, poses, &tan);
+  int m = solve_complete(N.bearings, N.points, poses, &tan);
+  bool passes[4] = {}, all_pass = true;
+  for (int k = 0; k < m; ++k) {
+    passes[k] = satisfies_pose_invariant(pose_of_given(N, poses[k]), bearings, points);
+    all_pass = all_pass && passes[k];
+  }
+  if constexpr (!std::is_same<T, ddouble>::value) {
+    if (!all_pass) {
+      // A pose the working precision could not make accurate enough (an ill-conditioned
+      // instance the complete solver did not flag): the same solve in double-double, from
+      // the rescaled input as given, and its poses rounded once.
+      std::array<Vec3<ddouble>, 3> wb, wx;
+      for (int i = 0; i < 3; ++i) wb[i] = convert<ddouble>(N.bearings[i]), wx[i] = convert<ddouble>(N.points[i]);
+      std::array<Pose<ddouble>, 4> wide;
+      std::array<bool, 4> wide_tan{};
+      m = solve_complete(wb, wx, wide, &wide_tan);
+      for (int k = 0; k < m; ++k) {
+        for (int r = 0; r < 3; ++r) {
+          poses[k].R.m[r] = {convert<T>(wide[k].R.m[r][0]), convert<T>(wide[k].R.m[r][1]), convert<T>(wide[k].R.m[r][2])};
+          poses[k].t[r] = convert<T>(wide[k].t[r]);
+        }
+        tan[k] = wide_tan[k];
+        passes[k] = satisfies_pose_invariant(pose_of_given(N, poses[k]), bearings, points);
+      }
+    }
+  }
   int n = 0;
   for (int k = 0; k < m; ++k) {
     Pose<T> pose = pose_of_given(N, poses[k]);
-    if (!satisfies_pose_invariant(pose, bearings, points)) {
+    if (!passes[k]) {
       const Vec3<T> camera_A = pose.cam_from_world(points[0]);
       pose.R = orthonormalized(pose.R);
       pose.t = camera_A - pose.R * points[0];
