@@ -70,12 +70,6 @@ constexpr double coincident_ulps = 4;
 namespace detail {
 
 template <class T>
-T max_abs_component(const Vec3<T>& v) {
-  using std::fabs;
-  return std::fmax(fabs(v.x), std::fmax(fabs(v.y), fabs(v.z)));
-}
-
-template <class T>
 bool finite3(const Vec3<T>& v) {
   using std::isfinite;
   return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
@@ -98,7 +92,7 @@ Vec3<T> ldexp3(const Vec3<T>& v, int k) {
 // The unit vector along a non-zero finite v, without overflow or underflow in |v|^2.
 template <class T>
 Vec3<T> unit_direction(const Vec3<T>& v) {
-  return normalized(ldexp3(v, -binary_exponent(max_abs_component(v))));
+  return normalized(ldexp3(v, -binary_exponent(max_abs3(v))));
 }
 
 template <class T>
@@ -113,8 +107,8 @@ NormalizedInstance<T> normalized_instance(const std::array<Vec3<T>, 3>& bearings
   NormalizedInstance<T> out;
   T m = T(0);
   for (int i = 0; i < 3; ++i) {
-    out.bearings[i] = ldexp3(bearings[i], -binary_exponent(max_abs_component(bearings[i])));
-    m = std::fmax(m, max_abs_component(points[i] - points[0]));
+    out.bearings[i] = ldexp3(bearings[i], -binary_exponent(max_abs3(bearings[i])));
+    m = std::fmax(m, max_abs3(points[i] - points[0]));
   }
   out.exponent = binary_exponent(m);
   for (int i = 0; i < 3; ++i) out.points[i] = ldexp3(points[i], -out.exponent);
@@ -137,7 +131,7 @@ template <class T>
 Status bearing_status(const std::array<Vec3<T>, 3>& bearings) {
   for (int i = 0; i < 3; ++i) {
     if (!detail::finite3(bearings[i])) return Status::non_finite_bearing;
-    if (!(detail::max_abs_component(bearings[i]) > T(0))) return Status::zero_bearing;
+    if (!(max_abs3(bearings[i]) > T(0))) return Status::zero_bearing;
   }
   return Status::ok;
 }
@@ -145,8 +139,8 @@ Status bearing_status(const std::array<Vec3<T>, 3>& bearings) {
 // Two world points equal within the rounding of their own coordinates (coincident_ulps).
 template <class T>
 bool coincident(const Vec3<T>& a, const Vec3<T>& b) {
-  const T size = std::fmax(detail::max_abs_component(a), detail::max_abs_component(b));
-  return !(detail::max_abs_component(a - b) > T(coincident_ulps) * std::numeric_limits<T>::epsilon() * size);
+  const T size = std::fmax(max_abs3(a), max_abs3(b));
+  return !(max_abs3(a - b) > T(coincident_ulps) * std::numeric_limits<T>::epsilon() * size);
 }
 
 // The world points' own checks: finite, distinct beyond rounding, not collinear; judged
@@ -161,7 +155,7 @@ Status point_status(const std::array<Vec3<T>, 3>& points) {
     if (coincident(points[pr[0]], points[pr[1]])) return Status::coincident_points;
   }
   T m = T(0);
-  for (int i = 1; i < 3; ++i) m = std::fmax(m, detail::max_abs_component(points[i] - points[0]));
+  for (int i = 1; i < 3; ++i) m = std::fmax(m, max_abs3(points[i] - points[0]));
   const int e = detail::binary_exponent(m);
   const Vec3<T> e1 = detail::ldexp3(points[1] - points[0], -e), e2 = detail::ldexp3(points[2] - points[0], -e);
   if (!(norm(cross(e1, e2)) > T(collinear_sine) * norm(e1) * norm(e2))) return Status::collinear_points;
@@ -179,7 +173,7 @@ Status input_status(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec
   // Parallel bearings: every pair's sine within rounding (rescaled, the bearings have
   // components of at most 1, so their products carry errors of a few eps).
   std::array<Vec3<T>, 3> u;
-  for (int i = 0; i < 3; ++i) u[i] = detail::ldexp3(bearings[i], -detail::binary_exponent(detail::max_abs_component(bearings[i])));
+  for (int i = 0; i < 3; ++i) u[i] = detail::ldexp3(bearings[i], -detail::binary_exponent(max_abs3(bearings[i])));
   const int pairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
   bool all_parallel = true;
   for (const auto& pr : pairs)

@@ -57,21 +57,21 @@ bool satisfies_pose_invariant(const Pose<T>& pose, const std::array<Vec3<T>, 3>&
   const T det = dot(R.col(0), cross(R.col(1), R.col(2)));
   if (!(det > T(0))) return false;
   // Directions and sizes without squares, so that no magnitude of a valid input overflows.
-  const T tsize = detail::max_abs_component(pose.t);
+  const T tsize = max_abs3(pose.t);
   Vec3<T> c[3];
   T deepest = T(0);
   for (int i = 0; i < 3; ++i) {
     c[i] = pose.cam_from_world(points[i]);
-    deepest = std::fmax(deepest, detail::max_abs_component(c[i]));
+    deepest = std::fmax(deepest, max_abs3(c[i]));
   }
   for (int i = 0; i < 3; ++i) {
     // c = R X + t itself is rounded by ~eps (|X| + |t|), and a depth below depth_tolerance
     // of the largest is zero to the solver's precision (the camera on a world point, which
     // the exact count excludes): neither is a positive depth. A direction cannot be checked
     // (nor represented) more finely than the rounding relative to |c|.
-    const T rounding = T(8) * (std::numeric_limits<T>::epsilon() * (detail::max_abs_component(points[i]) + tsize) +
+    const T rounding = T(8) * (std::numeric_limits<T>::epsilon() * (max_abs3(points[i]) + tsize) +
                                std::numeric_limits<T>::denorm_min());
-    const T csize = detail::max_abs_component(c[i]);
+    const T csize = max_abs3(c[i]);
     const Vec3<T> uc = detail::unit_direction(c[i]), ub = detail::unit_direction(bearings[i]);
     // The angle between c and x_i, accurate also when it is tiny: atan2(|c x x|, c . x).
     const T along = dot(uc, ub);

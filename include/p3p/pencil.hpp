@@ -62,12 +62,6 @@ struct Sym3 {
 };
 
 template <class T>
-P3P_INLINE T max_abs3(const Vec3<T>& v) {
-  using std::fabs;
-  return std::max(fabs(v.x), std::max(fabs(v.y), fabs(v.z)));
-}
-
-template <class T>
 struct Pencil {
   Vec3<T> x[3];        // unit bearings
   T b12, b13, b23;     // bearing cosines

@@ -9,6 +9,7 @@
 // float, double and long double builds share one code path.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -30,6 +31,11 @@ template <class T> constexpr Vec3<T> cross(const Vec3<T>& u, const Vec3<T>& v) {
   return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
 }
 template <class T> inline T norm(const Vec3<T>& v) { using std::sqrt; return sqrt(dot(v, v)); }
+// Largest |component| (the max-norm) of v.
+template <class T> inline T max_abs3(const Vec3<T>& v) {
+  using std::fabs;
+  return std::max(fabs(v.x), std::max(fabs(v.y), fabs(v.z)));
+}
 // Unit vector along v; v must be non-zero (callers validate at the boundary).
 template <class T> inline Vec3<T> normalized(const Vec3<T>& v) { return (T(1) / norm(v)) * v; }
 
