@@ -114,6 +114,38 @@ def test_a_world_point_on_the_camera_centre_has_the_exact_count():
         assert len(p3p.solve(B, X)) == p3p.exact_pose_count(B, X)
 
 
+# Lattice points of the circle x^2 + y^2 = 65^2: exact in float64, so a camera among them
+# is exactly on the circumcircle of the other three.
+_ON_CIRCLE_65 = [(x, y) for x in range(-65, 66) for y in range(-65, 66) if x * x + y * y == 65**2]
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_a_camera_on_the_circumcircle_has_infinitely_many_poses(seed):
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(_ON_CIRCLE_65), size=4, replace=False)
+    plane = np.array([[_ON_CIRCLE_65[i][0], _ON_CIRCLE_65[i][1], 0.0] for i in pick])
+    axes = rng.permutation(3)
+    shift = rng.integers(-1000, 1000, size=3).astype(float)
+    plane = plane[:, axes] + shift  # any coordinate plane, the circle's centre at shift
+    camera, X = plane[0], plane[1:]
+    B = (X - camera) * 2.0 ** rng.integers(-20, 20)
+    with pytest.raises(ValueError, match="infinitely many"):
+        p3p.exact_pose_count(B, X)
+    with pytest.raises(ValueError, match="infinitely many poses"):
+        p3p.solve(B, X)
+    out = p3p.solve_batch(np.stack([B, X_DOC]), np.stack([X, X_DOC + [0, 0, 1]]))
+    assert out.status[0] == p3p.Status.INFINITE_SOLUTIONS and out.counts[0] == 0
+    assert out.status[1] != p3p.Status.INFINITE_SOLUTIONS
+    # Off the circle, in the plane (a step along the radius, exact in float64): a finite
+    # instance, solved as such. (Off the plane, above the circle, is the danger cylinder:
+    # a double solution, near critical at small heights; certification decides those.)
+    off_camera = camera + (camera - shift) * 2.0**-10
+    off = X - off_camera
+    out = p3p.solve_batch(off[None], X[None])
+    assert out.status[0] in (p3p.Status.OK, p3p.Status.NO_SOLUTION)
+    assert out.counts[0] == p3p.exact_pose_count(off, X)
+
+
 def _scene_arrays(seed, n):
     rng = np.random.default_rng(seed)
     scenes = [random_scene(rng, fov_deg=120.0 if i % 2 else 60.0) for i in range(n)]

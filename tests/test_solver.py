@@ -218,13 +218,11 @@ def test_camera_in_the_plane_of_the_points():
     assert (total.missed, total.spurious, total.nan) == (0, 0, 0) and total.found > 200
 
 
-def test_camera_on_the_circumcircle_returns_no_false_pose():
-    # Infinitely many poses (inscribed angles): no isolated one here, and nothing is invented.
+def test_camera_on_the_circumcircle_is_reported_not_solved():
+    # Infinitely many poses (inscribed angles): said so, as the exact side says it.
     X = np.array([[5.0, 0, 0], [0, 5, 0], [-3, -4, 0]])
     b = X - np.array([4.0, -3, 0])
     with pytest.raises(ValueError, match="infinitely many"):
         p3p.exact_poses(b, X)
-    for P in p3p.solve(b, X):
-        assert np.all(np.isfinite(P.R))
-        cam = X @ P.R.T + P.t
-        assert np.allclose(cam / np.linalg.norm(cam, axis=1, keepdims=True), b / np.linalg.norm(b, axis=1, keepdims=True))
+    with pytest.raises(ValueError, match="infinitely many poses"):
+        p3p.solve(b, X)

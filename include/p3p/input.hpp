@@ -40,9 +40,10 @@ enum class Status : std::uint8_t {
   parallel_bearings = 7,   // all three bearings on one line: only collinear points look so
   not_representable = 8,   // the points' differences or the pose overflow floating point
   unresolved = 9,          // a pose was found that fails the pose invariant: not returned
+  infinite_solutions = 10, // the camera is on the circumcircle of ABC in its plane (circumcircle.hpp)
 };
 
-constexpr int status_count = 10;
+constexpr int status_count = 11;
 
 inline const char* describe(Status s) {
   switch (s) {
@@ -56,6 +57,8 @@ inline const char* describe(Status s) {
     case Status::parallel_bearings: return "the three bearings lie on one line through the camera";
     case Status::not_representable: return "the points' differences or the pose overflow floating point";
     case Status::unresolved: return "a pose failed the pose invariant and was not returned";
+    case Status::infinite_solutions:
+      return "infinitely many poses: the camera is on the circumcircle of the points, in their plane";
   }
   return "unknown status";
 }

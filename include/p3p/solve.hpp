@@ -54,6 +54,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "p3p/circumcircle.hpp"
 #include "p3p/ddouble.hpp"
 #include "p3p/generic.hpp"
 #include "p3p/inline.hpp"
@@ -554,12 +555,19 @@ Mat3<T> orthonormalized(const Mat3<T>& R) {
 // The complete solver on the exactly rescaled instance (input.hpp), every pose checked
 // against the pose invariant (invariant.hpp) before it is returned. If a pose fails it,
 // the instance is solved again in double-double; a pose that still fails is repaired once
-// (R orthonormalised, t keeping A's camera point) and dropped if that fails too, which
-// sets `rejected`.
+// (R orthonormalised, t keeping A's camera point) and dropped if that fails too: the
+// status is then unresolved, even when other poses are returned (the count is a lower
+// bound, not the instance's number of poses). A camera on the circumcircle is reported
+// (infinite_solutions) before any solving.
 template <class T>
 P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, bool& rejected) {
+                           std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, Status& status) {
   const NormalizedInstance<T> N = normalized_instance(bearings, points);
+  if (camera_on_circumcircle(N.bearings, N.points)) {
+    status = Status::infinite_solutions;
+    return 0;
+  }
+  bool rejected = false;
   std::array<Pose<T>, 4> poses;
   std::array<bool, 4> tan{};
   int m = solve_complete(N.bearings, N.points, poses, &tan);
@@ -603,6 +611,7 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     if (tangent) (*tangent)[n] = tan[k];
     cam_from_world[n++] = pose;
   }
+  status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
   return n;
 }
 
@@ -658,12 +667,7 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     }
     status = input_status(bearings_in_cam, points_in_world);
     if (status != Status::ok) return 0;
-    bool rejected = false;
-    const int n = solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, rejected);
-    // A dropped pose is reported even when others are returned: the count is then a
-    // lower bound, not the instance's number of poses.
-    status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
-    return n;
+    return solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, status);
   }
 }
 
@@ -671,7 +675,8 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
 
 // All poses, and their status: Status::ok with n >= 1 poses, or no_solution, or why the
 // input is not a P3P instance (input.hpp), or unresolved (a pose failed the pose invariant
-// and was dropped: the n poses returned, possibly none, are then only some of them). The
+// and was dropped: the n poses returned, possibly none, are then only some of them), or
+// infinite_solutions (no pose returned: a one-parameter family, circumcircle.hpp). The
 // poses are those of solve().
 struct Solutions {
   int count = 0;

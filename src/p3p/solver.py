@@ -55,6 +55,7 @@ class Status(enum.IntEnum):
     PARALLEL_BEARINGS = 7  #: the three bearings lie on one line through the camera
     NOT_REPRESENTABLE = 8  #: the points' differences or the pose overflow float64
     UNRESOLVED = 9  #: a pose failed the pose invariant and was dropped
+    INFINITE_SOLUTIONS = 10  #: camera on the circumcircle of the points, in their plane
 
     @property
     def description(self) -> str:

@@ -95,9 +95,29 @@ void camera_on_a_world_point() {
   CHECK(n == 1, "camera on A: %d poses, expected 1", n);
 }
 
+template <class T>
+void camera_on_the_circumcircle() {
+  // Camera (3, -4, 0) on the circle of radius 5 through A, B, C in the plane z = 0: every
+  // point of the arc from C to A sees the same angles (circumcircle.hpp).
+  const Rows<T> X = {p3p::Vec3<T>{5, 0, 0}, p3p::Vec3<T>{0, 5, 0}, p3p::Vec3<T>{-5, 0, 0}};
+  Rows<T> b;
+  for (int i = 0; i < 3; ++i) b[i] = X[i] - p3p::Vec3<T>{3, -4, 0};
+  std::array<p3p::Pose<T>, 4> poses;
+  auto solved = p3p::solve_checked(b, X, poses);
+  CHECK(solved.count == 0 && solved.status == p3p::Status::infinite_solutions, "on the circle: %d poses, status %s",
+        solved.count, p3p::describe(solved.status));
+  b[1].z = T(1) / T(64);  // B's bearing tilted out of the plane: a finite instance
+  solved = p3p::solve_checked(b, X, poses);
+  CHECK(solved.status == p3p::Status::ok || solved.status == p3p::Status::no_solution, "off the circle: status %s",
+        p3p::describe(solved.status));
+}
+
 }  // namespace
 
 int main() {
+  camera_on_the_circumcircle<float>();
+  camera_on_the_circumcircle<double>();
+  camera_on_the_circumcircle<long double>();
   statuses<float>();
   statuses<double>();
   statuses<long double>();
