@@ -8,6 +8,7 @@ are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang
 from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
 from p3p.solver import BatchSolution, Status, solve, solve_batch, solve_batch_chunks
 from p3p.classify import Classification, classify
+from p3p.absolute_pose import AbsolutePose, estimate_absolute_pose, refine_pose
 from p3p.geometry import (
     FloatParams,
     Pose,
@@ -22,6 +23,7 @@ from p3p.geometry import (
 __version__ = "0.1.0"
 
 __all__ = [
+    "AbsolutePose",
     "BatchSolution",
     "Classification",
     "classify",
@@ -33,11 +35,13 @@ __all__ = [
     "Status",
     "bearings_from_pixels",
     "count_physical_solutions",
+    "estimate_absolute_pose",
     "exact_params_from_correspondences",
     "exact_pose_count",
     "exact_poses",
     "params_from_correspondences",
     "poses_from_solutions",
+    "refine_pose",
     "solve",
     "solve_batch",
     "solve_batch_chunks",

@@ -240,6 +240,8 @@ nb::tuple solve_one(Mat33 bearings, Mat33 points) {
 
 }  // namespace
 
+void bind_ransac(nb::module_& m);  // _ransac.cpp
+
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of p3p (header-only C++17 library bound with nanobind).";
   m.def("params_batch", &params_batch, nb::arg("bearings"), nb::arg("points"),
@@ -270,4 +272,5 @@ NB_MODULE(_core, m) {
   m.attr("STATUS_DESCRIPTIONS") = names;
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
   m.def("solve_batch", &solve_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
+  bind_ransac(m);
 }
