@@ -121,10 +121,7 @@ def run_poselib(pb, thr):
     opt = {"max_reproj_error": thr, "max_iterations": BUDGET["max_iterations"], "min_iterations": BUDGET["min_iterations"],
            "success_prob": BUDGET["success_probability"], "seed": 0}
     pose, info = poselib.estimate_absolute_pose(pb["px"], pb["X"], cam, opt, {"loss_scale": thr})
-    inl = np.asarray(info["inliers"], bool)
-    if info["num_inliers"] < 6:
-        return None, None, inl, info["iterations"]
-    return pose.R, pose.t, inl, info["iterations"]
+    return pose.R, pose.t, np.asarray(info["inliers"], bool), info["iterations"]
 
 
 def run_cv2(flag):

@@ -26,8 +26,8 @@
 // count adapts: it stops after  log(1 - success_probability) / log(1 - w^3)  iterations
 // (w the best inlier ratio), within [min_iterations, max_iterations]. Finally the best
 // model is refined on its inliers with the chosen robust loss (Huber or Cauchy with scale
-// threshold) and its inliers and score recomputed; the refinement is kept only if it does
-// not worsen the score. World points are centred and scaled to unit RMS radius before any
+// threshold), the inliers re-selected and the refinement repeated until they settle (at
+// most 4 rounds); its inliers and score are those of the final pose. World points are centred and scaled to unit RMS radius before any
 // of this and the pose mapped back at the end, so the result is the same at any scale.
 #pragma once
 
@@ -293,15 +293,17 @@ Pose<double> refined_pose(const Obs& obs, const Vec3<double>* X, const int* idx,
 
 namespace detail {
 
-template <class Obs>
 struct Scored {
   double score = std::numeric_limits<double>::infinity();
   int inliers = 0;
 };
 
+// MSAC score of a pose; scoring stops (returning a score above `bound`) as soon as the
+// running sum exceeds `bound`, since such a model cannot become the best.
 template <class Obs>
-Scored<Obs> scored(const Obs& obs, const Vec3<double>* X, int n, const Pose<double>& pose, double tau2) {
-  Scored<Obs> s;
+Scored scored(const Obs& obs, const Vec3<double>* X, int n, const Pose<double>& pose, double tau2,
+              double bound = std::numeric_limits<double>::infinity()) {
+  Scored s;
   s.score = 0;
   for (int i = 0; i < n; ++i) {
     const double e = obs.squared_error(pose.cam_from_world(X[i]), i);
@@ -310,6 +312,7 @@ Scored<Obs> scored(const Obs& obs, const Vec3<double>* X, int n, const Pose<doub
       ++s.inliers;
     } else {
       s.score += tau2;
+      if (s.score > bound) return s;
     }
   }
   return s;
@@ -356,7 +359,7 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
   const double tau2 = obs.squared_threshold(options.threshold);
   detail::SplitMix64 rng{options.seed};
   Pose<double> best;
-  detail::Scored<Obs> best_score;
+  detail::Scored best_score;
   std::vector<int> inl;
   int needed = options.max_iterations;
   int it = 0;
@@ -370,7 +373,7 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
     std::array<Pose<double>, 4> poses;
     const Solutions sol = solve_checked(b, P, poses);
     for (int k = 0; k < sol.count; ++k) {
-      detail::Scored<Obs> sc = detail::scored(obs, X.data(), n, poses[k], tau2);
+      detail::Scored sc = detail::scored(obs, X.data(), n, poses[k], tau2, best_score.score);
       if (!(sc.score < best_score.score)) continue;
       Pose<double> model = poses[k];
       if (options.refine) {
@@ -379,7 +382,7 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
           detail::collect_inliers(obs, X.data(), n, model, tau2, inl);
           if (int(inl.size()) < 4) break;
           const Pose<double> lo = refined_pose(obs, X.data(), inl.data(), int(inl.size()), model, Loss::squared, tau2, 10);
-          const detail::Scored<Obs> lsc = detail::scored(obs, X.data(), n, lo, tau2);
+          const detail::Scored lsc = detail::scored(obs, X.data(), n, lo, tau2);
           if (!(lsc.score < sc.score)) break;
           model = lo;
           sc = lsc;
@@ -397,10 +400,18 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
     return out;
   }
   if (options.refine) {
+    // Refined on its inliers, the inliers re-selected, until they no longer change (the
+    // model of a scene near a danger cylinder gains inliers as it moves along the flat
+    // valley of the cost). Kept whatever its MSAC score: each refinement lowers its own
+    // robust cost.
+    std::vector<int> previous;
     detail::collect_inliers(obs, X.data(), n, best, tau2, inl);
-    const Pose<double> fine = refined_pose(obs, X.data(), inl.data(), int(inl.size()), best, options.loss, tau2, 25);
-    const detail::Scored<Obs> fsc = detail::scored(obs, X.data(), n, fine, tau2);
-    if (fsc.score <= best_score.score) best = fine, best_score = fsc;
+    for (int round = 0; round < 4 && inl != previous && int(inl.size()) >= 3; ++round) {
+      best = refined_pose(obs, X.data(), inl.data(), int(inl.size()), best, options.loss, tau2, 100);
+      previous.swap(inl);
+      detail::collect_inliers(obs, X.data(), n, best, tau2, inl);
+    }
+    best_score = detail::scored(obs, X.data(), n, best, tau2);
   }
   out.found = true;
   out.score = best_score.score;

@@ -1,0 +1,190 @@
+"""p3p.estimate_absolute_pose / p3p.refine_pose: pose recovery with outliers, determinism,
+bad input. The side-by-side comparison with PoseLib and OpenCV is bench/absolute_pose_bench.py."""
+
+import numpy as np
+import pytest
+
+import p3p
+
+K = np.array([[500.0, 0, 320], [0, 520, 240], [0, 0, 1]])
+
+
+def rotation(rng):
+    q = rng.normal(size=4)
+    w, x, y, z = q / np.linalg.norm(q)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def problem(seed, n=80, outliers=0.3, noise=0.0):
+    rng = np.random.default_rng(seed)
+    uv = rng.uniform([0, 0], [640, 480], size=(n, 2))
+    depth = rng.uniform(3, 9, size=n)
+    cam = np.column_stack([(uv[:, 0] - 320) / 500, (uv[:, 1] - 240) / 520, np.ones(n)]) * depth[:, None]
+    R, t = rotation(rng), rng.uniform(-3, 3, size=3)
+    X = (cam - t) @ R
+    px = (cam[:, :2] / cam[:, 2:]) * [500, 520] + [320, 240]
+    px += rng.normal(scale=noise, size=px.shape) if noise else 0
+    bad = rng.permutation(n)[: int(outliers * n)]
+    px[bad] = rng.uniform([0, 0], [640, 480], size=(bad.size, 2))
+    truth = np.ones(n, bool)
+    truth[bad] = False
+    return px, X, R, t, truth
+
+
+def rotation_error_deg(A, B):
+    return np.degrees(np.arccos(np.clip((np.trace(A.T @ B) - 1) / 2, -1, 1)))
+
+
+def assert_rotation(R):
+    assert np.allclose(R.T @ R, np.eye(3), atol=1e-12) and np.linalg.det(R) > 0
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_noiseless_problems_with_outliers_give_the_pose_and_the_inliers(seed):
+    px, X, R, t, truth = problem(seed, outliers=0.4)
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, seed=seed)
+    assert est.found
+    assert_rotation(est.R)
+    assert np.abs(est.R - R).max() < 1e-9 and np.abs(est.t - t).max() < 1e-8
+    assert np.array_equal(est.inliers, truth) and est.num_inliers == truth.sum()
+    assert set(est.sample) <= set(np.flatnonzero(truth))
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_noisy_problems_with_outliers_give_the_pose(seed):
+    px, X, R, t, truth = problem(100 + seed, n=200, outliers=0.5, noise=0.5)
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, seed=0)
+    assert est.found
+    assert rotation_error_deg(est.R, R) < 0.3
+    assert np.linalg.norm(est.t - t) < 0.02 * np.linalg.norm(X.mean(axis=0) @ R.T + t)
+    assert (est.inliers & truth).sum() >= 0.97 * truth.sum()
+    assert (est.inliers & ~truth).sum() <= 3  # outliers within 2 px of their true place by chance
+
+
+def test_bearings_all_around_the_camera():
+    # An omnidirectional camera: bearings in every direction, threshold as an angle.
+    rng = np.random.default_rng(7)
+    n = 120
+    d = rng.normal(size=(n, 3))
+    cam = d / np.linalg.norm(d, axis=1, keepdims=True) * rng.uniform(2, 10, size=(n, 1))
+    R, t = rotation(rng), rng.uniform(-1, 1, size=3)
+    X = (cam - t) @ R
+    b = cam * rng.uniform(0.1, 10, size=(n, 1))  # bearings of any length
+    b[:40] = rng.normal(size=(40, 3))
+    est = p3p.estimate_absolute_pose(b, X, threshold=1e-3, seed=3)
+    assert est.found and est.num_inliers == 80
+    assert np.abs(est.R - R).max() < 1e-9
+    assert not est.inliers[:40].any() and est.inliers[40:].all()
+
+
+def test_a_fixed_seed_gives_the_same_result():
+    px, X, *_ = problem(11, n=150, outliers=0.6, noise=1.0)
+    a = p3p.estimate_absolute_pose(px, X, K=K, threshold=3.0, seed=42)
+    b = p3p.estimate_absolute_pose(px, X, K=K, threshold=3.0, seed=42)
+    assert a.iterations == b.iterations and a.sample == b.sample and a.score == b.score
+    assert np.array_equal(a.R, b.R) and np.array_equal(a.t, b.t) and np.array_equal(a.inliers, b.inliers)
+
+
+def test_all_outliers_give_no_model():
+    rng = np.random.default_rng(5)
+    px = rng.uniform([0, 0], [640, 480], size=(60, 2))
+    X = rng.uniform(-2, 2, size=(60, 3)) + [0, 0, 8]
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, seed=0)
+    assert not est.found and est.R is None and est.t is None and not est.inliers.any()
+    assert est.iterations == 10000  # the whole budget was searched
+
+
+def test_bad_input_is_named():
+    px, X, *_ = problem(3, n=30)
+    with pytest.raises(ValueError, match="at least 3"):
+        p3p.estimate_absolute_pose(px[:2], X[:2], K=K, threshold=2.0)
+    with pytest.raises(ValueError, match="one per point"):
+        p3p.estimate_absolute_pose(px, X[:-1], K=K, threshold=2.0)
+    with pytest.raises(ValueError, match="threshold"):
+        p3p.estimate_absolute_pose(px, X, K=K, threshold=0.0)
+    with pytest.raises(ValueError, match="bearings of shape"):
+        p3p.estimate_absolute_pose(px, X, threshold=2.0)  # pixels without K
+    with pytest.raises(ValueError, match="loss"):
+        p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, loss="l1")
+    with pytest.raises(TypeError, match="max_iterations"):
+        p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, max_iterations=10.5)
+    with pytest.raises(ValueError, match="K"):
+        p3p.estimate_absolute_pose(px, X, K=np.eye(2), threshold=2.0)
+
+
+def test_non_finite_rows_are_excluded_and_change_nothing_else():
+    px, X, R, t, truth = problem(21, n=60, outliers=0.25)
+    clean = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, seed=9)
+    px2, X2 = np.insert(px, [5, 17], np.nan, axis=0), np.insert(X, [5, 17], 0.0, axis=0)
+    X2[30] = [np.inf, 0, 0]
+    px2 = np.delete(px2, 30, axis=0)
+    px2 = np.insert(px2, 30, [1.0, 2.0], axis=0)  # a finite pixel whose point is inf
+    dirty = p3p.estimate_absolute_pose(px2, X2, K=K, threshold=1.0, seed=9)
+    assert dirty.excluded == 3 and not dirty.inliers[[5, 18, 30]].any()
+    keep = np.ones(len(X2), bool)
+    keep[[5, 18, 30]] = False
+    assert np.isfinite(X2[keep]).all()
+    ref = p3p.estimate_absolute_pose(px2[keep], X2[keep], K=K, threshold=1.0, seed=9)
+    assert np.array_equal(dirty.R, ref.R) and np.array_equal(dirty.inliers[keep], ref.inliers)
+    assert clean.found and dirty.found
+
+
+def test_opencv_shapes_and_distortion():
+    cv2 = pytest.importorskip("cv2")
+    rng = np.random.default_rng(404)
+    _, X, R, t, _ = problem(4, n=100, outliers=0.0)
+    dist = np.array([-0.25, 0.08, 0.001, -0.0005, -0.01])
+    px, _ = cv2.projectPoints(X, cv2.Rodrigues(R)[0], t, K, dist)  # (N, 1, 2)
+    px[:20] = rng.uniform([0, 0], [640, 480], size=(20, 1, 2))
+    est = p3p.estimate_absolute_pose(px, X, K=K, dist=dist, threshold=1.0, seed=0)
+    assert est.found and est.num_inliers == 80
+    assert rotation_error_deg(est.R, R) < 1e-6
+
+
+def test_any_scale_of_the_world_gives_the_same_rotation():
+    px, X, R, t, _ = problem(8, n=50, outliers=0.2, noise=0.3)
+    base = p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, seed=1)
+    for s in (1e-6, 1e6):
+        est = p3p.estimate_absolute_pose(px, X * s, K=K, threshold=2.0, seed=1)
+        assert np.abs(est.R - base.R).max() < 1e-7 and np.array_equal(est.inliers, base.inliers)
+        assert np.allclose(est.t, base.t * s, rtol=1e-6, atol=1e-9 * s)
+
+
+def test_a_facade_with_collinear_triples():
+    # A planar grid: many minimal samples are collinear (rejected by their status).
+    g = np.array([(i, j) for i in range(8) for j in range(8)], float)
+    X = np.column_stack([g, np.zeros(64)]) - [3.5, 3.5, 0]
+    R, t = np.eye(3), np.array([0.2, -0.1, 9.0])
+    cam = X @ R.T + t
+    px = (cam[:, :2] / cam[:, 2:]) * [500, 520] + [320, 240]
+    px[::5] += 40.0
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, seed=0)
+    truth = np.ones(64, bool)
+    truth[::5] = False
+    assert est.found and np.array_equal(est.inliers, truth)
+    assert np.abs(est.R - R).max() < 1e-9
+
+
+def test_refine_pose_moves_a_perturbed_pose_to_the_truth():
+    px, X, R, t, truth = problem(13, n=60, outliers=0.0)
+    w = np.array([0.02, -0.01, 0.015])
+    th = np.linalg.norm(w)
+    Kx = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]]) / th
+    dR = np.eye(3) + np.sin(th) * Kx + (1 - np.cos(th)) * Kx @ Kx
+    R1, t1 = p3p.refine_pose(dR @ R, t + 0.05, px, X, K=K, threshold=2.0)
+    assert_rotation(R1)
+    assert np.abs(R1 - R).max() < 1e-8 and np.abs(t1 - t).max() < 1e-7
+    # With outliers the Cauchy loss keeps them from pulling the pose far.
+    px[:12] += np.random.default_rng(1).uniform(-80, 80, size=(12, 2))
+    R2, t2 = p3p.refine_pose(dR @ R, t + 0.05, px, X, K=K, threshold=2.0)
+    assert rotation_error_deg(R2, R) < 1e-2
+    R3, _ = p3p.refine_pose(dR @ R, t + 0.05, px, X, K=K, threshold=2.0, loss="squared")
+    assert rotation_error_deg(R3, R) > 10 * rotation_error_deg(R2, R)
+    with pytest.raises(ValueError, match="rotation"):
+        p3p.refine_pose(2 * R, t, px, X, K=K, threshold=2.0)
