@@ -20,14 +20,17 @@
 // Torr & Zisserman 2000). Each iteration draws three distinct correspondences; their
 // instance is solved by p3p::solve_checked (every pose of the sample; a sample whose points
 // coincide or are collinear, or whose bearings are parallel, is rejected by its status)
-// and every pose is scored on all n correspondences. A new best model is locally optimised:
-// least squares on its inliers (Gauss–Newton with Levenberg damping over the 6 pose
-// parameters, R <- exp([w]x) R, t <- t + dt), inliers re-selected, twice. The iteration
-// count adapts: it stops after  log(1 - success_probability) / log(1 - w^3)  iterations
-// (w the best inlier ratio), within [min_iterations, max_iterations]. Finally the best
-// model is refined on its inliers with the chosen robust loss (Huber or Cauchy with scale
-// threshold), the inliers re-selected and the refinement repeated until they settle (at
-// most 4 rounds); its inliers and score are those of the final pose. World points are centred and scaled to unit RMS radius before any
+// and every pose is scored on all n correspondences. A pose that beats every earlier
+// sample's pose is locally optimised (the policy of RansacLib and PoseLib): its MSAC score
+// (the truncated loss over all points) minimised by Gauss–Newton with Levenberg damping
+// over the 6 pose parameters, R <- exp([w]x) R, t <- t + dt; it becomes the model if it
+// then beats the best model. The iteration
+// count adapts: it stops after  trials_factor * log(1 - success_probability) / log(1 - w^3)
+// iterations (w the best inlier ratio), within [min_iterations, max_iterations]. Finally the best
+// model's MSAC score is minimised again, then it is refined on its inliers with the chosen
+// loss (Huber or Cauchy with scale threshold), the inliers re-selected and the refinement
+// repeated until they settle (at most 4 rounds); its inliers and score are those of the
+// final pose. World points are centred and scaled to unit RMS radius before any
 // of this and the pose mapped back at the end, so the result is the same at any scale.
 #pragma once
 
@@ -43,7 +46,9 @@
 
 namespace p3p {
 
-enum class Loss : std::uint8_t { squared = 0, huber = 1, cauchy = 2 };
+// squared: least squares; huber, cauchy: the robust losses with scale tau; truncated:
+// min(e^2, tau^2), the MSAC score itself (points beyond tau carry no weight).
+enum class Loss : std::uint8_t { squared = 0, huber = 1, cauchy = 2, truncated = 3 };
 
 struct RansacOptions {
   double threshold = 0;        // pixels (ImagePoints) or radians (BearingPoints); > 0
@@ -54,6 +59,9 @@ struct RansacOptions {
   bool refine = true;          // local optimisation and the final robust refinement
   Loss loss = Loss::cauchy;    // the final refinement's loss, with scale `threshold`
   int min_inliers = 6;         // fewer inliers than this: no model
+  // The stopping rule's count is multiplied by this: with noise, a sample of inliers
+  // leads to the best model only sometimes (PoseLib multiplies by 3 too).
+  double trials_factor = 3;
 };
 
 struct RansacResult {
@@ -197,6 +205,7 @@ inline double robust_cost(Loss loss, double s, double tau2) {
     case Loss::squared: return s;
     case Loss::huber: return s <= tau2 ? s : 2 * std::sqrt(s * tau2) - tau2;
     case Loss::cauchy: return tau2 * std::log1p(s / tau2);
+    case Loss::truncated: return std::min(s, tau2);
   }
   return s;
 }
@@ -205,6 +214,7 @@ inline double robust_weight(Loss loss, double s, double tau2) {
     case Loss::squared: return 1;
     case Loss::huber: return s <= tau2 ? 1 : std::sqrt(tau2 / s);
     case Loss::cauchy: return 1 / (1 + s / tau2);
+    case Loss::truncated: return s < tau2 ? 1 : 0;
   }
   return 1;
 }
@@ -298,13 +308,15 @@ struct Scored {
   int inliers = 0;
 };
 
-// MSAC score of a pose; scoring stops (returning a score above `bound`) as soon as the
-// running sum exceeds `bound`, since such a model cannot become the best.
+// MSAC score and inlier count of a pose. Scoring stops early (the result then exceeds
+// both bounds) once the running score is above `bound` and more than `max_outliers`
+// points are outliers: such a pose beats neither the best score nor the best count.
 template <class Obs>
 Scored scored(const Obs& obs, const Vec3<double>* X, int n, const Pose<double>& pose, double tau2,
-              double bound = std::numeric_limits<double>::infinity()) {
+              double bound = std::numeric_limits<double>::infinity(), int max_outliers = -1) {
   Scored s;
   s.score = 0;
+  int outliers = 0;
   for (int i = 0; i < n; ++i) {
     const double e = obs.squared_error(pose.cam_from_world(X[i]), i);
     if (e < tau2) {
@@ -312,7 +324,8 @@ Scored scored(const Obs& obs, const Vec3<double>* X, int n, const Pose<double>& 
       ++s.inliers;
     } else {
       s.score += tau2;
-      if (s.score > bound) return s;
+      ++outliers;
+      if (s.score > bound && outliers > max_outliers) return s;
     }
   }
   return s;
@@ -326,11 +339,11 @@ void collect_inliers(const Obs& obs, const Vec3<double>* X, int n, const Pose<do
     if (obs.squared_error(pose.cam_from_world(X[i]), i) < tau2) out.push_back(i);
 }
 
-inline int iterations_needed(int inliers, int n, double success_probability, int max_iterations) {
+inline int iterations_needed(int inliers, int n, double success_probability, double factor, int max_iterations) {
   const double w = double(inliers) / double(n), w3 = w * w * w;
   if (w3 >= 1) return 0;
   if (w3 <= 0) return max_iterations;
-  const double k = std::log(1 - success_probability) / std::log1p(-w3);
+  const double k = factor * std::log(1 - success_probability) / std::log1p(-w3);
   return k >= double(max_iterations) ? max_iterations : int(std::ceil(k));
 }
 
@@ -357,10 +370,14 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
   for (auto& x : X) x = (1.0 / scale) * x;
 
   const double tau2 = obs.squared_threshold(options.threshold);
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) all[i] = i;
   detail::SplitMix64 rng{options.seed};
   Pose<double> best;
   detail::Scored best_score;
   std::vector<int> inl;
+  double best_minimal = std::numeric_limits<double>::infinity();  // best score of a sample's pose
+  int best_minimal_inliers = 0;                                    // and its best inlier count
   int needed = options.max_iterations;
   int it = 0;
   for (; it < options.max_iterations && (it < options.min_iterations || it < needed); ++it) {
@@ -373,25 +390,28 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
     std::array<Pose<double>, 4> poses;
     const Solutions sol = solve_checked(b, P, poses);
     for (int k = 0; k < sol.count; ++k) {
-      detail::Scored sc = detail::scored(obs, X.data(), n, poses[k], tau2, best_score.score);
-      if (!(sc.score < best_score.score)) continue;
+      // A pose is optimised when it beats the best *unoptimised* pose so far (score or
+      // inlier count), not only the best model: a sample of inliers whose noisy pose scores
+      // below the optimised best may still lead, once optimised, to a better model.
+      const bool refine = options.refine;
+      detail::Scored sc = refine ? detail::scored(obs, X.data(), n, poses[k], tau2, best_minimal, n - best_minimal_inliers)
+                                 : detail::scored(obs, X.data(), n, poses[k], tau2, best_score.score);
+      if (refine ? !(sc.score < best_minimal || sc.inliers > best_minimal_inliers) : !(sc.score < best_score.score)) continue;
       Pose<double> model = poses[k];
-      if (options.refine) {
-        // Local optimisation: least squares on the inliers, inliers re-selected.
-        for (int round = 0; round < 2; ++round) {
-          detail::collect_inliers(obs, X.data(), n, model, tau2, inl);
-          if (int(inl.size()) < 4) break;
-          const Pose<double> lo = refined_pose(obs, X.data(), inl.data(), int(inl.size()), model, Loss::squared, tau2, 10);
-          const detail::Scored lsc = detail::scored(obs, X.data(), n, lo, tau2);
-          if (!(lsc.score < sc.score)) break;
-          model = lo;
-          sc = lsc;
-        }
+      if (refine) {
+        best_minimal = std::min(best_minimal, sc.score);
+        best_minimal_inliers = std::max(best_minimal_inliers, sc.inliers);
+        // Local optimisation: the MSAC score itself (the truncated loss over all points,
+        // so points may join or leave) minimised from the sample's pose.
+        const Pose<double> lo = refined_pose(obs, X.data(), all.data(), n, model, Loss::truncated, tau2, 25);
+        const detail::Scored lsc = detail::scored(obs, X.data(), n, lo, tau2);
+        if (lsc.score < sc.score) model = lo, sc = lsc;
+        if (!(sc.score < best_score.score)) continue;
       }
       best = model;
       best_score = sc;
       out.sample = {{s[0], s[1], s[2]}};
-      needed = detail::iterations_needed(sc.inliers, n, options.success_probability, options.max_iterations);
+      needed = detail::iterations_needed(sc.inliers, n, options.success_probability, options.trials_factor, options.max_iterations);
     }
   }
   out.iterations = it;
@@ -400,10 +420,10 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
     return out;
   }
   if (options.refine) {
-    // Refined on its inliers, the inliers re-selected, until they no longer change (the
-    // model of a scene near a danger cylinder gains inliers as it moves along the flat
-    // valley of the cost). Kept whatever its MSAC score: each refinement lowers its own
-    // robust cost.
+    // The MSAC score minimised once more, then the chosen loss on the inliers, the inliers
+    // re-selected and refined again until they settle (at most 4 rounds). Kept whatever its
+    // MSAC score: each refinement lowers its own cost.
+    best = refined_pose(obs, X.data(), all.data(), n, best, Loss::truncated, tau2, 25);
     std::vector<int> previous;
     detail::collect_inliers(obs, X.data(), n, best, tau2, inl);
     for (int round = 0; round < 4 && inl != previous && int(inl.size()) >= 3; ++round) {

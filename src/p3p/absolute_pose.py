@@ -25,7 +25,7 @@ from p3p import _core
 
 __all__ = ["AbsolutePose", "estimate_absolute_pose", "refine_pose", "undistorted_normalized"]
 
-_LOSSES = {"squared": 0, "huber": 1, "cauchy": 2}
+_LOSSES = {"squared": 0, "huber": 1, "cauchy": 2, "truncated": 3}
 
 
 @dataclass(frozen=True)
