@@ -188,3 +188,18 @@ def test_refine_pose_moves_a_perturbed_pose_to_the_truth():
     assert rotation_error_deg(R3, R) > 10 * rotation_error_deg(R2, R)
     with pytest.raises(ValueError, match="rotation"):
         p3p.refine_pose(2 * R, t, px, X, K=K, threshold=2.0)
+
+
+def test_solve_pixels_agrees_with_opencv_solvep3p():
+    cv2 = pytest.importorskip("cv2")
+    _, X, R, t, _ = problem(31, n=3, outliers=0.0)
+    dist = np.array([0.05, -0.01, 0.0, 0.0])
+    px, _ = cv2.projectPoints(X, cv2.Rodrigues(R)[0], t, K, dist)  # (3, 1, 2)
+    poses = p3p.solve_pixels(px, X, K, dist)
+    assert any(np.abs(P.R - R).max() < 1e-8 and np.abs(P.t - t).max() < 1e-7 for P in poses)
+    n, rvecs, tvecs = cv2.solveP3P(X, px, K, dist, flags=cv2.SOLVEPNP_P3P)
+    for rv, tv in zip(rvecs, tvecs):  # every OpenCV pose is one of ours
+        Rc = cv2.Rodrigues(rv)[0]
+        assert any(np.abs(P.R - Rc).max() < 1e-6 for P in poses)
+    with pytest.raises(ValueError, match="3 points"):
+        p3p.solve_pixels(np.zeros((4, 2)), X, K)

@@ -26,3 +26,89 @@ def test_classify_infinite_solution_set(capsys):
 def test_module_demo_runs():
     run = subprocess.run([sys.executable, "-m", "p3p"], capture_output=True, text=True, check=True)
     assert "Zhou-Wang Ex. 5.11 P4" in run.stdout and "design pose is among them" in run.stdout
+
+
+import json  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import p3p  # noqa: E402
+
+X_DOC = [[0.0, 0, 4], [1, 0, 5], [0, 1, 6]]  # R = I, t = 0 with bearings = the points
+
+
+@pytest.mark.parametrize("verb", ["classify", "solve", "map", "demo"])
+def test_every_verb_has_help_with_an_example(verb, capsys):
+    with pytest.raises(SystemExit) as ex:
+        main([verb, "--help"])
+    assert ex.value.code == 0
+    assert "example" in capsys.readouterr().out
+
+
+def test_version_and_usage_errors(capsys):
+    with pytest.raises(SystemExit) as ex:
+        main(["--version"])
+    assert ex.value.code == 0 and p3p.__version__ in capsys.readouterr().out
+    with pytest.raises(SystemExit) as ex:
+        main(["solve"])  # missing file
+    err = capsys.readouterr().err
+    assert ex.value.code == 2 and len(err.strip().splitlines()) == 1
+
+
+def test_huge_and_malformed_values_are_one_line_errors(capsys, tmp_path):
+    assert main(["classify", "1e40", "1", "1", "1", "1"]) == 0  # exact: any size is fine
+    assert main(["classify", "1", "1", "x", "1", "1"]) == 2
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    assert main(["solve", str(bad)]) == 2
+    missing = tmp_path / "missing.csv"
+    missing.write_text("bAx,bAy\n1,2\n")
+    assert main(["solve", str(missing)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and all(e.startswith("p3p: error:") for e in err)
+    assert "missing column" in err[2]
+
+
+def test_solve_reads_json_csv_and_npz_alike(tmp_path, capsys):
+    K = [[500.0, 0, 320], [0, 500, 240], [0, 0, 1]]
+    X = np.array(X_DOC)
+    px = (X[:, :2] / X[:, 2:]) * 500 + [320, 240]
+    (tmp_path / "p.json").write_text(json.dumps([{"bearings": X_DOC, "points": X_DOC}, {"pixels": px.tolist(), "K": K, "points": X_DOC}]))
+    header = ",".join([f"b{r}{c}" for r in "ABC" for c in "xyz"] + [f"X{r}{c}" for r in "ABC" for c in "xyz"])
+    (tmp_path / "p.csv").write_text(header + "\n" + ",".join(str(v) for v in X.ravel().tolist() * 2) + "\n")
+    np.savez(tmp_path / "p.npz", bearings=X[None], points=X[None])
+    outs = []
+    for name in ("p.json", "p.csv", "p.npz"):
+        assert main(["solve", str(tmp_path / name), "--json"]) == 0
+        outs.append(json.loads(capsys.readouterr().out))
+    assert len(outs[0]) == 2 and outs[0][0]["count"] == outs[0][1]["count"] == 2
+    for rows in outs:
+        assert rows[0]["status"] == "ok" and rows[0]["count"] == len(p3p.solve(X, X))
+        assert any(np.allclose(pz["R"], np.eye(3)) and np.allclose(pz["t"], 0) for pz in rows[0]["poses"])
+    assert main(["solve", str(tmp_path / "p.json"), "--csv"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert lines[0].startswith("problem,status,count,pose,qw") and len(lines) == 5
+
+
+def test_map_json_equals_the_oracle(tmp_path, capsys):
+    out = tmp_path / "m.json"
+    args = ["map", "--x", "a", "1/3", "3", "--y", "p", "-1", "3/2", "--fix", "b=2", "q=1/2", "r=-1/3", "--res", "5", "--jobs", "1"]
+    assert main(args + ["--json", str(out)]) == 0
+    grid = json.loads(out.read_text())
+    for j, p in enumerate(grid["y_values"]):
+        for i, a in enumerate(grid["x_values"]):
+            truth = p3p.count_physical_solutions({"a": a, "b": 2, "p": p, "q": "1/2", "r": "-1/3"}).count
+            assert grid["counts"][j][i] == truth
+    assert main(["map", "--x", "p", "-3", "2", "--y", "q", "0", "1", "--fix", "a=1", "b=1", "--tie", "r=q"]) == 2
+    assert "p must lie in [-2, 2]" in capsys.readouterr().err
+    assert main(["map", "--x", "p", "0", "1", "--y", "q", "0", "1", "--fix", "a=1"]) == 2
+    assert "missing" in capsys.readouterr().err
+
+
+def test_map_and_demo_pictures(tmp_path, capsys):
+    pytest.importorskip("matplotlib")
+    assert main(["map", "--res", "8", "--jobs", "1", "--out", str(tmp_path / "fig2.png")]) == 0
+    assert (tmp_path / "fig2.png").stat().st_size > 10_000
+    assert main(["demo", "--plot", str(tmp_path / "scene.png")]) == 0
+    assert (tmp_path / "scene.png").stat().st_size > 10_000 and "Scene view" in capsys.readouterr().out

@@ -22,8 +22,9 @@ from typing import Any, Optional
 import numpy as np
 
 from p3p import _core
+from p3p.camera import intrinsics, undistorted_normalized
 
-__all__ = ["AbsolutePose", "estimate_absolute_pose", "refine_pose", "undistorted_normalized"]
+__all__ = ["AbsolutePose", "estimate_absolute_pose", "refine_pose"]
 
 _LOSSES = {"squared": 0, "huber": 1, "cauchy": 2, "truncated": 3}
 
@@ -52,72 +53,6 @@ class AbsolutePose:
     excluded: int
 
 
-def _camera(K: Any) -> tuple[float, float, float, float]:
-    K = np.asarray(K, dtype=float)
-    if K.shape != (3, 3) or not np.all(np.isfinite(K)):
-        raise ValueError(f"K must be a finite (3, 3) camera matrix, got shape {K.shape}")
-    if K[2, 0] != 0 or K[2, 1] != 0 or K[2, 2] != 1 or K[1, 0] != 0:
-        raise ValueError("K must be upper triangular with K[2] = (0, 0, 1)")
-    if not (K[0, 0] > 0 and K[1, 1] > 0):
-        raise ValueError("K's focal lengths K[0,0], K[1,1] must be positive")
-    if K[0, 1] != 0:
-        raise ValueError("K with skew (K[0,1] != 0) is not supported")
-    return float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2])
-
-
-def _distortion(dist: Any) -> np.ndarray:
-    d = np.zeros(8)
-    if dist is None:
-        return d
-    v = np.asarray(dist, dtype=float).ravel()
-    if v.size not in (0, 4, 5, 8) or not np.all(np.isfinite(v)):
-        raise ValueError(f"dist must hold 4, 5 or 8 finite OpenCV coefficients (k1 k2 p1 p2 [k3 [k4 k5 k6]]), got {v.size}")
-    d[: v.size] = v
-    return d
-
-
-def _distorted(x: np.ndarray, y: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    k1, k2, p1, p2, k3, k4, k5, k6 = d
-    r2 = x * x + y * y
-    radial = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)))
-    return (x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x), y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y)
-
-
-def undistorted_normalized(pixels: Any, K: Any, dist: Any = None) -> tuple[np.ndarray, np.ndarray]:
-    """Undistorted normalised image coordinates (N,2) of pixels under K and OpenCV's
-    distortion model, and a mask of the pixels for which the inversion converged (to
-    1e-12 in normalised units; the model is not invertible everywhere for strong
-    distortion)."""
-    px = _pixel_rows(pixels)
-    fx, fy, cx, cy = _camera(K)
-    d = _distortion(dist)
-    xd, yd = (px[:, 0] - cx) / fx, (px[:, 1] - cy) / fy
-    x, y = xd.copy(), yd.copy()
-    if np.any(d):
-        for _ in range(100):  # fixed point x <- (xd - tangential(x)) / radial(x), as OpenCV
-            k1, k2, p1, p2, k3, k4, k5, k6 = d
-            r2 = x * x + y * y
-            radial = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)))
-            with np.errstate(all="ignore"):
-                x = (xd - (2 * p1 * x * y + p2 * (r2 + 2 * x * x))) / radial
-                y = (yd - (p1 * (r2 + 2 * y * y) + 2 * p2 * x * y)) / radial
-        with np.errstate(all="ignore"):
-            ex, ey = _distorted(x, y, d)
-            ok = np.isfinite(x) & np.isfinite(y) & (np.hypot(ex - xd, ey - yd) <= 1e-12 * (1 + np.hypot(xd, yd)))
-    else:
-        ok = np.isfinite(x) & np.isfinite(y)
-    return np.stack([x, y], axis=1), ok
-
-
-def _pixel_rows(a: Any) -> np.ndarray:
-    arr = np.asarray(a, dtype=float)
-    if arr.ndim == 3 and arr.shape[1] == 1:  # OpenCV's (N, 1, 2)
-        arr = arr[:, 0, :]
-    if arr.ndim != 2 or arr.shape[1] != 2:
-        raise ValueError(f"pixels must have shape (N, 2) or (N, 1, 2), got {np.shape(a)}")
-    return arr
-
-
 def _observations(observations: Any, K: Any, dist: Any):
     """('image', uv, fx, fy, ok) for pixels with K, ('bearings', unit rows, ok) without."""
     arr = np.asarray(observations, dtype=float)
@@ -136,7 +71,7 @@ def _observations(observations: Any, K: Any, dist: Any):
             unit = np.where(ok[:, None], arr / np.where(ok, n, 1)[:, None], 0.0)
         return ("bearings", np.ascontiguousarray(unit), ok)
     uv, ok = undistorted_normalized(observations, K, dist)
-    fx, fy, _, _ = _camera(K)
+    fx, fy, _, _ = intrinsics(K)
     return ("image", np.ascontiguousarray(np.where(ok[:, None], uv, 0.0)), fx, fy, ok)
 
 

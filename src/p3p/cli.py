@@ -1,13 +1,20 @@
-"""The ``p3p`` command: exact classification of P3P instances from the shell.
+"""The ``p3p`` command.
 
-    p3p classify 1 1 3/2 3/2 4/3      # a b p q r, any rationals or decimals
-    p3p demo                          # the papers' examples and a random scene
+    p3p classify 1 1 3/2 3/2 4/3      # a b p q r, any rationals or decimals: exact count
+    p3p solve problems.json --json    # every pose of many problems (JSON, CSV, .npy, .npz)
+    p3p map --res 200 --out map.png   # exact count map of a 2-D parameter slice
+    p3p demo [--plot scene.png]       # the papers' examples and a random scene
+
+Errors are one line on stderr with exit status 2; no traceback for a user's mistake.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
+import json
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -53,7 +60,7 @@ def describe(params) -> str:
     return "\n".join(lines)
 
 
-def demo() -> None:
+def demo(plot: Path | None = None) -> None:
     print("p3p: exact number of physical P3P solutions (ground truth, no floating point decisions)\n")
     for label, params in DEMO_EXAMPLES:
         print(label)
@@ -64,27 +71,200 @@ def demo() -> None:
     poses = exact_poses(sc.bearings, sc.points)
     err = min(max(np.abs(P.R - sc.R).max(), np.abs(P.t - sc.t).max()) for P in poses)
     print(f"A random 60-degree scene: {len(poses)} exact poses; the design pose is among them (max error {err:.1e}).")
+    if plot is not None:
+        from p3p.plots import plot_scene
+
+        path = plot_scene(sc.bearings, sc.points, poses, plot, truth=-sc.R.T @ sc.t)
+        print(f"Scene view (triangle, candidate cameras, rays) written to {path}")
+
+
+
+def _progress(total: int, what: str):
+    """A tqdm bar on stderr when tqdm is installed and the job is long, else nothing."""
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    if total < 2:
+        return None
+    bar = tqdm(total=total, desc=what, unit="row", file=sys.stderr, leave=False)
+
+    def update(done: int, _total: int) -> None:
+        bar.n = done
+        bar.refresh()
+        if done >= _total:
+            bar.close()
+
+    return update
+
+
+def _solve(args) -> int:
+    from p3p.problem_files import read_problems
+    from p3p.solver import Status, solve_batch
+    from p3p.geometry import quaternion_from_rotation
+
+    K = None
+    if args.K is not None:
+        fx, fy, cx, cy = args.K
+        K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
+    B, X = read_problems(args.file, K)
+    out = solve_batch(B, X)
+    rows = []
+    for i in range(len(B)):
+        status = Status(int(out.status[i]))
+        poses = []
+        for k in range(int(out.counts[i])):
+            R, t = out.R[i, k], out.t[i, k]
+            poses.append({"R": R.tolist(), "t": t.tolist(), "quaternion_wxyz": quaternion_from_rotation(R).tolist(),
+                          "multiplicity": 2 if out.tangent[i, k] else 1})
+        rows.append({"problem": i, "status": status.name.lower(), "count": int(out.counts[i]), "poses": poses})
+    if args.json:
+        json.dump(rows, sys.stdout, indent=1)
+        print()
+    elif args.csv:
+        w = csv.writer(sys.stdout)
+        w.writerow(["problem", "status", "count", "pose", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "multiplicity"])
+        for r in rows:
+            if not r["poses"]:
+                w.writerow([r["problem"], r["status"], 0] + [""] * 9)
+            for k, pz in enumerate(r["poses"]):
+                w.writerow([r["problem"], r["status"], r["count"], k] + [f"{v:.17g}" for v in pz["quaternion_wxyz"] + pz["t"]] + [pz["multiplicity"]])
+    else:
+        print(f"{'problem':>7}  {'status':<18} {'poses':>5}  quaternion (w, x, y, z) and t of each pose")
+        for r in rows:
+            first = True
+            for pz in r["poses"] or [None]:
+                lead = f"{r['problem']:>7}  {r['status']:<18} {r['count']:>5}" if first else " " * 32
+                first = False
+                if pz is None:
+                    print(lead)
+                else:
+                    q = " ".join(f"{v:+.6f}" for v in pz["quaternion_wxyz"])
+                    t = " ".join(f"{v:+.6g}" for v in pz["t"])
+                    dbl = "  (double)" if pz["multiplicity"] > 1 else ""
+                    print(f"{lead}  q = {q}  t = {t}{dbl}")
+    return 0
+
+
+def _key_values(items: list[str], what: str) -> dict:
+    out = {}
+    for item in items or []:
+        if "=" not in item:
+            raise ValueError(f"{what} takes NAME=VALUE, got {item!r}")
+        k, v = item.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
+def _map(args) -> int:
+    from p3p.countmap import FIG2_SLICE, Slice, count_map
+
+    default = args.x is None and args.y is None and not args.fix and not args.tie
+    if default:
+        s = Slice.parse(FIG2_SLICE.x, FIG2_SLICE.x_range, FIG2_SLICE.y, FIG2_SLICE.y_range, FIG2_SLICE.fixed,
+                        FIG2_SLICE.tied, args.res)
+    else:
+        if args.x is None or args.y is None:
+            raise ValueError("give both --x NAME LOW HIGH and --y NAME LOW HIGH (or neither, for Fig. 2's slice)")
+        s = Slice.parse(args.x[0], args.x[1:], args.y[0], args.y[1:], _key_values(args.fix, "--fix"),
+                        _key_values(args.tie, "--tie"), args.res)
+    print(f"p3p map: {s.describe()}", file=sys.stderr)
+    cmap = count_map(s, jobs=args.jobs, progress=_progress(s.res, "rows"))
+    if args.json:
+        Path(args.json).write_text(json.dumps(cmap.to_json()))
+        print(f"grid written to {args.json}", file=sys.stderr)
+    if args.npy:
+        np.save(args.npy, cmap.counts)
+        print(f"counts written to {args.npy}", file=sys.stderr)
+    if args.out:
+        from p3p.plots import plot_count_map
+
+        curves = []
+        if default:  # Gao et al. 2003, Fig. 2
+            curves = [("L1: p = (4+q²)/4", lambda q: (4 + q * q) / 4), ("L2: p = q² − 2", lambda q: q * q - 2),
+                      ("L3: p = 3 − 4/q²", lambda q: 3 - 4 / (q * q))]
+        print(f"map written to {plot_count_map(cmap, args.out, curves)}", file=sys.stderr)
+    values, counts = np.unique(cmap.counts, return_counts=True)
+    summary = ", ".join(f"{'infinite' if v < 0 else v}: {c}" for v, c in zip(values.tolist(), counts.tolist()))
+    print(f"points by count ({s.res * s.res} in all): {summary}")
+    return 0
+
+
+EXAMPLES = {
+    "classify": "example:\n  p3p classify 1 1 3/2 3/2 4/3\n  p3p classify 1 1 5/6 -3/2 1     # negative values are fine",
+    "solve": "examples:\n  p3p solve problems.json\n  p3p solve scenes.csv --K 500 500 320 240 --csv > poses.csv\n"
+    "  p3p solve batch.npz --json\n\n" + "formats: see p3p.problem_files (JSON objects with bearings or pixels+K, CSV columns\n"
+    "bAx..bCz or uA vA..vC and XAx..XCz, .npy (N,2,3,3), .npz arrays bearings/pixels/K/dist/points)",
+    "map": "examples:\n  p3p map --out fig2.png                      # Gao et al. Fig. 2: a = b = 1, r = q, over (q, p)\n"
+    "  p3p map --x p -2 2 --y q -2 2 --fix a=1 b=1 --tie r=q --res 400 --json grid.json\n"
+    "  p3p map --x a 1/10 3 --y b 1/10 3 --fix p=1 q=1 r=1 --npy counts.npy",
+    "demo": "example:\n  p3p demo --plot scene.png",
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error and exit status 2."""
+
+    def error(self, message: str):  # noqa: D401
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    from p3p import __version__
+
+    fmt = argparse.RawDescriptionHelpFormatter
+    parser = _Parser(prog="p3p", description="Complete Perspective-Three-Point solving, with exact solution counts.",
+                     epilog="run 'p3p VERB --help' for each verb's options and an example", formatter_class=fmt)
+    parser.add_argument("--version", action="version", version=f"p3p {__version__}")
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+    cls = sub.add_parser("classify", help="count the physical solutions of a b p q r exactly", epilog=EXAMPLES["classify"],
+                         formatter_class=fmt)
+    for name in "abpqr":
+        cls.add_argument(name, help=f"parameter {name} (int, decimal or fraction like 3/2)")
+    sol = sub.add_parser("solve", help="every pose of the problems in a file", epilog=EXAMPLES["solve"], formatter_class=fmt)
+    sol.add_argument("file", help="a .json, .csv, .npy or .npz file of problems")
+    sol.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input")
+    out = sol.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="JSON output")
+    out.add_argument("--csv", action="store_true", help="CSV output, one row per pose")
+    mp = sub.add_parser("map", help="exact count map of a 2-D slice of (a, b, p, q, r)", epilog=EXAMPLES["map"],
+                        formatter_class=fmt)
+    mp.add_argument("--x", nargs=3, metavar=("NAME", "LOW", "HIGH"), help="horizontal parameter and range")
+    mp.add_argument("--y", nargs=3, metavar=("NAME", "LOW", "HIGH"), help="vertical parameter and range")
+    mp.add_argument("--fix", nargs="*", metavar="NAME=VALUE", help="fixed parameters, e.g. a=1 b=1")
+    mp.add_argument("--tie", nargs="*", metavar="NAME=OTHER", help="tied parameters, e.g. r=q")
+    mp.add_argument("--res", type=int, default=200, help="grid points per axis (default 200)")
+    mp.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
+    mp.add_argument("--out", help="write the map as PNG (needs matplotlib: pip install \"p3p[plot]\")")
+    mp.add_argument("--json", help="write the grid and counts as JSON")
+    mp.add_argument("--npy", help="write the counts as .npy (rows: y, columns: x; -1 = infinitely many)")
+    dm = sub.add_parser("demo", help="classify the papers' examples and solve a random scene", epilog=EXAMPLES["demo"],
+                        formatter_class=fmt)
+    dm.add_argument("--plot", help="also write a 3-D view of the random scene as PNG")
+    return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="p3p", description="Exact classification of Perspective-Three-Point instances.")
-    sub = parser.add_subparsers(dest="command")
-    cls = sub.add_parser("classify", help="count the physical solutions of a b p q r exactly")
-    for name in "abpqr":
-        cls.add_argument(name, help=f"parameter {name} (int, decimal or fraction like 3/2)")
-    sub.add_parser("demo", help="classify the papers' examples and solve a random scene")
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["classify"] and "--" not in argv:
+    if argv[:1] == ["classify"] and "--" not in argv and not any(a in ("-h", "--help") for a in argv[1:]):
         argv.insert(1, "--")  # so that negative values like -7/4 are not read as options
-    args = parser.parse_args(argv)
-    if args.command == "classify":
-        try:
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "classify":
             print(describe(tuple(getattr(args, n) for n in "abpqr")))
-        except (ValueError, TypeError) as err:
-            print(f"p3p: error: {err}", file=sys.stderr)
-            return 2
-        return 0
-    demo()
+        elif args.command == "solve":
+            return _solve(args)
+        elif args.command == "map":
+            return _map(args)
+        else:
+            demo(getattr(args, "plot", None))
+    except (ValueError, TypeError, OverflowError, ImportError, OSError, KeyError) as err:
+        msg = str(err).splitlines()[0] if str(err) else type(err).__name__
+        print(f"p3p: error: {msg}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("p3p: interrupted", file=sys.stderr)
+        return 130
     return 0
 
 

@@ -18,7 +18,7 @@ import numpy as np
 from p3p import _core
 from p3p.geometry import Pose
 
-__all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunks"]
+__all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
 
 
 def solve(bearings: Any, points: Any) -> list[Pose]:
@@ -40,6 +40,20 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
         if arr.shape != (3, 3):
             raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
     return list(map(Pose._make, _core.solve_one(b, X)))
+
+
+def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pose]:
+    """All poses of one instance given as three pixels (3,2) or OpenCV's (3,1,2), the
+    camera matrix K (3,3) and optionally OpenCV's distortion coefficients: the one-call
+    equivalent of ``cv2.solveP3P``. Argument order: p3p takes the observations first,
+    ``solve_pixels(pixels, points, K, dist)``; OpenCV takes the world points first,
+    ``cv2.solveP3P(objectPoints, imagePoints, K, dist, flags)``."""
+    from p3p.camera import bearings_of_pixels
+
+    b = bearings_of_pixels(pixels, K, dist)
+    if b.shape != (3, 3):
+        raise ValueError(f"pixels must hold 3 points, got {b.shape[0]}")
+    return solve(b, points)
 
 
 class Status(enum.IntEnum):

@@ -1,0 +1,100 @@
+"""Pictures: exact count maps and 3-D scene views (matplotlib, the ``plot`` extra:
+``pip install "p3p[plot]"``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable, Optional, Sequence
+
+import numpy as np
+
+__all__ = ["require_matplotlib", "plot_count_map", "plot_scene"]
+
+COUNT_COLOURS = {-1: "#000000", 0: "#f7f7f7", 1: "#9ecae1", 2: "#41ab5d", 3: "#fd8d3c", 4: "#cb181d"}
+
+
+def require_matplotlib():
+    """matplotlib.pyplot on the Agg backend, or ImportError saying how to install it."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise ImportError('plots need matplotlib: pip install "p3p[plot]" (or pip install matplotlib)') from None
+    return plt
+
+
+def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = ()) -> Path:
+    """PNG of a :class:`p3p.countmap.CountMap`: one colour per count (black: infinitely
+    many), hatched where no real camera has the angles; ``curves`` are (label, y = f(x))
+    drawn on top."""
+    plt = require_matplotlib()
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.patches import Patch
+
+    s = cmap.slice
+    x0, x1 = (float(v) for v in s.x_range)
+    y0, y1 = (float(v) for v in s.y_range)
+    codes = sorted(COUNT_COLOURS)
+    colours = ListedColormap([COUNT_COLOURS[c] for c in codes])
+    norm = BoundaryNorm([c - 0.5 for c in codes] + [codes[-1] + 0.5], colours.N)
+    fig, ax = plt.subplots(figsize=(7, 6), dpi=120)
+    ax.imshow(cmap.counts, origin="lower", extent=(x0, x1, y0, y1), cmap=colours, norm=norm, aspect="auto",
+              interpolation="nearest")
+    unreal = np.ma.masked_where(cmap.realizable, np.ones_like(cmap.counts, dtype=float))
+    ax.contourf(np.linspace(x0, x1, s.res), np.linspace(y0, y1, s.res), unreal, levels=[0.5, 1.5], colors="none",
+                hatches=["///"], extend="neither")
+    xs = np.linspace(x0, x1, 800)
+    for (label, f), style in zip(curves, ["-", "--", ":", "-."]):
+        with np.errstate(all="ignore"):
+            ys = f(xs)
+        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#333333", lw=1.2, label=label)
+    present = sorted(set(np.unique(cmap.counts).tolist()))
+    handles = [Patch(color=COUNT_COLOURS[c], label="infinite" if c == -1 else f"{c} solution{'s' if c != 1 else ''}")
+               for c in present]
+    handles.append(Patch(facecolor="white", hatch="///", edgecolor="#777777", label="no real camera"))
+    if curves:
+        handles += ax.get_legend_handles_labels()[0]
+    ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.9)
+    ax.set_xlabel(s.x)
+    ax.set_ylabel(s.y)
+    fixed = ", ".join([f"{k} = {v}" for k, v in s.fixed.items()] + [f"{k} = {v}" for k, v in s.tied.items()])
+    ax.set_title(f"Exact number of physical P3P solutions ({fixed})", fontsize=10)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def plot_scene(bearings: Any, points: Any, poses: Sequence, path: Path, truth: Optional[Any] = None) -> Path:
+    """PNG of a P3P scene: the triangle ABC, every candidate camera centre with its rays
+    to A, B, C, and (if given) the true camera."""
+    plt = require_matplotlib()
+    X = np.asarray(points, dtype=float)
+    fig = plt.figure(figsize=(7, 6), dpi=120)
+    ax = fig.add_subplot(projection="3d")
+    tri = np.vstack([X, X[:1]])
+    ax.plot(tri[:, 0], tri[:, 1], tri[:, 2], "-", color="#333333", lw=2)
+    for name, P in zip("ABC", X):
+        ax.text(*P, f" {name}", fontsize=10)
+    colours = ["#cb181d", "#2171b5", "#238b45", "#6a51a3"]
+    for k, pose in enumerate(poses):
+        c = pose.camera_center
+        col = colours[k % 4]
+        ax.scatter(*c, color=col, s=40, label=f"pose {k + 1}" + (" (double)" if pose.multiplicity > 1 else ""))
+        for P in X:
+            ax.plot(*np.column_stack([c, P]), color=col, lw=0.8, alpha=0.7)
+    if truth is not None:
+        ax.scatter(*np.asarray(truth, float), marker="x", color="black", s=60, label="true camera")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    ax.legend(fontsize=8)
+    ax.set_title(f"{len(poses)} candidate camera centre{'s' if len(poses) != 1 else ''}", fontsize=10)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
