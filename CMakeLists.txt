@@ -1,14 +1,31 @@
 cmake_minimum_required(VERSION 3.18...3.30)
-project(p3p LANGUAGES CXX)
+project(p3p VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+include(GNUInstallDirs)
 
 # The header-only core: consumers need only include/.
 add_library(p3p INTERFACE)
 add_library(p3p::p3p ALIAS p3p)
-target_include_directories(p3p INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(p3p INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(p3p INTERFACE cxx_std_17)
+
+# `cmake --install` (outside the Python build): the headers and a package config, so that
+# find_package(p3p) and target_link_libraries(app p3p::p3p) work (tests/cmake_consumer/).
+if(NOT SKBUILD)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS p3p EXPORT p3pTargets)
+  install(DIRECTORY include/p3p DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT p3pTargets NAMESPACE p3p:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/p3p)
+  configure_package_config_file(cmake/p3pConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/p3pConfig.cmake
+                                INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/p3p)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/p3pConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/p3pConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/p3pConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/p3p)
+endif()
 
 if(SKBUILD)
   find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
