@@ -38,7 +38,7 @@ import p3p  # noqa: E402
 X_DOC = [[0.0, 0, 4], [1, 0, 5], [0, 1, 6]]  # R = I, t = 0 with bearings = the points
 
 
-@pytest.mark.parametrize("verb", ["classify", "solve", "map", "demo"])
+@pytest.mark.parametrize("verb", ["classify", "solve", "map", "reproduce", "demo"])
 def test_every_verb_has_help_with_an_example(verb, capsys):
     with pytest.raises(SystemExit) as ex:
         main([verb, "--help"])

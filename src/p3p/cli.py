@@ -3,6 +3,7 @@
     p3p classify 1 1 3/2 3/2 4/3      # a b p q r, any rationals or decimals: exact count
     p3p solve problems.json --json    # every pose of many problems (JSON, CSV, .npy, .npz)
     p3p map --res 200 --out map.png   # exact count map of a 2-D parameter slice
+    p3p reproduce --quick --out DIR   # both papers' claims, judged exactly, with figures
     p3p demo [--plot scene.png]       # the papers' examples and a random scene
 
 Errors are one line on stderr with exit status 2; no traceback for a user's mistake.
@@ -199,6 +200,7 @@ EXAMPLES = {
     "  p3p map --x p -2 2 --y q -2 2 --fix a=1 b=1 --tie r=q --res 400 --json grid.json\n"
     "  p3p map --x a 1/10 3 --y b 1/10 3 --fix p=1 q=1 r=1 --npy counts.npy",
     "demo": "example:\n  p3p demo --plot scene.png",
+    "reproduce": "example:\n  p3p reproduce --quick --out repro   # report.md, claims.json and the figures in repro/",
 }
 
 
@@ -238,6 +240,11 @@ def _parser() -> argparse.ArgumentParser:
     mp.add_argument("--out", help="write the map as PNG (needs matplotlib: pip install \"p3p[plot]\")")
     mp.add_argument("--json", help="write the grid and counts as JSON")
     mp.add_argument("--npy", help="write the counts as .npy (rows: y, columns: x; -1 = infinitely many)")
+    rp = sub.add_parser("reproduce", help="regenerate and judge both papers' checkable claims", epilog=EXAMPLES["reproduce"],
+                        formatter_class=fmt)
+    rp.add_argument("--out", default="reproduce", help="output directory (default ./reproduce)")
+    rp.add_argument("--quick", action="store_true", help="smaller samples: under a minute on 2 cores")
+    rp.add_argument("--only", help="only the claims whose id starts with this")
     dm = sub.add_parser("demo", help="classify the papers' examples and solve a random scene", epilog=EXAMPLES["demo"],
                         formatter_class=fmt)
     dm.add_argument("--plot", help="also write a 3-D view of the random scene as PNG")
@@ -256,6 +263,10 @@ def main(argv: list[str] | None = None) -> int:
             return _solve(args)
         elif args.command == "map":
             return _map(args)
+        elif args.command == "reproduce":
+            from p3p.reproduce import main as reproduce_main
+
+            return reproduce_main(["--out", args.out] + (["--quick"] if args.quick else []) + (["--only", args.only] if args.only else []))
         else:
             demo(getattr(args, "plot", None))
     except (ValueError, TypeError, OverflowError, ImportError, OSError, KeyError) as err:

@@ -1,0 +1,140 @@
+"""Gao et al. 2003, Fig. 2 and Section 3.4: the slice a = b = 1, r = q over (q, p), the
+exact count at every grid point against the paper's four region statements.
+
+The statements are encoded as printed (Section 3.4, "Combining the above conditions"),
+under the paper's reality conditions −2 < p < 2, −2 < q < 2, q² − 2 < p; a point that no
+statement covers is predicted to have no solution. Square roots are compared exactly
+(q < √2 as q² < 2 with the sign of q).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from p3p.countmap import Slice, count_map
+from p3p.experiments.claims import Claim
+
+SOURCE = "Gao et al. 2003"
+
+
+def _lt_sqrt(q: Fraction, n: int) -> bool:
+    """q < √n."""
+    return q < 0 or q * q < n
+
+
+def _le_sqrt(q: Fraction, n: int) -> bool:
+    return q < 0 or q * q <= n
+
+
+def _gt_sqrt(q: Fraction, n: int) -> bool:
+    return q > 0 and q * q > n
+
+
+def _ge_sqrt(q: Fraction, n: int) -> bool:
+    return q > 0 and q * q >= n
+
+
+def _gt_neg_sqrt(q: Fraction, n: int) -> bool:
+    """q > −√n."""
+    return q > 0 or q * q < n
+
+
+def paper_count(p: Fraction, q: Fraction) -> Optional[int]:
+    """The count Section 3.4 assigns to (p, q) with a = b = 1, r = q; None outside the
+    paper's reality conditions."""
+    if not (-2 < p < 2 and -2 < q < 2 and q * q - 2 < p):
+        return None
+    L1 = (4 + q * q) / 4
+    L3 = 3 - 4 / (q * q) if q != 0 else None
+    four = 1 < q < 2 and 1 < p < L1 and L3 is not None and p > L3
+    three = (1 < q and _lt_sqrt(q, 2) and L3 is not None and L3 < p <= 1) or (1 < q < 2 and p == L1)
+    two = ((0 < q <= 1) and 1 < p < L1) or (1 < q < 2 and L1 < p < 2) or (
+        _gt_sqrt(q, 2) and q < 2 and L3 is not None and 1 < p <= L3 and p > q * q - 2
+    )
+    one = (
+        ((_gt_neg_sqrt(q, 3) and q < 1) or (_ge_sqrt(q, 2) and _lt_sqrt(q, 3))) and q * q - 2 < p < 1
+        or (1 < q and _lt_sqrt(q, 2) and L3 is not None and q * q - 2 < p <= L3)
+        or ((0 < q <= 1) or (_ge_sqrt(q, 2) and _lt_sqrt(q, 3))) and p == 1
+        or (0 < q <= 1 and p == L1)
+    )
+    held = [n for n, c in ((4, four), (3, three), (2, two), (1, one)) if c]
+    if len(held) > 1:
+        return -len(held)  # the statements overlap here (never seen on the grids used)
+    return held[0] if held else 0
+
+
+def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) -> tuple[list[Claim], dict]:
+    s = Slice.parse("q", ("-2", "2"), "p", ("-2", "2"), {"a": "1", "b": "1"}, {"r": "q"}, res)
+    cmap = count_map(s, jobs=jobs)
+    differ = []
+    checked = 0
+    for j in range(res):
+        p = s.coordinate("y", j)
+        for i in range(res):
+            q = s.coordinate("x", i)
+            pc = paper_count(p, q)
+            if pc is None:
+                continue
+            checked += 1
+            if pc != int(cmap.counts[j, i]):
+                differ.append((str(q), str(p), pc, int(cmap.counts[j, i])))
+    # The region boundaries themselves (the statements with p = 1, p = L1, p <= L3, q <= 1):
+    # rational points on p = 1, p = L1(q), p = L3(q) and q = 1.
+    from p3p.exact import count_physical_solutions
+
+    on_curves = []
+    for i in range(res):
+        q = s.coordinate("x", i)
+        for p in (Fraction(1), (4 + q * q) / 4, (3 - 4 / (q * q)) if q != 0 else None):
+            if p is not None:
+                on_curves.append((q, p))
+        on_curves.append((Fraction(1), s.coordinate("y", i)))
+    for q, p in on_curves:
+        pc = paper_count(p, q)
+        if pc is None:
+            continue
+        checked += 1
+        exact = count_physical_solutions((1, 1, p, q, q)).count
+        exact = -1 if exact is None else exact
+        if pc != exact:
+            differ.append((str(q), str(p), pc, exact))
+    summary = {"grid": f"{res}x{res} cell centres and {len(on_curves)} points on p = 1, L1, L3 and q = 1",
+               "points_checked": checked, "points_differing": len(differ), "examples": differ[:5]}
+    if out_dir is not None:
+        from p3p.plots import plot_count_map
+
+        curves = [("L1: p = (4+q²)/4", lambda q: (4 + q * q) / 4), ("L2: p = q² − 2", lambda q: q * q - 2),
+                  ("L3: p = 3 − 4/q²", lambda q: 3 - 4 / (q * q))]
+        path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves)
+        if differ:
+            _mark(path, differ)
+        summary["figure"] = path.name
+    statement = ("the count map of a = b = 1, q = r is the four-region classification of Section 3.4 "
+                 "(bounded by L1: p = (4+q²)/4, L2: p = q² − 2, L3: p = 3 − 4/q²)")
+    ours = f"{len(differ)} of {checked} grid points differ" + (
+        "" if not differ else f", e.g. (q, p) = ({differ[0][0]}, {differ[0][1]}): paper {differ[0][2]}, exact {differ[0][3]}")
+    claim = Claim("gao2003.fig2", f"{SOURCE}, Section 3.4 and Fig. 2", statement, "the classification of Section 3.4",
+                  ours, not differ, f"p3p map --res {res} --out fig2.png")
+    return [claim], summary
+
+
+def _mark(path: Path, differ) -> None:
+    """Redraw nothing; overlay the differing points on the saved map."""
+    from p3p.plots import require_matplotlib
+
+    plt = require_matplotlib()
+    img = plt.imread(path)
+    fig, ax = plt.subplots(figsize=(img.shape[1] / 120, img.shape[0] / 120), dpi=120)
+    ax.imshow(img)
+    ax.set_axis_off()
+    fig.subplots_adjust(0, 0, 1, 1)
+    # The map's axes occupy a known box only in data coordinates of the original figure;
+    # list the points instead of guessing pixel positions.
+    ax.text(0.02, 0.02, f"{len(differ)} grid points differ from Section 3.4 (see report.md)", transform=ax.transAxes,
+            fontsize=8, color="#cb181d", backgroundcolor="white")
+    fig.savefig(path)
+    plt.close(fig)

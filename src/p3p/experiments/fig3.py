@@ -1,0 +1,140 @@
+"""Gao et al. 2003, Section 4 experiments, with exact counts: Fig. 3a (how often a random
+parameter set keeps its number of solutions under noise) and Fig. 3b (the same for the
+sets S1, S2, S3, which the paper calls critical, critical and stable).
+
+Noise models (the text does not define them precisely; ours, stated):
+* Fig. 3a: each of a, b, p, q, r is multiplied by 1 + e·u, u uniform in (−1, 1);
+  a perturbed set outside a, b > 0, |p|, |q|, |r| <= 2 is drawn again.
+* Fig. 3b: "random numbers as noises nearing" e_i: each parameter gets an additive noise
+  of magnitude uniform in [0.9 e_i, 1.1 e_i] with a random sign.
+Every count, original or perturbed, is the exact oracle's on the float values.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from p3p.exact import count_physical_solutions
+from p3p.experiments.claims import Claim
+
+SOURCE = "Gao et al. 2003"
+S_SETS = {"S1": (0.6, 0.5, 0.0, 0.0, 0.0), "S2": (1.0, 1.0, 1.2, 1.3, 1.2), "S3": (1.35, 1.65, 1.2, 1.67, 1.0)}
+FIG3B_NOISE = (0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20)
+FIG3A_NOISE = (0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2)
+
+
+def _count(v) -> int:
+    c = count_physical_solutions(tuple(float(x) for x in v)).count
+    return -1 if c is None else c
+
+
+def _valid(v) -> bool:
+    return v[0] > 0 and v[1] > 0 and all(abs(x) <= 2 for x in v[2:])
+
+
+def random_set(rng) -> np.ndarray:
+    return np.concatenate([rng.uniform(0.1, 10, 2), rng.uniform(-2, 2, 3)])
+
+
+def fig3a(trials: int, per_trial: int, seed: int = 3) -> dict:
+    """Relative sets error |n_i − n| / n per noise level: median, mean, std over trials."""
+    rng = np.random.default_rng(seed)
+    errors = {e: [] for e in FIG3A_NOISE}
+    for _ in range(trials):
+        sets = [random_set(rng) for _ in range(per_trial)]
+        base = [_count(v) for v in sets]
+        for e in FIG3A_NOISE:
+            same = 0
+            for v, c in zip(sets, base):
+                while True:
+                    w = v * (1 + e * rng.uniform(-1, 1, 5))
+                    if _valid(w):
+                        break
+                same += _count(w) == c
+            errors[e].append(abs(same - per_trial) / per_trial)
+    return {e: {"median": float(np.median(x)), "mean": float(np.mean(x)), "std": float(np.std(x))} for e, x in errors.items()}
+
+
+def fig3b(n: int, seed: int = 4) -> dict:
+    """Per set and noise level: the share of n noisy copies whose count differs."""
+    rng = np.random.default_rng(seed)
+    out = {}
+    for name, v in S_SETS.items():
+        v = np.array(v)
+        c = _count(v)
+        shares = {}
+        for e in FIG3B_NOISE:
+            changed = 0
+            for _ in range(n):
+                while True:
+                    w = v + rng.choice([-1, 1], 5) * rng.uniform(0.9 * e, 1.1 * e, 5)
+                    if _valid(w):
+                        break
+                changed += _count(w) != c
+            shares[e] = changed / n
+        out[name] = {"count": c, "changed": shares}
+    return out
+
+
+def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -> tuple[list[Claim], dict]:
+    a = fig3a(trials, per_trial)
+    b = fig3b(n3b)
+    claims = []
+    for name in S_SETS:
+        claims.append(Claim(f"gao2003.{name}", f"{SOURCE}, Section 4 (second experiment)",
+                            f"{name} = {S_SETS[name]}: its number of physical solutions (the paper states none)",
+                            None, b[name]["count"], True, f"p3p classify {' '.join(str(x) for x in S_SETS[name])}"))
+    # The paper calls the computation stable "for noises less than 10 percent": the verdict
+    # compares the three sets there; the higher levels are reported, not judged.
+    s3_below = all(b["S3"]["changed"][e] < min(b["S1"]["changed"][e], b["S2"]["changed"][e]) for e in FIG3B_NOISE if e <= 0.10)
+    claims.append(Claim(
+        "gao2003.fig3b", f"{SOURCE}, Fig. 3b",
+        "S3 is stable and S1, S2 are critical (verdict: at the noise levels e = 0.08, 0.10, below the paper's 10 percent, fewer noisy copies of S3 change their count than of S1 and of S2; e up to 0.20 reported)",
+        "S3 stable; S1, S2 critical",
+        {k: {str(e): round(x, 3) for e, x in v["changed"].items()} for k, v in b.items()},
+        s3_below, "python -m p3p.reproduce --only gao2003.fig3b"))
+    small = [a[e]["median"] for e in FIG3A_NOISE if e <= 0.01]
+    claims.append(Claim(
+        "gao2003.fig3a", f"{SOURCE}, Fig. 3a",
+        "the relative sets error degrades gracefully with the noise (it grows with the noise level and stays small for small noise)",
+        "graceful degradation",
+        {str(e): round(v["median"], 3) for e, v in a.items()},
+        all(x <= y + 1e-12 for x, y in zip([a[e]["mean"] for e in FIG3A_NOISE], [a[e]["mean"] for e in FIG3A_NOISE][1:]))
+        and max(small) <= 0.05,
+        "python -m p3p.reproduce --only gao2003.fig3a"))
+    summary = {"fig3a": {str(e): v for e, v in a.items()}, "fig3b": b}
+    if out_dir is not None:
+        summary["figures"] = _plot(a, b, Path(out_dir))
+    return claims, summary
+
+
+def _plot(a: dict, b: dict, out_dir: Path) -> list[str]:
+    from p3p.plots import require_matplotlib
+
+    plt = require_matplotlib()
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    es = list(a)
+    for key, style in (("median", "o-"), ("mean", "s--"), ("std", "^:")):
+        ax.plot(es, [a[e][key] for e in es], style, label=key)
+    ax.set_xscale("log")
+    ax.set_xlabel("relative noise e")
+    ax.set_ylabel("relative sets error")
+    ax.set_title("Fig. 3a (exact counts): sets whose count changes under noise", fontsize=10)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out_dir / "gao2003_fig3a.png")
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    for name, v in b.items():
+        ax.plot(list(v["changed"]), list(v["changed"].values()), "o-", label=f"{name} ({v['count']} solutions)")
+    ax.set_xlabel("noise e")
+    ax.set_ylabel("share of noisy copies with another count")
+    ax.set_title("Fig. 3b (exact counts)", fontsize=10)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out_dir / "gao2003_fig3b.png")
+    plt.close(fig)
+    return ["gao2003_fig3a.png", "gao2003_fig3b.png"]

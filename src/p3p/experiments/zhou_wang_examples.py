@@ -1,0 +1,83 @@
+"""Zhou & Wang 2016: the numbered examples of Section 5 (count and branch of every example
+point) and Theorem 4.1 (the complex count of every branch), checked exactly."""
+
+from __future__ import annotations
+
+import random
+
+from p3p.classify import classify
+from p3p.exact import Params, cgs, count_physical_solutions
+from p3p.experiments.claims import Claim
+
+SOURCE = "Zhou & Wang 2016"
+
+# (example, point, parameters as the paper gives them, its count, the branch its section treats)
+EXAMPLES = [
+    ("5.5", "P1", (1, "1/2", 0, "-7/4", 0), 1, 11),
+    ("5.5", "P2", ("5/2", 1, 0, "14/9", 0), 2, 11),  # OCR-garbled q; 14/9 is the only reading that fits
+    ("5.8", "P1", (1, 1, "5/6", "-3/2", 1), 1, 7),
+    ("5.8", "P2", (1, 1, "1/5", "1/2", 1), 2, 7),  # r = 1: the only reading inside A7
+    ("5.8", "P3", (1, 1, "5/4", "6/5", 1), 3, 7),
+    ("5.11", "P1", (1, 2, "3/2", 1, "1/2"), 1, 8),
+    ("5.11", "P2", (1, 2, "7/5", "1/2", "1/2"), 2, 8),
+    ("5.11", "P3", (1, "1/2", 1, "31/20", "1/2"), 3, 8),
+    ("5.11", "P4", (1, 1, "3/2", "3/2", "4/3"), 4, 8),
+    ("5.13", "P1", (1, 1, 1, 1, 1), 1, 12),
+    ("5.13", "P2", (1, "1/4", "1/2", "225/128", "1/2"), 2, 12),
+    ("5.13", "P3", ("3/2", "2/3", 1, "29/18", "7/6"), 3, 12),
+    ("5.14", "P1", (1, 1, "-1/2", "1/2", "-1/2"), 1, 13),
+    ("5.14", "P2", (1, 1, "3/2", "5/3", "3/2"), 2, 13),
+    ("5.14", "P3", (1, 1, "4/3", 1, "4/3"), 3, 13),
+    ("5.14", "P4", (1, 1, "3/2", "4/3", "3/2"), 4, 13),
+]
+
+# Theorem 4.1: complex solutions (with multiplicity) on each branch's constraint A_k.
+THEOREM_4_1 = {1: 1, 2: 1, 3: 2, 4: 2, 5: 2, 6: 2, 9: 2, 10: 2, 7: 3, 12: 3, 8: 4, 11: 4, 13: 4}
+
+
+def _fmt(params) -> str:
+    return " ".join(str(v) for v in params)
+
+
+def example_claims() -> list[Claim]:
+    out = []
+    for ex, pt, params, count, branch in EXAMPLES:
+        res = count_physical_solutions(params)
+        c = classify(params, method="cgs")
+        cmd = f"p3p classify {_fmt(params)}"
+        out.append(Claim(f"zw2016.ex{ex}.{pt}", f"{SOURCE}, Example {ex}",
+                         f"{pt} = (a, b, p, q, r) = ({', '.join(map(str, params))}) has {count} real positive solution(s)",
+                         count, res.count, res.count == count, cmd))
+        out.append(Claim(f"zw2016.ex{ex}.{pt}.branch", f"{SOURCE}, Example {ex}",
+                         f"{pt} lies in branch {branch} (the branch Example {ex} illustrates)", branch, c.branch,
+                         c.branch == branch, cmd))
+    return out
+
+
+def theorem_4_1_claims(samples: int = 20, seed: int = 2016) -> list[Claim]:
+    """Each branch's complex count, checked by the oracle at ``samples`` random rational
+    points of the branch (``p3p.exact.cgs.sample_branch``; points of the whole complex
+    parameter space, so outside the geometric range too, as the theorem is stated)."""
+    rng = random.Random(seed)
+    out = []
+    by_zw: dict[int, list] = {}
+    for b in cgs.branches():
+        by_zw.setdefault(b.zhou_wang, []).append(b)
+    for k in sorted(THEOREM_4_1):
+        seen = set()
+        for b in by_zw.get(k, []):
+            for _ in range(samples):
+                pt = cgs.sample_branch(b, rng)
+                if pt is None:
+                    continue
+                seen.add(count_physical_solutions(Params.unchecked(*pt)).complex_count)
+        derived = sorted({b.complex_count for b in by_zw.get(k, [])})
+        # Our CGS's count on the branch (the degree of its basis, exact over the branch),
+        # and the oracle at rational points of it where the branch has any (branch 2,
+        # r^2 = 3, has none).
+        consistent = seen <= set(derived)
+        out.append(Claim(f"zw2016.thm4.1.branch{k}", f"{SOURCE}, Theorem 4.1",
+                         f"under A_{k} the P3P system has {THEOREM_4_1[k]} complex solution(s) with multiplicity",
+                         THEOREM_4_1[k], derived[0] if len(derived) == 1 else derived,
+                         derived == [THEOREM_4_1[k]] and consistent, "python -m p3p.reproduce --only zw2016.thm4.1"))
+    return out

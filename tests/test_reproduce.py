@@ -1,0 +1,40 @@
+"""p3p reproduce --quick: every claim id, and the verdicts the exact computation gives."""
+
+import json
+
+import pytest
+
+from p3p.cli import main
+
+
+@pytest.fixture(scope="module")
+def claims(tmp_path_factory):
+    out = tmp_path_factory.mktemp("repro")
+    assert main(["reproduce", "--quick", "--out", str(out)]) == 0
+    data = json.loads((out / "claims.json").read_text())
+    assert (out / "report.md").is_file()
+    for png in ("gao2003_fig2.png", "gao2003_fig3a.png", "gao2003_fig3b.png"):
+        assert (out / png).stat().st_size > 10_000
+    return {c["id"]: c for c in data}
+
+
+def test_every_claim_has_its_fields(claims):
+    for c in claims.values():
+        assert set(c) == {"id", "source", "statement", "paper", "ours", "agrees", "command"}
+    ids = set(claims)
+    examples = {f"zw2016.ex{e}.P{k}" for e, n in (("5.5", 2), ("5.8", 3), ("5.11", 4), ("5.13", 3), ("5.14", 4)) for k in range(1, n + 1)}
+    assert examples <= ids and {i + ".branch" for i in examples} <= ids
+    assert {f"zw2016.thm4.1.branch{k}" for k in range(1, 14)} <= ids
+    assert {"gao2003.S1", "gao2003.S2", "gao2003.S3", "gao2003.fig2", "gao2003.fig3a", "gao2003.fig3b",
+            "gao2003.residual", "gao2003.timing"} <= ids
+
+
+def test_the_verdicts_are_the_exact_ones(claims):
+    wrong = {i for i, c in claims.items() if not c["agrees"]}
+    # Zhou & Wang 5.8 P1 and P2 (docs/errata.md) and Gao's Section 3.4 on the line q = 1.
+    assert {"zw2016.ex5.8.P1", "zw2016.ex5.8.P2", "gao2003.fig2"} <= wrong
+    assert not {i for i in wrong if i.startswith("zw2016.thm4.1") or i.endswith(".branch")}
+    assert claims["zw2016.ex5.8.P1"]["ours"] == 0 and claims["zw2016.ex5.11.P4"]["ours"] == 4
+    assert "(q, p) = (1," in claims["gao2003.fig2"]["ours"]
+    assert [claims[f"gao2003.S{k}"]["ours"] for k in (1, 2, 3)] == [1, 4, 1]
+    assert claims["gao2003.residual"]["agrees"] and claims["gao2003.fig3a"]["agrees"]
