@@ -72,11 +72,22 @@ def demo(plot: Path | None = None) -> None:
     poses = exact_poses(sc.bearings, sc.points)
     err = min(max(np.abs(P.R - sc.R).max(), np.abs(P.t - sc.t).max()) for P in poses)
     print(f"A random 60-degree scene: {len(poses)} exact poses; the design pose is among them (max error {err:.1e}).")
-    if plot is not None:
-        from p3p.plots import plot_scene
+    # One scene view, where asked or else in the temporary directory (when matplotlib is there).
+    try:
+        from p3p.plots import plot_scene, require_matplotlib
 
-        path = plot_scene(sc.bearings, sc.points, poses, plot, truth=-sc.R.T @ sc.t)
-        print(f"Scene view (triangle, candidate cameras, rays) written to {path}")
+        require_matplotlib()
+    except ImportError as err:
+        if plot is not None:
+            raise
+        print(f"(no scene view: {err})")
+        return
+    if plot is None:
+        import tempfile
+
+        plot = Path(tempfile.gettempdir()) / "p3p_demo_scene.png"
+    path = plot_scene(sc.bearings, sc.points, poses, plot, truth=-sc.R.T @ sc.t)
+    print(f"Scene view (triangle, candidate cameras, rays) written to {path}")
 
 
 
@@ -247,7 +258,7 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--only", help="only the claims whose id starts with this")
     dm = sub.add_parser("demo", help="classify the papers' examples and solve a random scene", epilog=EXAMPLES["demo"],
                         formatter_class=fmt)
-    dm.add_argument("--plot", help="also write a 3-D view of the random scene as PNG")
+    dm.add_argument("--plot", help="where to write the 3-D view of the random scene (default: the temporary directory)")
     return parser
 
 
