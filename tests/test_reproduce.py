@@ -26,13 +26,20 @@ def test_every_claim_has_its_fields(claims):
     assert examples <= ids and {i + ".branch" for i in examples} <= ids
     assert {f"zw2016.thm4.1.branch{k}" for k in range(1, 14)} <= ids
     assert {"gao2003.S1", "gao2003.S2", "gao2003.S3", "gao2003.fig2", "gao2003.fig3a", "gao2003.fig3b",
-            "gao2003.residual", "gao2003.timing"} <= ids
+            "gao2003.residual", "gao2003.timing", "gao2003.eq16.one", "gao2003.eq16.two", "gao2003.eq17"} <= ids
+    assert {f"gao2003.sec3.4.{k}" for k in ("one", "two", "three", "four")} <= ids
 
 
 def test_the_verdicts_are_the_exact_ones(claims):
     wrong = {i for i, c in claims.items() if not c["agrees"]}
-    # Zhou & Wang 5.8 P1 and P2 (docs/errata.md) and Gao's Section 3.4 on the line q = 1.
-    assert {"zw2016.ex5.8.P1", "zw2016.ex5.8.P2", "gao2003.fig2"} <= wrong
+    # Zhou & Wang 5.8 P1 and P2, Gao's Section 3.4 on the line q = 1 and on p = 1 and
+    # p = 3 − 4/q² for the components (docs/errata.md).
+    assert {"zw2016.ex5.8.P1", "zw2016.ex5.8.P2", "gao2003.fig2", "gao2003.sec3.4.one", "gao2003.eq16.one",
+            "gao2003.eq17"} <= wrong
+    assert not wrong & {"gao2003.sec3.4.two", "gao2003.sec3.4.three", "gao2003.sec3.4.four", "gao2003.eq16.two"}
+    assert claims["gao2003.sec3.4.one"]["ours"]["verdict"] == "incomplete"
+    assert claims["gao2003.sec3.4.one"]["ours"]["counterexample"]["q"] == "1"
+    assert claims["gao2003.eq17"]["ours"]["verdict"] == "wrong"
     assert not {i for i in wrong if i.startswith("zw2016.thm4.1") or i.endswith(".branch")}
     assert claims["zw2016.ex5.8.P1"]["ours"] == 0 and claims["zw2016.ex5.11.P4"]["ours"] == 4
     assert "(q, p) = (1," in claims["gao2003.fig2"]["ours"]

@@ -16,37 +16,39 @@ import time
 from pathlib import Path
 from typing import Optional
 
-from p3p.experiments import fig2, fig3, residual_timing, zhou_wang_examples
+from p3p.experiments import fig2, fig3, gao_section_3_4, residual_timing, zhou_wang_examples
 
 __all__ = ["reproduce", "main"]
 
 SIZES = {  # quick: under a minute on 2 cores; full: a few minutes
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100),
-    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100),
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000),
+    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000),
 }
 
 
 def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=sys.stderr) -> list:
     out.mkdir(parents=True, exist_ok=True)
     z = SIZES[quick]
+    # (the id prefixes a step produces, its title, the step)
     steps = [
-        ("zw2016.ex", "Zhou & Wang examples", lambda: (zhou_wang_examples.example_claims(), {})),
-        ("zw2016.thm4.1", "Zhou & Wang Theorem 4.1", lambda: (zhou_wang_examples.theorem_4_1_claims(z["thm41_samples"]), {})),
-        ("gao2003.fig2", "Gao Fig. 2 / Section 3.4", lambda: fig2.run(z["fig2_res"], out)),
-        ("gao2003.fig3", "Gao Fig. 3a, 3b and S1-S3", lambda: fig3.run(z["fig3a_trials"], z["fig3a_sets"], z["fig3b_n"], out)),
-        ("gao2003.residual", "Gao residual and timing", lambda: residual_timing.run(z["residual_n"])),
+        (("zw2016.ex",), "Zhou & Wang examples", lambda: (zhou_wang_examples.example_claims(), {})),
+        (("zw2016.thm4.1",), "Zhou & Wang Theorem 4.1", lambda: (zhou_wang_examples.theorem_4_1_claims(z["thm41_samples"]), {})),
+        (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", lambda: fig2.run(z["fig2_res"], out)),
+        (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements",
+         lambda: gao_section_3_4.run(z["sec34_n"])),
+        (("gao2003.fig3", "gao2003.S"), "Gao Fig. 3a, 3b and S1-S3",
+         lambda: fig3.run(z["fig3a_trials"], z["fig3a_sets"], z["fig3b_n"], out)),
+        (("gao2003.residual", "gao2003.timing"), "Gao residual and timing", lambda: residual_timing.run(z["residual_n"])),
     ]
     claims, details = [], {}
-    for prefix, title, step in steps:
-        if only and not (prefix.startswith(only) or only.startswith(prefix) or
-                         (only.startswith("gao2003.S") and prefix == "gao2003.fig3") or
-                         (only == "gao2003.timing" and prefix == "gao2003.residual")):
+    for prefixes, title, step in steps:
+        if only and not any(p.startswith(only) or only.startswith(p) for p in prefixes):
             continue
         t0 = time.perf_counter()
         cs, detail = step()
         print(f"{title}: {len(cs)} claims, {sum(not c.agrees for c in cs)} disagree ({time.perf_counter() - t0:.1f} s)", file=log)
-        claims += [c for c in cs if not only or c.id.startswith(only) or prefix.startswith(only)]
-        details[prefix] = detail
+        claims += [c for c in cs if not only or c.id.startswith(only)]
+        details[title] = detail
     (out / "claims.json").write_text(json.dumps([c.to_json() for c in claims], indent=1, default=str))
     (out / "details.json").write_text(json.dumps(details, indent=1, default=str))
     (out / "report.md").write_text(_report(claims, details, quick))
