@@ -1,0 +1,45 @@
+"""Every command of the README's command-line block runs and succeeds (in a temporary
+directory; the derive commands get an --out there, so the checkout is never written)."""
+
+import json
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from p3p.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _commands() -> list[str]:
+    text = (ROOT / "README.md").read_text()
+    block = text.split("The command line:", 1)[1].split("```bash", 1)[1].split("```", 1)[0]
+    lines = [line.split("  #", 1)[0].strip() for line in block.strip().splitlines()]
+    return [line for line in lines if line]
+
+
+def test_the_block_is_found():
+    cmds = _commands()
+    assert any(c.startswith("p3p solve") for c in cmds) and any(c.startswith("python -m p3p.derive") for c in cmds)
+
+
+@pytest.mark.parametrize("command", _commands())
+def test_readme_command(command, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    X = [[0.0, 0, 4], [1, 0, 5], [0, 1, 6]]
+    (tmp_path / "problems.json").write_text(json.dumps([{"bearings": X, "points": X}]))
+    argv = shlex.split(command)
+    if argv[0] == "p3p":
+        assert main(argv[1:]) == 0, capsys.readouterr().err
+        return
+    assert argv[:3] == ["python", "-m", "p3p.derive"], command
+    pytest.importorskip("p3p.derive.singular")
+    if argv[3] == "cgs":
+        argv += ["--out", str(tmp_path)]
+    elif argv[3] == "zw-map":
+        argv += ["--out", str(tmp_path / "map.md")]
+    run = subprocess.run([sys.executable, *argv[1:]], capture_output=True, text=True, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
