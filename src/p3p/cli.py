@@ -110,29 +110,40 @@ def _progress(total: int, what: str):
     return update
 
 
+def _solved_rows(B, X, chunk: int = 50_000):
+    """One dict per problem, solved chunk by chunk (a progress bar on long inputs)."""
+    from p3p.geometry import quaternion_from_rotation
+    from p3p.solver import Status, solve_batch
+
+    progress = _progress(len(B), "problems") if len(B) > chunk else None
+    for s0 in range(0, len(B), chunk):
+        out = solve_batch(B[s0:s0 + chunk], X[s0:s0 + chunk])
+        for i in range(len(out.counts)):
+            poses = []
+            for k in range(int(out.counts[i])):
+                R, t = out.R[i, k], out.t[i, k]
+                poses.append({"R": R.tolist(), "t": t.tolist(), "quaternion_wxyz": quaternion_from_rotation(R).tolist(),
+                              "multiplicity": 2 if out.tangent[i, k] else 1})
+            yield {"problem": s0 + i, "status": Status(int(out.status[i])).name.lower(), "count": int(out.counts[i]),
+                   "poses": poses}
+        if progress:
+            progress(min(len(B), s0 + chunk), len(B))
+
+
 def _solve(args) -> int:
     from p3p.problem_files import read_problems
-    from p3p.solver import Status, solve_batch
-    from p3p.geometry import quaternion_from_rotation
 
     K = None
     if args.K is not None:
         fx, fy, cx, cy = args.K
         K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
     B, X = read_problems(args.file, K)
-    out = solve_batch(B, X)
-    rows = []
-    for i in range(len(B)):
-        status = Status(int(out.status[i]))
-        poses = []
-        for k in range(int(out.counts[i])):
-            R, t = out.R[i, k], out.t[i, k]
-            poses.append({"R": R.tolist(), "t": t.tolist(), "quaternion_wxyz": quaternion_from_rotation(R).tolist(),
-                          "multiplicity": 2 if out.tangent[i, k] else 1})
-        rows.append({"problem": i, "status": status.name.lower(), "count": int(out.counts[i]), "poses": poses})
-    if args.json:
-        json.dump(rows, sys.stdout, indent=1)
-        print()
+    rows = _solved_rows(B, X)
+    if args.json:  # streamed: one problem per line of the array
+        sys.stdout.write("[")
+        for n, r in enumerate(rows):
+            sys.stdout.write(("," if n else "") + "\n" + json.dumps(r))
+        sys.stdout.write("\n]\n")
     elif args.csv:
         w = csv.writer(sys.stdout)
         w.writerow(["problem", "status", "count", "pose", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "multiplicity"])

@@ -8,7 +8,7 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["require_matplotlib", "plot_count_map", "plot_scene"]
+__all__ = ["require_matplotlib", "plot_count_map", "plot_count_histogram", "plot_scene"]
 
 COUNT_COLOURS = {-1: "#000000", 0: "#f7f7f7", 1: "#9ecae1", 2: "#41ab5d", 3: "#fd8d3c", 4: "#cb181d"}
 
@@ -61,6 +61,26 @@ def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.nd
     ax.set_ylabel(s.y)
     fixed = ", ".join([f"{k} = {v}" for k, v in s.fixed.items()] + [f"{k} = {v}" for k, v in s.tied.items()])
     ax.set_title(f"Exact number of physical P3P solutions ({fixed})", fontsize=10)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
+    """PNG of how often each number of solutions occurs (-1: infinitely many), with the
+    share printed on each bar."""
+    plt = require_matplotlib()
+    values, freq = np.unique(np.asarray(counts), return_counts=True)
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    bars = ax.bar([str(v) if v >= 0 else "inf" for v in values], freq, color=[COUNT_COLOURS.get(int(v), "#777777") for v in values],
+                  edgecolor="#333333")
+    for b, f in zip(bars, freq):
+        ax.text(b.get_x() + b.get_width() / 2, b.get_height(), f"{100 * f / freq.sum():.1f}%", ha="center", va="bottom", fontsize=9)
+    ax.set_xlabel("number of physical solutions")
+    ax.set_ylabel("parameter sets")
+    ax.set_title(title, fontsize=10)
     fig.tight_layout()
     path = Path(path)
     fig.savefig(path)

@@ -43,9 +43,11 @@ def fig3a(trials: int, per_trial: int, seed: int = 3) -> dict:
     """Relative sets error |n_i − n| / n per noise level: median, mean, std over trials."""
     rng = np.random.default_rng(seed)
     errors = {e: [] for e in FIG3A_NOISE}
+    all_counts = []
     for _ in range(trials):
         sets = [random_set(rng) for _ in range(per_trial)]
         base = [_count(v) for v in sets]
+        all_counts += base
         for e in FIG3A_NOISE:
             same = 0
             for v, c in zip(sets, base):
@@ -55,7 +57,8 @@ def fig3a(trials: int, per_trial: int, seed: int = 3) -> dict:
                         break
                 same += _count(w) == c
             errors[e].append(abs(same - per_trial) / per_trial)
-    return {e: {"median": float(np.median(x)), "mean": float(np.mean(x)), "std": float(np.std(x))} for e, x in errors.items()}
+    stats = {e: {"median": float(np.median(x)), "mean": float(np.mean(x)), "std": float(np.std(x))} for e, x in errors.items()}
+    return stats, all_counts
 
 
 def fig3b(n: int, seed: int = 4) -> dict:
@@ -80,7 +83,7 @@ def fig3b(n: int, seed: int = 4) -> dict:
 
 
 def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -> tuple[list[Claim], dict]:
-    a = fig3a(trials, per_trial)
+    a, counts = fig3a(trials, per_trial)
     b = fig3b(n3b)
     claims = []
     for name in S_SETS:
@@ -105,9 +108,16 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
         all(x <= y + 1e-12 for x, y in zip([a[e]["mean"] for e in FIG3A_NOISE], [a[e]["mean"] for e in FIG3A_NOISE][1:]))
         and max(small) <= 0.05,
         "python -m p3p.reproduce --only gao2003.fig3a"))
-    summary = {"fig3a": {str(e): v for e, v in a.items()}, "fig3b": b}
+    values, freq = np.unique(counts, return_counts=True)
+    summary = {"fig3a": {str(e): v for e, v in a.items()}, "fig3b": b,
+               "counts_of_the_random_sets": {int(v): int(f) for v, f in zip(values, freq)}}
     if out_dir is not None:
+        from p3p.plots import plot_count_histogram
+
         summary["figures"] = _plot(a, b, Path(out_dir))
+        plot_count_histogram(counts, Path(out_dir) / "gao2003_counts.png",
+                             f"Exact counts of {len(counts)} random sets (a, b in (1/10, 10); p, q, r in (-2, 2))")
+        summary["figures"].append("gao2003_counts.png")
     return claims, summary
 
 
