@@ -31,6 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report import add_docs_argument, publish, table  # noqa: E402
 
 import p3p  # noqa: E402
+from p3p.scenes import rotation_from_quaternion  # noqa: E402
 
 WIDTH, HEIGHT = 640, 480
 BUDGET = dict(max_iterations=10000, min_iterations=100, success_probability=0.9999)
@@ -42,15 +43,7 @@ def camera_matrix(fov_deg: float) -> np.ndarray:
 
 
 def random_rotation(rng) -> np.ndarray:
-    q = rng.normal(size=4)
-    w, x, y, z = q / np.linalg.norm(q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    return rotation_from_quaternion(rng.normal(size=4))
 
 
 def project(K, R, t, X):

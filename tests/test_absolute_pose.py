@@ -5,20 +5,13 @@ import numpy as np
 import pytest
 
 import p3p
+from p3p.scenes import rotation_from_quaternion
 
 K = np.array([[500.0, 0, 320], [0, 520, 240], [0, 0, 1]])
 
 
-def rotation(rng):
-    q = rng.normal(size=4)
-    w, x, y, z = q / np.linalg.norm(q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+def rotation(rng) -> np.ndarray:
+    return rotation_from_quaternion(rng.normal(size=4))
 
 
 def problem(seed, n=80, outliers=0.3, noise=0.0):
