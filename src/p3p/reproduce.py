@@ -72,7 +72,7 @@ def _report(claims, details, quick: bool) -> str:
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     for c in claims:
-        verdict = "yes" if c.agrees else "**no** ([errata](../docs/errata.md))"
+        verdict = "yes" if c.agrees else "**no** (docs/errata.md)"
         lines.append(f"| {c.id} | {c.source} | {_cell(c.statement)} | {_cell(c.paper)} | {_cell(c.ours)} | {verdict} | `{c.command}` |")
     figures = [f for d in details.values() for f in ([d["figure"]] if "figure" in d else []) + d.get("figures", [])]
     if figures:

@@ -135,7 +135,7 @@ def run(n: int = 2000, seed: int = 34) -> tuple[list[Claim], dict]:
             (p, q), c = ce
             ours["counterexample"] = {"p": str(p), "q": str(q), "count": c}
         claims.append(Claim(cid, SOURCE, statement, paper_text, ours, verdict == "correct",
-                            "p3p classify 1 1 P Q Q" if ce is None else f"p3p classify 1 1 {ce[0][0]} {ce[0][1]} {ce[0][1]}"))
+                            f"p3p reproduce --only {cid}" if ce is None else f"p3p classify 1 1 {ce[0][0]} {ce[0][1]} {ce[0][1]}"))
         detail[cid] = ours
 
     h1 = [eq16_one(p, q) for p, q in pts]
