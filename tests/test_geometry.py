@@ -168,3 +168,15 @@ def test_params_batch_binding_checks_shapes():
         _core.params_batch(np.zeros((2, 3, 3)), np.zeros((3, 3, 3)))
     with pytest.raises(TypeError):
         _core.params_batch(np.zeros((2, 2, 3)), np.zeros((2, 2, 3)))
+
+
+def test_lemma_8_counterexample_and_the_exact_angle_comparisons():
+    from p3p import geometric
+
+    pt = ("4/13", "5/13", "81/50", "-3/25", "-71/100")  # docs/errata.md, Section 5
+    assert geometric.lemma_8_holds(pt) == ["A"] and geometric.real_camera_angles(pt)
+    assert p3p.count_physical_solutions(pt).count == 2
+    # α = A exactly (p = 2 cos A on the equilateral triangle) is not "α > A".
+    assert not geometric.exceeds_triangle_angle((1, 1, 1, 1, 1), "A")
+    assert geometric.exceeds_triangle_angle((1, 1, "99/100", 1, 1), "A")
+    assert not geometric.exceeds_triangle_angle((1, 1, "101/100", 1, 1), "A")

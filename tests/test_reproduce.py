@@ -28,6 +28,7 @@ def test_every_claim_has_its_fields(claims):
     assert {"gao2003.S1", "gao2003.S2", "gao2003.S3", "gao2003.fig2", "gao2003.fig3a", "gao2003.fig3b",
             "gao2003.residual", "gao2003.timing", "gao2003.eq16.one", "gao2003.eq16.two", "gao2003.eq17"} <= ids
     assert {f"gao2003.sec3.4.{k}" for k in ("one", "two", "three", "four")} <= ids
+    assert {"gao2003.thm9", "gao2003.thm9.unique", "gao2003.lemma8", "gao2003.lemma8.A"} <= ids
 
 
 def test_the_verdicts_are_the_exact_ones(claims):
@@ -40,6 +41,9 @@ def test_the_verdicts_are_the_exact_ones(claims):
     assert claims["gao2003.sec3.4.one"]["ours"]["verdict"] == "incomplete"
     assert claims["gao2003.sec3.4.one"]["ours"]["counterexample"]["q"] == "1"
     assert claims["gao2003.eq17"]["ours"]["verdict"] == "wrong"
+    # Section 5: Lemma 8 is false (a count of 2 under its hypothesis), Theorem 9 holds.
+    assert {"gao2003.lemma8", "gao2003.lemma8.A"} <= wrong and claims["gao2003.lemma8"]["ours"]["counterexample"]["count"] == 2
+    assert claims["gao2003.thm9"]["agrees"] and claims["gao2003.thm9.unique"]["agrees"]
     assert not {i for i in wrong if i.startswith("zw2016.thm4.1") or i.endswith(".branch")}
     assert claims["zw2016.ex5.8.P1"]["ours"] == 0 and claims["zw2016.ex5.11.P4"]["ours"] == 4
     assert "(q, p) = (1," in claims["gao2003.fig2"]["ours"]
