@@ -25,6 +25,8 @@ def test_every_claim_has_its_fields(claims):
     examples = {f"zw2016.ex{e}.P{k}" for e, n in (("5.5", 2), ("5.8", 3), ("5.11", 4), ("5.13", 3), ("5.14", 4)) for k in range(1, n + 1)}
     assert examples <= ids and {i + ".branch" for i in examples} <= ids
     assert {f"zw2016.thm4.1.branch{k}" for k in range(1, 14)} <= ids
+    signs = {f"zw2016.ex{e}.P{k}.signs" for e, n in (("5.5", 2), ("5.8", 3), ("5.11", 4)) for k in range(1, n + 1)}
+    assert signs <= ids
     assert {"gao2003.S1", "gao2003.S2", "gao2003.S3", "gao2003.fig2", "gao2003.fig3a", "gao2003.fig3b",
             "gao2003.residual", "gao2003.timing", "gao2003.eq16.one", "gao2003.eq16.two", "gao2003.eq17"} <= ids
     assert {f"gao2003.sec3.4.{k}" for k in ("one", "two", "three", "four")} <= ids
@@ -45,6 +47,8 @@ def test_the_verdicts_are_the_exact_ones(claims):
     assert {"gao2003.lemma8", "gao2003.lemma8.A"} <= wrong and claims["gao2003.lemma8"]["ours"]["counterexample"]["count"] == 2
     assert claims["gao2003.thm9"]["agrees"] and claims["gao2003.thm9.unique"]["agrees"]
     assert not {i for i in wrong if i.startswith("zw2016.thm4.1") or i.endswith(".branch")}
+    assert {i for i in wrong if i.endswith(".signs")} == {
+        "zw2016.ex5.5.P1.signs", "zw2016.ex5.8.P1.signs", "zw2016.ex5.8.P2.signs", "zw2016.ex5.11.P2.signs"}
     assert claims["zw2016.ex5.8.P1"]["ours"] == 0 and claims["zw2016.ex5.11.P4"]["ours"] == 4
     assert "(q, p) = (1," in claims["gao2003.fig2"]["ours"]
     assert [claims[f"gao2003.S{k}"]["ours"] for k in (1, 2, 3)] == [1, 4, 1]

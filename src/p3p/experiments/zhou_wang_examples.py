@@ -35,6 +35,27 @@ EXAMPLES = [
 THEOREM_4_1 = {1: 1, 2: 1, 3: 2, 4: 2, 5: 2, 6: 2, 9: 2, 10: 2, 7: 3, 12: 3, 8: 4, 11: 4, 13: 4}
 
 
+# The revised sign lists the examples quote, RSGDL(f_k, h)|_P for h = 1, x, g̃_k, x·g̃_k, as
+# read from the paper (keys as p3p.classify's sign_lists). Not quoted, or unreadable in the
+# text: 5.5's RSGDL(f, 1) (our branch-11 route does not form it), 5.8 P2's RSGDL(f, x g̃)
+# (OCR: "[1$ [-1,-1]"), 5.11 P2's RSGDL(f, x g̃) (absent). Examples 5.13 and 5.14 quote
+# discriminant values, not sign lists.
+QUOTED_SIGN_LISTS = {
+    ("5.5", "P1"): {"GDL(f,x)": [1, -1, -1], "GDL(f,g)": [1, -1, -1]},
+    ("5.5", "P2"): {"GDL(f,x)": [1, 1, 1], "GDL(f,g)": [1, 1, 1]},
+    ("5.8", "P1"): {"GDL(f,1)": [1, 1, -1, -1], "GDL(f,x)": [1, 1, 1, -1], "GDL(f,g)": [1, 1, -1, -1], "GDL(f,xg)": [1, -1, -1, 1]},
+    ("5.8", "P2"): {"GDL(f,1)": [1, 1, 1, 1], "GDL(f,x)": [1, 1, 1, 1], "GDL(f,g)": [1, -1, 1, 1]},
+    ("5.8", "P3"): {"GDL(f,1)": [1, 1, 1, 1], "GDL(f,x)": [1, 1, 1, 1], "GDL(f,g)": [1, 1, 1, 1], "GDL(f,xg)": [1, 1, 1, 1]},
+    ("5.11", "P1"): {"GDL(f,1)": [1, 1, 1, -1, -1], "GDL(f,x)": [1, -1, -1, 1, 1], "GDL(f,g)": [1, 1, -1, 1, 1],
+                     "GDL(f,xg)": [1, 1, 1, -1, -1]},
+    ("5.11", "P2"): {"GDL(f,1)": [1, 1, 1, 1, 1], "GDL(f,x)": [1, -1, -1, -1, 1], "GDL(f,g)": [1, 1, 1, 1, -1]},
+    ("5.11", "P3"): {"GDL(f,1)": [1, 1, 1, 1, 1], "GDL(f,x)": [1, -1, -1, -1, -1], "GDL(f,g)": [1, -1, -1, -1, -1],
+                     "GDL(f,xg)": [1, 1, 1, 1, 1]},
+    ("5.11", "P4"): {"GDL(f,1)": [1, 1, 1, 1, 1], "GDL(f,x)": [1, 1, 1, 1, 1], "GDL(f,g)": [1, 1, 1, 1, 1],
+                     "GDL(f,xg)": [1, 1, 1, 1, 1]},
+}
+
+
 def _fmt(params) -> str:
     return " ".join(str(v) for v in params)
 
@@ -51,6 +72,14 @@ def example_claims() -> list[Claim]:
         out.append(Claim(f"zw2016.ex{ex}.{pt}.branch", f"{SOURCE}, Example {ex}",
                          f"{pt} lies in branch {branch} (the branch Example {ex} illustrates)", branch, c.branch,
                          c.branch == branch, cmd))
+        quoted = QUOTED_SIGN_LISTS.get((ex, pt))
+        if quoted:
+            # The lists are invariant under f -> -f and positive multiples of g̃ (each minor
+            # takes as many rows of f as of f'g̃), so ours, of the same f and g̃ = y, are the truth.
+            ours = {k: c.sign_lists.get(k) for k in quoted}
+            out.append(Claim(f"zw2016.ex{ex}.{pt}.signs", f"{SOURCE}, Example {ex}",
+                             f"the revised sign lists RSGDL(f, h) at {pt}, h = 1, x, g̃, x·g̃ as quoted", quoted, ours,
+                             ours == quoted, cmd))
     return out
 
 
