@@ -8,7 +8,7 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["require_matplotlib", "plot_count_map", "plot_count_histogram", "plot_scene"]
+__all__ = ["require_matplotlib", "saved", "plot_count_map", "plot_count_histogram", "plot_scene"]
 
 COUNT_COLOURS = {-1: "#000000", 0: "#f7f7f7", 1: "#9ecae1", 2: "#41ab5d", 3: "#fd8d3c", 4: "#cb181d"}
 
@@ -23,6 +23,17 @@ def require_matplotlib():
     except ImportError:
         raise ImportError('plots need matplotlib: pip install "p3p[plot]" (or pip install matplotlib)') from None
     return plt
+
+
+def saved(fig, path) -> Path:
+    """Lay out, write and close a figure; its path."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
 
 
 def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = ()) -> Path:
@@ -61,11 +72,7 @@ def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.nd
     ax.set_ylabel(s.y)
     fixed = ", ".join([f"{k} = {v}" for k, v in s.fixed.items()] + [f"{k} = {v}" for k, v in s.tied.items()])
     ax.set_title(f"Exact number of physical P3P solutions ({fixed})", fontsize=10)
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
@@ -81,11 +88,7 @@ def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
     ax.set_xlabel("number of physical solutions")
     ax.set_ylabel("parameter sets")
     ax.set_title(title, fontsize=10)
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def plot_scene(bearings: Any, points: Any, poses: Sequence, path: Path, truth: Optional[Any] = None) -> Path:
@@ -113,8 +116,4 @@ def plot_scene(bearings: Any, points: Any, poses: Sequence, path: Path, truth: O
     ax.set_zlabel("z")
     ax.legend(fontsize=8)
     ax.set_title(f"{len(poses)} candidate camera centre{'s' if len(poses) != 1 else ''}", fontsize=10)
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return saved(fig, path)

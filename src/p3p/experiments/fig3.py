@@ -122,7 +122,7 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
 
 
 def _plot(a: dict, b: dict, out_dir: Path) -> list[str]:
-    from p3p.plots import require_matplotlib
+    from p3p.plots import require_matplotlib, saved
 
     plt = require_matplotlib()
     fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
@@ -134,9 +134,7 @@ def _plot(a: dict, b: dict, out_dir: Path) -> list[str]:
     ax.set_ylabel("relative sets error")
     ax.set_title("Fig. 3a (exact counts): sets whose count changes under noise", fontsize=10)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(out_dir / "gao2003_fig3a.png")
-    plt.close(fig)
+    saved(fig, out_dir / "gao2003_fig3a.png")
     fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
     for name, v in b.items():
         ax.plot(list(v["changed"]), list(v["changed"].values()), "o-", label=f"{name} ({v['count']} solutions)")
@@ -144,7 +142,5 @@ def _plot(a: dict, b: dict, out_dir: Path) -> list[str]:
     ax.set_ylabel("share of noisy copies with another count")
     ax.set_title("Fig. 3b (exact counts)", fontsize=10)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(out_dir / "gao2003_fig3b.png")
-    plt.close(fig)
+    saved(fig, out_dir / "gao2003_fig3b.png")
     return ["gao2003_fig3a.png", "gao2003_fig3b.png"]
