@@ -205,7 +205,43 @@ std::string point_problem(Mat33 points) {
   return s == p3p::Status::ok ? std::string() : status_message(s, X, X);
 }
 
-nb::tuple solve_one(Mat33 bearings, Mat33 points) {
+// What solve_one builds its results with, set once by p3p.solver at import: numpy.empty
+// (a fresh array is cheaper from it than from an exported buffer: ~0.1 against ~0.35 µs)
+// and the p3p.Pose named tuple. Held for the life of the process.
+struct PoseFactory {
+  PyObject* empty = nullptr;  // numpy.empty
+  PyObject* shape_R = nullptr;  // (3, 3)
+  PyObject* shape_t = nullptr;  // (3,)
+  PyTypeObject* pose_type = nullptr;
+};
+PoseFactory pose_factory;
+
+void set_pose_type(nb::handle pose_type) {
+  if (!PyType_Check(pose_type.ptr()) || !PyType_IsSubtype((PyTypeObject*)pose_type.ptr(), &PyTuple_Type))
+    throw nb::type_error("the pose type must be a tuple subclass (a named tuple)");
+  nb::object empty = nb::module_::import_("numpy").attr("empty");
+  pose_factory.empty = empty.release().ptr();
+  pose_factory.shape_R = nb::make_tuple(3, 3).release().ptr();
+  pose_factory.shape_t = nb::make_tuple(3).release().ptr();
+  Py_INCREF(pose_type.ptr());
+  pose_factory.pose_type = (PyTypeObject*)pose_type.ptr();
+}
+
+// A new float64 array of the given shape holding `values` (C order).
+nb::object array_of(PyObject* shape, const double* values, int count) {
+  nb::object arr = nb::steal(PyObject_CallOneArg(pose_factory.empty, shape));
+  if (!arr.is_valid()) throw nb::python_error();
+  Py_buffer view;
+  if (PyObject_GetBuffer(arr.ptr(), &view, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) != 0) throw nb::python_error();
+  std::copy(values, values + count, static_cast<double*>(view.buf));
+  PyBuffer_Release(&view);
+  return arr;
+}
+
+// All poses of one instance as p3p.Pose(R, t, multiplicity), or ValueError naming what is
+// wrong with the input (p3p::solve_checked's status).
+nb::list solve_one(Mat33 bearings, Mat33 points) {
+  if (!pose_factory.pose_type) throw std::runtime_error("p3p._core.set_pose_type was not called");
   const auto b = rows_of(bearings);
   const auto X = rows_of(points);
   std::array<p3p::Pose<double>, 4> poses;
@@ -214,28 +250,23 @@ nb::tuple solve_one(Mat33 bearings, Mat33 points) {
   const p3p::Status st = solved.status;
   if (st != p3p::Status::ok && st != p3p::Status::no_solution && st != p3p::Status::unresolved)
     throw std::invalid_argument(status_message(st, b, X));
-  const int n = solved.count;
   nb::list out;
-  if (n == 0) return nb::tuple(out);
-  // One buffer (R then t, 12 doubles per pose) owned by one capsule that every array shares.
-  Buffer<double> buffer(size_t(12) * n);
-  double* buf = buffer.get();
-  for (int k = 0; k < n; ++k) {
-    double* R = buf + 12 * k;
-    double* t = R + 9;
+  for (int k = 0; k < solved.count; ++k) {
+    double R[9], t[3];
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) R[3 * r + c] = poses[k].R.m[r][c];
       t[r] = poses[k].t[r];
     }
+    nb::object Ra = array_of(pose_factory.shape_R, R, 9), ta = array_of(pose_factory.shape_t, t, 3);
+    nb::object mult = nb::int_(tangent[k] ? 2 : 1);
+    // tuple.__new__(Pose, (R, t, multiplicity)): what the named tuple's own __new__ does.
+    nb::object fields = nb::steal(PyTuple_Pack(3, Ra.ptr(), ta.ptr(), mult.ptr()));
+    nb::object args = nb::steal(PyTuple_Pack(1, fields.ptr()));
+    nb::object pose = nb::steal(PyTuple_Type.tp_new(pose_factory.pose_type, args.ptr(), nullptr));
+    if (!pose.is_valid()) throw nb::python_error();
+    out.append(pose);
   }
-  nb::capsule owner = buffer.release_to_capsule();
-  for (int k = 0; k < n; ++k) {
-    double* R = buf + 12 * k;
-    double* t = R + 9;
-    out.append(nb::make_tuple(nb::ndarray<nb::numpy, double>(R, {3, 3}, owner), nb::ndarray<nb::numpy, double>(t, {3}, owner),
-                              tangent[k] ? 2 : 1));
-  }
-  return nb::tuple(out);
+  return out;
 }
 
 }  // namespace
@@ -256,8 +287,10 @@ NB_MODULE(_core, m) {
       "threads: 0 for all hardware threads. Returns (counts (N,), R (N,4,3,3), t (N,4,3),\n"
       "tangent (N,4), status (N,) uint8 p3p::Status codes); slots past counts[i] are zero.\n"
       "Every row is checked on its own (p3p::solve_checked).";
+  m.def("set_pose_type", &set_pose_type, nb::arg("pose_type"),
+        "The named tuple solve_one returns its poses as (p3p.Pose; set once by p3p.solver).");
   m.def("solve_one", &solve_one, nb::arg("bearings"), nb::arg("points"),
-        "All poses of one instance, validated: a tuple of (R (3,3), t (3,), multiplicity) per pose\n"
+        "All poses of one instance, validated: a list of Pose(R (3,3), t (3,), multiplicity)\n"
         "(multiplicity 2 for a tangent solution, else 1).\n"
         "bearings, points: float64 arrays of shape (3,3), rows A, B, C. Raises ValueError\n"
         "for NaN/inf, zero bearings, coincident or collinear points.");

@@ -20,6 +20,8 @@ from p3p.geometry import Pose
 
 __all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
 
+_core.set_pose_type(Pose)  # solve_one builds p3p.Pose results itself (the cheap path per call)
+
 
 def solve(bearings: Any, points: Any) -> list[Pose]:
     """All poses (cam_from_world) of one instance: bearings (3,3) in the camera frame and
@@ -28,7 +30,7 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     A multiple (tangent) solution is returned once with ``multiplicity == 2`` (meaning
     "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities)."""
     try:  # float64 arrays of shape (3, 3) go straight to the core, which validates them
-        return list(map(Pose._make, _core.solve_one(bearings, points)))
+        return _core.solve_one(bearings, points)
     except TypeError:
         pass  # anything else (lists, other dtypes or shapes) is converted and checked here
     try:
@@ -39,7 +41,7 @@ def solve(bearings: Any, points: Any) -> list[Pose]:
     for name, arr in (("bearings", b), ("points", X)):
         if arr.shape != (3, 3):
             raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
-    return list(map(Pose._make, _core.solve_one(b, X)))
+    return _core.solve_one(b, X)
 
 
 def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pose]:
