@@ -123,6 +123,9 @@ def test_bearings_from_pixels():
         p3p.bearings_from_pixels([[1, 2, 3]], K)
     with pytest.raises(ValueError, match="singular"):
         p3p.bearings_from_pixels([[1, 2]], np.zeros((3, 3)))
+    # OpenCV's (N, 1, 2) shape; zero distortion coefficients change nothing.
+    px = np.array([[[320.0, 240]], [[820, 240]]])
+    assert np.allclose(p3p.bearings_from_pixels(px, K, dist=[0, 0, 0, 0]), b)
 
 
 GOOD_B = [[0, 0, 1], [0.1, 0, 1], [0, 0.1, 1]]

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["intrinsics", "undistorted_normalized", "bearings_of_pixels"]
+__all__ = ["intrinsics", "undistorted_normalized", "pixel_rows"]
 
 
 def intrinsics(K: Any) -> tuple[float, float, float, float]:
@@ -53,7 +53,7 @@ def undistorted_normalized(pixels: Any, K: Any, dist: Any = None) -> tuple[np.nd
     distortion model, and a mask of the pixels for which the inversion converged (to
     1e-12 in normalised units; the model is not invertible everywhere for strong
     distortion)."""
-    px = _pixel_rows(pixels)
+    px = pixel_rows(pixels)
     fx, fy, cx, cy = intrinsics(K)
     d = _distortion(dist)
     xd, yd = (px[:, 0] - cx) / fx, (px[:, 1] - cy) / fy
@@ -74,21 +74,11 @@ def undistorted_normalized(pixels: Any, K: Any, dist: Any = None) -> tuple[np.nd
     return np.stack([x, y], axis=1), ok
 
 
-def _pixel_rows(a: Any) -> np.ndarray:
+def pixel_rows(a: Any) -> np.ndarray:
+    """Pixels as an (N,2) float array; OpenCV's (N,1,2) accepted."""
     arr = np.asarray(a, dtype=float)
     if arr.ndim == 3 and arr.shape[1] == 1:  # OpenCV's (N, 1, 2)
         arr = arr[:, 0, :]
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"pixels must have shape (N, 2) or (N, 1, 2), got {np.shape(a)}")
     return arr
-
-
-def bearings_of_pixels(pixels: Any, K: Any, dist: Any = None) -> np.ndarray:
-    """Unit bearings (N,3) of pixels (N,2) or OpenCV's (N,1,2) under K and ``dist``;
-    ValueError if a pixel is not finite or the distortion model cannot invert it."""
-    uv, ok = undistorted_normalized(pixels, K, dist)
-    if not ok.all():
-        bad = np.flatnonzero(~ok)
-        raise ValueError(f"pixel row {int(bad[0])} is not finite or cannot be undistorted")
-    rays = np.column_stack([uv, np.ones(len(uv))])
-    return rays / np.linalg.norm(rays, axis=1, keepdims=True)

@@ -132,11 +132,20 @@ def check_points(points: Any) -> np.ndarray:
     return arr
 
 
-def bearings_from_pixels(pixels: Any, K: Any) -> np.ndarray:
-    """Unit bearings ``K^-1 [u, v, 1]`` of pixels (shape (N,2)) for intrinsics K (3,3)."""
-    px = np.asarray(pixels, dtype=np.float64)
-    if px.ndim != 2 or px.shape[1] != 2:
-        raise ValueError(f"pixels must have shape (N, 2), got {px.shape}")
+def bearings_from_pixels(pixels: Any, K: Any, dist: Any = None) -> np.ndarray:
+    """Unit bearings of pixels (N,2), or OpenCV's (N,1,2): ``K^-1 [u, v, 1]`` normalised for
+    intrinsics K (3,3); with ``dist`` (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]]) the pixels are
+    undistorted first (``p3p.camera``; K then a pinhole matrix without skew). ValueError
+    for NaN/inf pixels, a singular K, or a pixel the distortion model cannot invert."""
+    from p3p.camera import pixel_rows, undistorted_normalized
+
+    px = pixel_rows(pixels)
+    if dist is not None:
+        uv, ok = undistorted_normalized(px, K, dist)
+        if not ok.all():
+            raise ValueError(f"pixel row {int(np.flatnonzero(~ok)[0])} is not finite or cannot be undistorted")
+        rays = np.column_stack([uv, np.ones(len(uv))])
+        return rays / np.linalg.norm(rays, axis=1, keepdims=True)
     Km = _as_array(K, "K", (3, 3))
     if not np.all(np.isfinite(px)):
         raise ValueError("pixels contain NaN or inf")

@@ -22,7 +22,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from p3p.camera import bearings_of_pixels
+from p3p.geometry import bearings_from_pixels
 
 __all__ = ["read_problems"]
 
@@ -46,7 +46,7 @@ def _array(value: Any, shape: tuple, what: str) -> np.ndarray:
 
 def _from_pixels(pixels, K, dist, what: str) -> np.ndarray:
     try:
-        return bearings_of_pixels(_array(pixels, (3, 2), f"{what}: pixels"), K, dist)
+        return bearings_from_pixels(_array(pixels, (3, 2), f"{what}: pixels"), K, dist)
     except ValueError as err:
         raise ValueError(f"{what}: {err}") from None
 

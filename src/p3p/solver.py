@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from p3p import _core
-from p3p.geometry import Pose
+from p3p.geometry import Pose, bearings_from_pixels
 
 __all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
 
@@ -50,9 +50,7 @@ def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pos
     equivalent of ``cv2.solveP3P``. Argument order: p3p takes the observations first,
     ``solve_pixels(pixels, points, K, dist)``; OpenCV takes the world points first,
     ``cv2.solveP3P(objectPoints, imagePoints, K, dist, flags)``."""
-    from p3p.camera import bearings_of_pixels
-
-    b = bearings_of_pixels(pixels, K, dist)
+    b = bearings_from_pixels(pixels, K, dist)
     if b.shape != (3, 3):
         raise ValueError(f"pixels must hold 3 points, got {b.shape[0]}")
     return solve(b, points)
