@@ -36,10 +36,11 @@ def saved(fig, path) -> Path:
     return path
 
 
-def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = ()) -> Path:
+def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = (),
+                   note: str = "") -> Path:
     """PNG of a :class:`p3p.countmap.CountMap`: one colour per count (black: infinitely
     many), hatched where no real camera has the angles; ``curves`` are (label, y = f(x))
-    drawn on top."""
+    drawn on top; ``note`` is printed under the axes."""
     plt = require_matplotlib()
     from matplotlib.colors import BoundaryNorm, ListedColormap
     from matplotlib.patches import Patch
@@ -72,6 +73,8 @@ def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.nd
     ax.set_ylabel(s.y)
     fixed = ", ".join([f"{k} = {v}" for k, v in s.fixed.items()] + [f"{k} = {v}" for k, v in s.tied.items()])
     ax.set_title(f"Exact number of physical P3P solutions ({fixed})", fontsize=10)
+    if note:
+        fig.text(0.01, 0.005, note, fontsize=8, color="#cb181d")
     return saved(fig, path)
 
 

@@ -109,9 +109,8 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
 
         curves = [("L1: p = (4+q²)/4", lambda q: (4 + q * q) / 4), ("L2: p = q² − 2", lambda q: q * q - 2),
                   ("L3: p = 3 − 4/q²", lambda q: 3 - 4 / (q * q))]
-        path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves)
-        if differ:
-            _mark(path, differ)
+        note = f"{len(differ)} checked points differ from Section 3.4 (see report.md)" if differ else ""
+        path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves, note)
         summary["figure"] = path.name
     statement = ("the count map of a = b = 1, q = r is the four-region classification of Section 3.4 "
                  "(bounded by L1: p = (4+q²)/4, L2: p = q² − 2, L3: p = 3 − 4/q²)")
@@ -121,20 +120,3 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
                   ours, not differ, f"p3p map --res {res} --out fig2.png")
     return [claim], summary
 
-
-def _mark(path: Path, differ) -> None:
-    """Redraw nothing; overlay the differing points on the saved map."""
-    from p3p.plots import require_matplotlib
-
-    plt = require_matplotlib()
-    img = plt.imread(path)
-    fig, ax = plt.subplots(figsize=(img.shape[1] / 120, img.shape[0] / 120), dpi=120)
-    ax.imshow(img)
-    ax.set_axis_off()
-    fig.subplots_adjust(0, 0, 1, 1)
-    # The map's axes occupy a known box only in data coordinates of the original figure;
-    # list the points instead of guessing pixel positions.
-    ax.text(0.02, 0.02, f"{len(differ)} grid points differ from Section 3.4 (see report.md)", transform=ax.transAxes,
-            fontsize=8, color="#cb181d", backgroundcolor="white")
-    fig.savefig(path)
-    plt.close(fig)
