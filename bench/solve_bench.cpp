@@ -1,8 +1,11 @@
-// Speed of p3p::solve on random scenes (60 degree field of view, depths uniform in
+// Speed of p3p::solve (or p3p::certify, p3p::solve_certified: the third argument) on random scenes (60 degree field of view, depths uniform in
 // [1, 10], random rotation, translation uniform in [-5, 5]^3), inputs generated before
 // timing. Prints one JSON object: ns_per_solve (median of repetitions), solutions_per_problem.
 // Built and run by bench/solve_bench.py (which adds callgrind instruction counts).
+#include <p3p/certify.hpp>
 #include <p3p/solve.hpp>
+
+#include <cstring>
 
 #include <algorithm>
 #include <chrono>
@@ -50,11 +53,27 @@ __attribute__((noinline)) int solve_one(const Instance& inst, std::array<p3p::Po
   return p3p::solve(inst.bearings, inst.points, poses);
 }
 
+__attribute__((noinline)) int certify_one(const Instance& inst, std::array<p3p::Pose<double>, 4>&) {
+  return p3p::certify(inst.bearings, inst.points).count;
+}
+
+__attribute__((noinline)) int solve_certified_one(const Instance& inst, std::array<p3p::Pose<double>, 4>& poses) {
+  return p3p::solve_certified(inst.bearings, inst.points, poses).count;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 100000;
   const int reps = argc > 2 ? std::atoi(argv[2]) : 10;
+  const char* mode = argc > 3 ? argv[3] : "solve";
+  int (*run)(const Instance&, std::array<p3p::Pose<double>, 4>&) = solve_one;
+  if (std::strcmp(mode, "certify") == 0) run = certify_one;
+  else if (std::strcmp(mode, "solve_certified") == 0) run = solve_certified_one;
+  else if (std::strcmp(mode, "solve") != 0) {
+    std::fprintf(stderr, "mode must be solve, certify or solve_certified, got %s\n", mode);
+    return 2;
+  }
   const auto instances = make_instances(n, 12345);
   std::array<p3p::Pose<double>, 4> poses;
   long long total_solutions = 0;
@@ -64,9 +83,9 @@ int main(int argc, char** argv) {
     total_solutions = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (const auto& inst : instances) {
-      const int k = solve_one(inst, poses);
+      const int k = run(inst, poses);
       total_solutions += k;
-      sink += k > 0 ? poses[0].t.x : 0.0;
+      sink += k > 0 && run != certify_one ? poses[0].t.x : 0.0;
     }
     const auto t1 = std::chrono::steady_clock::now();
     per_rep.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);

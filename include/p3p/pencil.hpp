@@ -74,7 +74,8 @@ struct Pencil {
   Vec3<T> world_inverse[3];
 };
 
-template <class T>
+// with_pose = false leaves world_inverse unset (certify.hpp needs no pose).
+template <class T, bool with_pose = true>
 P3P_INLINE Pencil<T> make_pencil(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
   using std::sqrt;
   Pencil<T> P;
@@ -99,10 +100,12 @@ P3P_INLINE Pencil<T> make_pencil(const std::array<Vec3<T>, 3>& bearings, const s
   // D1 has a12 = 0 and D2 has a01 = 0, zeros the cubic below drops.
   P.D1 = {P.d13 - P.d12, P.d13, -P.d12, -P.d13 * P.b12, P.d12 * P.b13, T(0)};
   P.D2 = {P.d23, -P.d13, P.d23 - P.d13, T(0), -P.d23 * P.b13, P.d13 * P.b23};
-  const T inn = T(1) / P.normal_sq;
-  P.world_inverse[0] = inn * cross(e02, normal);
-  P.world_inverse[1] = inn * cross(normal, e01);
-  P.world_inverse[2] = inn * normal;
+  if constexpr (with_pose) {
+    const T inn = T(1) / P.normal_sq;
+    P.world_inverse[0] = inn * cross(e02, normal);
+    P.world_inverse[1] = inn * cross(normal, e01);
+    P.world_inverse[2] = inn * normal;
+  }
   return P;
 }
 

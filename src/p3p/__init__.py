@@ -6,6 +6,7 @@ are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang
 """
 
 from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
+from p3p.certify import BatchCertificate, Certificate, CertifiedSolve, Critical, certify, certify_batch, solve_certified
 from p3p.solver import BatchSolution, Status, solve, solve_batch, solve_batch_chunks, solve_pixels
 from p3p.classify import Classification, classify
 from p3p.absolute_pose import AbsolutePose, estimate_absolute_pose, refine_pose
@@ -24,6 +25,13 @@ __version__ = "0.1.0"
 
 __all__ = [
     "AbsolutePose",
+    "BatchCertificate",
+    "Certificate",
+    "CertifiedSolve",
+    "Critical",
+    "certify",
+    "certify_batch",
+    "solve_certified",
     "BatchSolution",
     "Classification",
     "classify",

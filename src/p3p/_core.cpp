@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "p3p/certify.hpp"
 #include "p3p/input.hpp"
 #include "p3p/params.hpp"
 #include "p3p/solve.hpp"
@@ -238,6 +239,31 @@ nb::object array_of(PyObject* shape, const double* values, int count) {
   return arr;
 }
 
+// p3p.Pose(R, t, multiplicity, boundary, near_double) from a C++ pose.
+nb::object pose_object(const p3p::Pose<double>& pose, bool tangent, bool boundary, bool near_double) {
+  double R[9], t[3];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) R[3 * r + c] = pose.R.m[r][c];
+    t[r] = pose.t[r];
+  }
+  nb::object Ra = array_of(pose_factory.shape_R, R, 9), ta = array_of(pose_factory.shape_t, t, 3);
+  nb::object mult = nb::int_(tangent ? 2 : 1);
+  PyObject* b = boundary ? Py_True : Py_False;
+  PyObject* d = near_double ? Py_True : Py_False;
+  // tuple.__new__(Pose, (R, t, multiplicity, boundary, near_double)): what the named
+  // tuple's own __new__ does.
+  nb::object fields = nb::steal(PyTuple_Pack(5, Ra.ptr(), ta.ptr(), mult.ptr(), b, d));
+  nb::object args = nb::steal(PyTuple_Pack(1, fields.ptr()));
+  nb::object out = nb::steal(PyTuple_Type.tp_new(pose_factory.pose_type, args.ptr(), nullptr));
+  if (!out.is_valid()) throw nb::python_error();
+  return out;
+}
+
+void check_instance_status(p3p::Status st, const std::array<p3p::Vec3<double>, 3>& b, const std::array<p3p::Vec3<double>, 3>& X) {
+  if (st != p3p::Status::ok && st != p3p::Status::no_solution && st != p3p::Status::unresolved)
+    throw std::invalid_argument(status_message(st, b, X));
+}
+
 // All poses of one instance as p3p.Pose(R, t, multiplicity), or ValueError naming what is
 // wrong with the input (p3p::solve_checked's status).
 nb::list solve_one(Mat33 bearings, Mat33 points) {
@@ -247,26 +273,66 @@ nb::list solve_one(Mat33 bearings, Mat33 points) {
   std::array<p3p::Pose<double>, 4> poses;
   std::array<bool, 4> tangent{};
   const auto solved = p3p::solve_checked(b, X, poses, &tangent);
-  const p3p::Status st = solved.status;
-  if (st != p3p::Status::ok && st != p3p::Status::no_solution && st != p3p::Status::unresolved)
-    throw std::invalid_argument(status_message(st, b, X));
+  check_instance_status(solved.status, b, X);
   nb::list out;
-  for (int k = 0; k < solved.count; ++k) {
-    double R[9], t[3];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) R[3 * r + c] = poses[k].R.m[r][c];
-      t[r] = poses[k].t[r];
-    }
-    nb::object Ra = array_of(pose_factory.shape_R, R, 9), ta = array_of(pose_factory.shape_t, t, 3);
-    nb::object mult = nb::int_(tangent[k] ? 2 : 1);
-    // tuple.__new__(Pose, (R, t, multiplicity)): what the named tuple's own __new__ does.
-    nb::object fields = nb::steal(PyTuple_Pack(3, Ra.ptr(), ta.ptr(), mult.ptr()));
-    nb::object args = nb::steal(PyTuple_Pack(1, fields.ptr()));
-    nb::object pose = nb::steal(PyTuple_Type.tp_new(pose_factory.pose_type, args.ptr(), nullptr));
-    if (!pose.is_valid()) throw nb::python_error();
-    out.append(pose);
-  }
+  for (int k = 0; k < solved.count; ++k) out.append(pose_object(poses[k], tangent[k], false, false));
   return out;
+}
+
+// (count, reason, status) of p3p::certify for one instance (no exception: the caller
+// turns an invalid status into its message with instance_problem).
+nb::tuple certify_one(Mat33 bearings, Mat33 points) {
+  const p3p::Certificate c = p3p::certify(rows_of(bearings), rows_of(points));
+  return nb::make_tuple(c.count, static_cast<int>(c.reason), static_cast<int>(c.status));
+}
+
+// The message for an invalid instance (status code != ok), as solve_one raises it.
+std::string instance_problem(Mat33 bearings, Mat33 points, int status) {
+  return status_message(static_cast<p3p::Status>(status), rows_of(bearings), rows_of(points));
+}
+
+// (poses with flags, count, reason) of p3p::solve_certified; ValueError for invalid input.
+nb::tuple solve_certified_one(Mat33 bearings, Mat33 points) {
+  if (!pose_factory.pose_type) throw std::runtime_error("p3p._core.set_pose_type was not called");
+  const auto b = rows_of(bearings);
+  const auto X = rows_of(points);
+  std::array<p3p::Pose<double>, 4> poses;
+  std::array<p3p::PoseFlags, 4> flags;
+  std::array<bool, 4> tangent{};
+  const p3p::CertifiedSolutions s = p3p::solve_certified(b, X, poses, &flags, &tangent);
+  if (s.certificate.status == p3p::Status::infinite_solutions) throw std::invalid_argument(p3p::describe(s.certificate.status));
+  check_instance_status(s.status, b, X);
+  nb::list out;
+  for (int k = 0; k < s.count; ++k) out.append(pose_object(poses[k], tangent[k], flags[k].boundary, flags[k].near_double));
+  return nb::make_tuple(out, s.certificate.count, static_cast<int>(s.certificate.reason));
+}
+
+// Certificates of N instances: counts (N,) int8 (-1 critical), reasons (N,) uint8
+// (p3p::Critical), status (N,) uint8 (p3p::Status); GIL released, split over threads.
+template <class T>
+nb::tuple certify_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
+  const size_t n = bearings.shape(0);
+  check_same_n(n, points.shape(0));
+  Buffer<int8_t> counts_buffer(n);
+  Buffer<uint8_t> reasons_buffer(n), status_buffer(n);
+  int8_t* counts = counts_buffer.get();
+  uint8_t* reasons = reasons_buffer.get();
+  uint8_t* status = status_buffer.get();
+  const T* bp = bearings.data();
+  const T* pp = points.data();
+  {
+    nb::gil_scoped_release release;
+    parallel_for(n, threads, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        const p3p::Certificate c = p3p::certify(rows_of(bp + 9 * i), rows_of(pp + 9 * i));
+        counts[i] = static_cast<int8_t>(c.count);
+        reasons[i] = static_cast<uint8_t>(c.reason);
+        status[i] = static_cast<uint8_t>(c.status);
+      }
+    });
+  }
+  return nb::make_tuple(counts_buffer.release_as_array({n}), reasons_buffer.release_as_array({n}),
+                        status_buffer.release_as_array({n}));
 }
 
 }  // namespace
@@ -305,5 +371,20 @@ NB_MODULE(_core, m) {
   m.attr("STATUS_DESCRIPTIONS") = names;
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
   m.def("solve_batch", &solve_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
+  m.def("certify_one", &certify_one, nb::arg("bearings"), nb::arg("points"),
+        "p3p::certify of one instance: (count or -1, p3p::Critical code, p3p::Status code).");
+  m.def("instance_problem", &instance_problem, nb::arg("bearings"), nb::arg("points"), nb::arg("status"),
+        "The message for an instance whose p3p::Status code is not ok.");
+  m.def("solve_certified_one", &solve_certified_one, nb::arg("bearings"), nb::arg("points"),
+        "p3p::solve_certified of one instance: (list of Pose with flags, count or -1,\n"
+        "p3p::Critical code). Raises ValueError for invalid input.");
+  const char* certify_doc =
+      "Certificates of N instances (p3p::certify): (counts (N,) int8, -1 where critical,\n"
+      "reasons (N,) uint8 p3p::Critical codes, status (N,) uint8 p3p::Status codes).";
+  m.def("certify_batch", &certify_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, certify_doc);
+  m.def("certify_batch", &certify_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, certify_doc);
+  nb::list reasons;
+  for (int k = 0; k < p3p::critical_count; ++k) reasons.append(p3p::describe(static_cast<p3p::Critical>(k)));
+  m.attr("CRITICAL_DESCRIPTIONS") = reasons;
   bind_ransac(m);
 }

@@ -39,13 +39,18 @@ __all__ = [
 class Pose(NamedTuple):
     """A camera pose ``cam_from_world``: ``X_cam = R @ X_world + t``.
 
-    ``multiplicity`` is 2 for a tangent (double) solution, else 1. Immutable; unpacks as
-    ``R, t, multiplicity`` (a named tuple: cheap to make, which matters per solve call).
+    ``multiplicity`` is 2 for a tangent (double) solution, else 1. ``boundary`` and
+    ``near_double`` are set only by ``p3p.solve(..., certify=True)`` on a critical instance:
+    a depth of the pose within its proved error bound of 0, or no unique solution provable
+    near it (another solution within its error). Immutable (a named tuple: cheap to make,
+    which matters per solve call).
     """
 
     R: np.ndarray
     t: np.ndarray
     multiplicity: int = 1
+    boundary: bool = False
+    near_double: bool = False
 
     @property
     def camera_center(self) -> np.ndarray:

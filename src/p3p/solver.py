@@ -23,12 +23,20 @@ __all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunk
 _core.set_pose_type(Pose)  # solve_one builds p3p.Pose results itself (the cheap path per call)
 
 
-def solve(bearings: Any, points: Any) -> list[Pose]:
+def solve(bearings: Any, points: Any, certify: bool = False):
     """All poses (cam_from_world) of one instance: bearings (3,3) in the camera frame and
     world points (3,3), rows A, B, C. Bearings are normalised (any non-zero length is
     fine); zero, NaN or inf vectors and coincident or collinear points raise ValueError.
     A multiple (tangent) solution is returned once with ``multiplicity == 2`` (meaning
-    "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities)."""
+    "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities).
+
+    With ``certify=True`` the result is ``CertifiedSolve(poses, certificate)``
+    (:func:`p3p.solve_certified`): the certified count of the instance, or why it is
+    critical, and the poses flagged where their error bounds reach a boundary."""
+    if certify:
+        from p3p.certify import solve_certified
+
+        return solve_certified(bearings, points)
     try:  # float64 arrays of shape (3, 3) go straight to the core, which validates them
         return _core.solve_one(bearings, points)
     except TypeError:

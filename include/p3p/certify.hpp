@@ -1,0 +1,632 @@
+// p3p/certify.hpp — the certified number of poses of float input, or "critical" and why.
+//
+// Contract.
+//   Certificate p3p::certify(bearings_in_cam, points_in_world)
+// takes the input at its exact rational value (the instance p3p.exact_pose_count counts) and
+// returns either its exact number of physical solutions (count >= 0), proved with the
+// rounding analysis below, or count = -1 with the reason the proof failed (Critical): the
+// instance is within the reach of rounding of a configuration where the count changes, or
+// the fast construction of the candidates did not find them all. `status` is the input's
+// Status (input.hpp): a certificate is given only for valid input. No threshold is tuned:
+// every comparison is of a computed value against a proved bound on its error, so a
+// certified count is never wrong (tests/cpp/test_certify.cpp, bench/certify_bench.py).
+//   CertifiedSolutions p3p::solve_certified(bearings_in_cam, points_in_world, poses, flags)
+// is solve() (solve.hpp) with the certificate of the same computation: on a certified
+// instance the poses are the verified solutions; on a critical one they are solve()'s, and
+// each pose is flagged `boundary` (a depth within its error bound of 0) or `near_double`
+// (no unique solution could be proved near it: another solution is within its error).
+//
+// Method (derived for p3p; Krawczyk 1969 / Moore 1977 for the existence test). Scaled depths
+// u (pencil.hpp: unit bearings x_i, squared distances d_ij over `scale`) solve the square
+// system F(u) = 0 of the three distance equations
+//   F_ij(u) = u_i^2 + u_j^2 - 2 b_ij u_i u_j - d_ij,   ij = 12, 13, 23,
+// whose real solutions come in pairs +-u, one pair per real point of the pencil's base locus
+// (for real u != 0 the squared distances are positive, so every real base point has a real
+// scale); a solution is physical iff its three depths have one sign.
+//  1. Candidates: the lean path's construction (generic.hpp): a real root of the pencil's
+//     cubic, its member's two lines, their points on one conic, scaled and refined (two
+//     Newton steps on F).
+//  2. Each candidate u is enclosed (enclose_solution): with Y = (2H)^-1 approximated by
+//     adj(H) / det(H) (H the halved Jacobian at u), eta >= |Y F(u)|, kappa >= |I - Y J(u)|
+//     (max-norms; |adj H| <= 3 max|H_ij|^2, the inverse's rounding bounded a priori) and
+//     the Lipschitz constant 8 of J (|b_ij| <= 1), the Krawczyk / Kantorovich test
+//     4 |Y| 8 eta < (1 - kappa)^2 proves exactly one solution in the max-norm box of radius
+//     rho = 2 eta / (1 - kappa) about u, and none other within twice that. The box decides
+//     the signs of the depths, or it straddles 0 (Critical::depth_near_zero; for the depth of
+//     C, x = |PA| / |PC| and y run off to infinity: Critical::near_infinity).
+//  3. Completeness: the conics meet in four points counted with multiplicity. The binary
+//     cubic det(D1 + g D2) has discriminant Delta != 0 exactly when the four are distinct,
+//     and then Delta < 0 means exactly two are real, Delta > 0 four or none. So four
+//     disjoint boxes are all the solutions; two are when Delta < 0 is proved; none are when a
+//     member of the pencil is proved definite (Sylvester's criterion with error bounds).
+//     Boxes that may overlap, or a count short of these, are Critical::near_double.
+// Error bounds (u = eps / 2, IEEE round to nearest; |b| <= 1 and 0 <= d <= 1 by scaling):
+//   b_ij: the bearings are normalised (1/sqrt: 4.5u per component) and dotted (3u):
+//         |b - b*| <= 12u;  d_ij: differences, squares, sum and the division by the float
+//         `scale`: |d - d*| <= 7u.  So each entry of D1, D2 is within 20u of the exact one,
+//         and each cubic coefficient, a sum of at most 9 products of three entries of size
+//         <= 1 evaluated with 5 roundings, within 27 * 20u + 45u < delta_c = 512 eps.
+//   F(u) as computed (squared_distances, minus d): within 22u (u_i^2 + u_j^2) + 8u of the
+//         exact value: 16 eps (1 + |u|^2).  H's entries: within 15u |u|_max (16 eps per row).
+//   adj(H): single products (u each); det(H) = -(t1 + t2): within 3u (|t1| + |t2|).
+// Each bound below carries a factor (1 + 16 eps) for the rounding of the bound itself, and
+// Sylvester's and the discriminant's bounds follow from delta_c as written beside them.
+// Outside the lean path's range (huge, tiny or subnormal squares) the instance is first
+// rescaled exactly by powers of two (input.hpp), which changes no count.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "p3p/circumcircle.hpp"
+#include "p3p/input.hpp"
+#include "p3p/pencil.hpp"
+#include "p3p/roots.hpp"
+#include "p3p/solve.hpp"
+
+namespace p3p {
+
+// Why a certificate could not be given (the instance is critical to working precision).
+enum class Critical : std::uint8_t {
+  none = 0,               // certified
+  near_double = 1,        // two solutions within rounding of each other (a multiple root)
+  depth_near_zero = 2,    // a solution with the depth of A or B within rounding of 0
+  near_infinity = 3,      // a solution with the depth of C within rounding of 0 (x, y -> inf)
+  near_circumcircle = 4,  // the pencil within rounding of a shared line: an infinite family
+  unverified = 5,         // the candidates were not all found (rare; the exact oracle decides)
+  invalid_input = 6,      // not a P3P instance (Certificate::status says why)
+};
+constexpr int critical_count = 7;
+
+inline const char* describe(Critical c) {
+  switch (c) {
+    case Critical::none: return "certified";
+    case Critical::near_double: return "two solutions within rounding of each other (near-double root)";
+    case Critical::depth_near_zero: return "a solution with a depth within rounding of zero (near the physical boundary)";
+    case Critical::near_infinity: return "a solution near infinity (the depth of C within rounding of zero)";
+    case Critical::near_circumcircle: return "near an infinite solution set (the camera near the circumcircle, in the plane)";
+    case Critical::unverified: return "the solutions could not all be verified in floating point";
+    case Critical::invalid_input: return "not a P3P instance";
+  }
+  return "unknown";
+}
+
+struct Certificate {
+  int count = -1;                     // the exact number of physical solutions, or -1 (critical)
+  Critical reason = Critical::unverified;
+  Status status = Status::ok;         // the input's status (ok for a valid instance)
+  bool certified() const { return count >= 0; }
+};
+
+namespace detail {
+
+// A box about u holding exactly one solution of F (when verified).
+// (No default member values: Verified holds four, set only as they are found.)
+template <class T>
+struct Enclosure {
+  bool verified;
+  Vec3<T> u;
+  T radius;
+  int sign;       // 1: all depths of one sign (physical), 0: mixed signs, -1: undecided
+  int zero_axis;  // the row whose depth the box does not decide (sign == -1)
+  T residual;     // max |F(u)| as computed
+  Vec3<T> refined_u;  // (certify_pencil<true>, physical boxes) u after Newton steps, for the pose
+  T refined_err;      // its max |F| as computed
+};
+
+// The existence and uniqueness test of step 2 (the contract comment), on scaled depths u.
+template <class T>
+P3P_INLINE Enclosure<T> enclose_solution(const Pencil<T>& P, const Vec3<T>& u) {
+  using std::fabs;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  constexpr T up = T(1) + T(16) * eps;  // the bounds' own rounding
+  Enclosure<T> e;
+  e.verified = false;
+  e.u = u;
+  e.radius = T(0);
+  e.sign = -1;
+  e.zero_axis = -1;
+  const Vec3<T> s = squared_distances(P, u);
+  const Vec3<T> r = {s.x - P.d12, s.y - P.d13, s.z - P.d23};
+  e.residual = max_abs3(r);
+  const T m = max_abs3(u);
+  const HalfJacobian<T> H = half_jacobian(P, u);
+  // W = adj(H) (H = [al be 0; ga 0 de; 0 ep ze]); det H = -(t1 + t2).
+  // |W| (max row sum of adj H) <= 3 h^2, h the largest |entry| of H: each entry of W is a
+  // product of two of H's (a bound within a small factor of the row sums, at a third of
+  // their cost).
+  const T h = std::max(std::max(std::max(fabs(H.al), fabs(H.be)), std::max(fabs(H.ga), fabs(H.de))), std::max(fabs(H.ep), fabs(H.ze)));
+  const T wn = up * T(3) * h * h;
+  const T t1 = H.al * H.de * H.ep, t2 = H.be * H.ga * H.ze;
+  const T det = fabs(t1 + t2);
+  // |(-det) I - W H*| <= |det error| + |W| (u |H| + |H* - H|), |H| <= 4 |u|_max (1 + 14u).
+  const T kappa = up * (T(1.5) * eps * (fabs(t1) + fabs(t2)) + T(18) * eps * wn * m);
+  // |W F*(u)| <= |W| (|r| + 16 eps (1 + |u|^2)), halved (Y = W / (2 det)).
+  const T eta = up * T(0.5) * wn * (e.residual + T(16) * eps * (T(1) + dot(u, u)));
+  const T gap = (det - kappa) * (T(1) - T(4) * eps);
+  if (!(gap > T(0) && T(16) * wn * eta * up < gap * gap * (T(1) - T(4) * eps))) return e;
+  const T rho = up * T(2) * eta / gap;
+  if (!(rho == rho) || !(m < std::numeric_limits<T>::max())) return e;
+  e.verified = true;
+  e.radius = rho;
+  const bool pos[3] = {u.x > rho, u.y > rho, u.z > rho};
+  const bool neg[3] = {u.x < -rho, u.y < -rho, u.z < -rho};
+  const bool any_pos = pos[0] || pos[1] || pos[2], any_neg = neg[0] || neg[1] || neg[2];
+  if (any_pos && any_neg) {
+    e.sign = 0;
+  } else if ((pos[0] && pos[1] && pos[2]) || (neg[0] && neg[1] && neg[2])) {
+    e.sign = 1;
+  } else {
+    e.sign = -1;
+    for (int i = 0; i < 3; ++i)
+      if (!pos[i] && !neg[i]) e.zero_axis = e.zero_axis < 0 ? i : e.zero_axis;
+  }
+  return e;
+}
+
+// Whether two boxes are certainly apart, as boxes and as each other's negative (a solution
+// and its negative are the same base point).
+template <class T>
+P3P_INLINE bool apart(const Enclosure<T>& a, const Enclosure<T>& b) {
+  using std::fabs;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T reach = (a.radius + b.radius) * (T(1) + T(4) * eps);
+  bool same = false, opposite = false;
+  for (int i = 0; i < 3; ++i) {
+    same = same || fabs(a.u[i] - b.u[i]) * (T(1) - T(2) * eps) > reach;
+    opposite = opposite || fabs(a.u[i] + b.u[i]) * (T(1) - T(2) * eps) > reach;
+  }
+  return same && opposite;
+}
+
+// The discriminant of the binary cubic c3 g^3 + c2 g^2 h + c1 g h^2 + c0 h^3 (a, b, c, d),
+//   Delta = 18abcd - 4b^3 d + b^2 c^2 - 4ac^3 - 27a^2 d^2,
+// with a proved bound on its distance from the exact cubic's. Each coefficient is within
+// delta_c of the exact one and all lie within C = max |c_k| + delta_c. By the mean value
+// theorem |Delta* - Delta| <= delta_c sum_k max |d_k Delta| over the box, and each gradient
+// entry moves by at most 228 C^2 delta_c there (the largest absolute row sum of Delta's
+// Hessian coefficients: 54 + 18 + 30 + 126); the gradient's own evaluation errs by at most
+// 6u 76 C^3 and Delta's by 8u 54 C^4 (absolute coefficient sums 76 and 54). The gradient
+// keeps the bound tight where the roots cluster (Delta and its gradient both small).
+// Returns +1 or -1 for a proved sign, 0 otherwise.
+template <class T>
+P3P_INLINE int discriminant_sign(const Cubic<T>& c, T delta_c) {
+  using std::fabs;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T a = c.c3, b = c.c2, cc = c.c1, d = c.c0;
+  const T D = T(18) * a * b * cc * d - T(4) * b * b * b * d + b * b * cc * cc - T(4) * a * cc * cc * cc - T(27) * a * a * d * d;
+  const T da = T(18) * b * cc * d - T(4) * cc * cc * cc - T(54) * a * d * d;
+  const T db = T(18) * a * cc * d - T(12) * b * b * d + T(2) * b * cc * cc;
+  const T dc = T(18) * a * b * d + T(2) * b * b * cc - T(12) * a * cc * cc;
+  const T dd = T(18) * a * b * cc - T(4) * b * b * b - T(54) * a * a * d;
+  const T C = std::max(std::max(fabs(a), fabs(b)), std::max(fabs(cc), fabs(d))) + delta_c;
+  const T C2 = C * C;
+  const T gradient = fabs(da) + fabs(db) + fabs(dc) + fabs(dd) + T(4) * (T(228) * C2 * delta_c + T(3) * eps * T(76) * C2 * C);
+  const T bound = (T(1) + T(16) * eps) * (delta_c * gradient + T(4) * eps * T(54) * C2 * C2);
+  if (D > bound) return 1;
+  if (D < -bound) return -1;
+  return 0;
+}
+
+// Whether the member g1 D1* + g2 D2* of the exact pencil is definite (then the conics have
+// no real common point). Entries within eM = 32 eps G of the exact ones (G = max(|g1|, |g2|):
+// twice the 20u of each D entry, and the member's own rounding), all within S = 2G;
+// Sylvester's leading minors with their perturbation and rounding bounds.
+template <class T>
+bool member_definite(const Pencil<T>& P, T g1, T g2) {
+  using std::fabs;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T G = std::max(fabs(g1), fabs(g2));
+  const T eM = T(32) * eps * G, S = T(2) * G + eM;
+  const Sym3<T> M = pencil_member(P, g1, g2);
+  const T m1 = M.a00, m2 = M.a00 * M.a11 - M.a01 * M.a01;
+  const Sym3<T> A = M.adj();
+  const T m3 = M.det_with(A);
+  const T e1 = eM * (T(1) + T(16) * eps);
+  const T e2 = (T(1) + T(16) * eps) * (T(4) * S * eM + T(2) * eM * eM + T(4) * eps * S * S);
+  const T e3 = (T(1) + T(16) * eps) * (T(6) * (T(3) * S * S * eM + T(3) * S * eM * eM + eM * eM * eM) + T(16) * eps * S * S * S);
+  if (m1 > e1 && m2 > e2 && m3 > e3) return true;   // positive definite
+  if (m1 < -e1 && m2 > e2 && m3 < -e3) return true;  // negative definite
+  return false;
+}
+
+// No real base point: Delta > 0 (three real roots t_k of the oriented cubic) and a member
+// between two of them, or through infinity, definite. Cold: real scenes always have a real
+// solution, so only input that is no scene gets here.
+template <class T>
+P3P_COLD bool no_real_solution(const Pencil<T>& P, const Cubic<T>& c, bool in_g) {
+  T t[3];
+  const int n = in_g ? real_roots_cubic(c.c3, c.c2, c.c1, c.c0, t) : real_roots_cubic(c.c0, c.c1, c.c2, c.c3, t);
+  if (n != 3) return false;
+  std::sort(t, t + 3);
+  const T mids[2] = {(t[0] + t[1]) / T(2), (t[1] + t[2]) / T(2)};
+  for (const T g : mids) {
+    if (in_g ? member_definite(P, T(1), g) : member_definite(P, g, T(1))) return true;
+  }
+  return in_g ? member_definite(P, T(0), T(1)) : member_definite(P, T(1), T(0));
+}
+
+// The member of the pencil, g1 D1 + g2 D2 with max(|g1|, |g2|) = 1, for the oriented root t
+// (in_g: g = t, the member D1 + t D2; else 1 / g = t, the member t D1 + D2).
+template <class T>
+P3P_INLINE void member_of_root(T t, bool in_g, T& g1, T& g2) {
+  g1 = in_g ? T(1) : t;
+  g2 = in_g ? t : T(1);
+  if (std::fabs(t) > T(1)) {
+    const T it = T(1) / t;
+    g1 = in_g ? it : T(1);
+    g2 = in_g ? T(1) : it;
+  }
+}
+
+// The degenerate member with the best separated lines (most negative normalised sum of adj's
+// diagonal, as solve.hpp picks), where separated_root_monic_cubic gives no root (the roots
+// cluster) or the cubic's leading coefficients are within rounding of 0 (then D1 and D2
+// are degenerate members themselves, and the third is at the root of c2 g + c1). Only the
+// candidates depend on this choice; the boxes prove. False if no member is a real pair.
+template <class T>
+P3P_COLD bool best_member(const Pencil<T>& P, const Cubic<T>& c, bool in_g, bool lead_tiny, T& g1, T& g2) {
+  T pairs[3][2];
+  int n = 0;
+  if (lead_tiny) {
+    pairs[n][0] = T(1), pairs[n][1] = T(0), ++n;
+    pairs[n][0] = T(0), pairs[n][1] = T(1), ++n;
+    if (c.c2 != T(0) || c.c1 != T(0)) {
+      // c2 g + c1 = 0: the member c2 D1 - c1 D2, scaled.
+      const T s = std::max(std::fabs(c.c2), std::fabs(c.c1));
+      pairs[n][0] = c.c2 / s, pairs[n][1] = -c.c1 / s, ++n;
+    }
+  } else {
+    T t[3];
+    const int m = in_g ? real_roots_cubic(c.c3, c.c2, c.c1, c.c0, t) : real_roots_cubic(c.c0, c.c1, c.c2, c.c3, t);
+    for (int k = 0; k < m; ++k, ++n) member_of_root(t[k], in_g, pairs[n][0], pairs[n][1]);
+  }
+  T best = std::numeric_limits<T>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const Sym3<T> M = pencil_member(P, pairs[k][0], pairs[k][1]);
+    const Sym3<T> A = M.adj();
+    const T norm = M.max_abs();
+    const T score = (A.a00 + A.a11 + A.a22) / (norm * norm);
+    if (score < best) {
+      best = score;
+      g1 = pairs[k][0];
+      g2 = pairs[k][1];
+    }
+  }
+  return best < T(0);
+}
+
+// What step 1 and 2 found: the verified solutions (physical ones first is not required).
+// (At most two lines of two points each: four.)
+template <class T>
+struct Verified {
+  Enclosure<T> box[4];
+  int n = 0;
+};
+
+// Steps 1-3 on a pencil in range (make_pencil of valid, normally scaled input). `refine`:
+// Newton steps on the physical solutions after their test (the poses of solve_certified
+// want them; the count does not).
+template <bool refine, class T>
+P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
+  using std::fabs;
+  using std::sqrt;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T delta_c = T(512) * eps;  // the cubic coefficients' error bound (contract comment)
+  Certificate cert;
+  found.n = 0;
+  const Cubic<T> c = pencil_cubic(P);
+  const bool in_g = fabs(c.c3) >= fabs(c.c0);
+  const T lead = in_g ? c.c3 : c.c0;
+  if (!(std::max(std::max(fabs(c.c0), fabs(c.c1)), std::max(fabs(c.c2), fabs(c.c3))) > delta_c)) {
+    cert.reason = Critical::near_circumcircle;  // every member degenerate within rounding
+    return cert;
+  }
+  // A degenerate member: from a root of the cubic (its accuracy matters only for the
+  // candidates; the boxes prove), or the cold choice among all of them.
+  T g1 = T(1), g2 = T(0);
+  const bool lead_tiny = !(fabs(lead) > delta_c);
+  CubicRoots roots = CubicRoots::unseparated;
+  if (!lead_tiny) {
+    const T il = T(1) / lead;
+    T root = T(0);
+    roots = in_g ? separated_root_monic_cubic(c.c2 * il, c.c1 * il, c.c0 * il, delta_c * fabs(il), T(0), root)
+                 : separated_root_monic_cubic(c.c1 * il, c.c2 * il, c.c3 * il, delta_c * fabs(il), T(0), root);
+    member_of_root(root, in_g, g1, g2);
+  }
+  if (roots == CubicRoots::unseparated && !best_member(P, c, in_g, lead_tiny, g1, g2)) {
+    cert.reason = discriminant_sign(c, delta_c) == 0 ? Critical::near_double : Critical::unverified;
+    return cert;
+  }
+  const Sym3<T> M = pencil_member(P, g1, g2);
+  const Sym3<T> A = M.adj();
+  const int axis = most_negative_diagonal(A);
+  int delta_sign = 2;  // not computed yet
+  if (!(A.diagonal(axis) < T(0))) {
+    // Not a real pair of lines: with three real roots the member may hold two conjugate
+    // lines; the instance then has no real solution, or another member carries them.
+    delta_sign = discriminant_sign(c, delta_c);
+    if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
+      cert.count = 0;
+      cert.reason = Critical::none;
+    } else {
+      cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;
+    }
+    return cert;
+  }
+  const LinePair<T> lines = split_line_pair(M, A, axis);
+  const Vec3<T>& w = lines.vertex;
+  const bool use_d1 = fabs(g2) >= fabs(g1);
+  const Vec3<T> kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
+  const T qa = dot(kw, w);
+  const T kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
+  const T kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
+  const T kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
+  const T kwj = axis == 0 ? kw.y : kw.x, kwk = axis == 2 ? kw.y : kw.z;
+  for (int which = 0; which < 2; ++which) {
+    const T pj = lines.pj[which], pk = lines.pk[which];
+    const T qb = kwj * pj + kwk * pk, qc = (kjj * pj + T(2) * kjk * pk) * pj + kkk * pk * pk;
+    const T disc = qb * qb - qa * qc;
+    if (disc >= T(0)) {
+      const T q = qb >= T(0) ? -(qb + sqrt(disc)) : sqrt(disc) - qb;
+      const T ab[2][2] = {{q, qa}, {qc, q}};
+      for (const auto& rw : ab) {
+        const Vec3<T> L = rw[0] * w + rw[1] * lines.point[which];
+        if (!(dot(L, L) > T(0))) {
+          cert.reason = Critical::near_double;  // the two points of the line coincide at 0
+          return cert;
+        }
+        const Depths<T> d = scaled_to_distances(P, L);
+        Enclosure<T>& e = found.box[found.n];  // kept only if accepted (found.n + 1)
+        e = enclose_solution(P, d.u);
+        if (refine && e.sign == 1) {
+          // The pose wants the solution to working precision (the box is proved as it is).
+          const Depths<T> r = refined<false>(P, d, 2);
+          e.refined_u = r.u;
+          e.refined_err = r.err;
+        }
+        if (!e.verified) {
+          cert.reason = Critical::near_double;
+          return cert;
+        }
+        if (e.sign < 0) {
+          cert.reason = e.zero_axis == 2 ? Critical::near_infinity : Critical::depth_near_zero;
+          return cert;
+        }
+        for (int k = 0; k < found.n; ++k) {
+          if (!apart(found.box[k], e)) {
+            cert.reason = Critical::near_double;
+            return cert;
+          }
+        }
+        ++found.n;
+      }
+    }
+    if (found.n == 2) {
+      // Two real solutions are all of them when the cubic has one real root.
+      if (delta_sign == 2) delta_sign = discriminant_sign(c, delta_c);
+      if (delta_sign < 0) break;
+    }
+  }
+  if (found.n == 2 && delta_sign == 2) delta_sign = discriminant_sign(c, delta_c);
+  const bool complete = found.n == 4 || (found.n == 2 && delta_sign < 0);
+  if (!complete) {
+    if (found.n == 0) {
+      delta_sign = discriminant_sign(c, delta_c);
+      if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
+        cert.count = 0;
+        cert.reason = Critical::none;
+        return cert;
+      }
+    }
+    cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;
+    return cert;
+  }
+  cert.count = 0;
+  for (int k = 0; k < found.n; ++k) cert.count += found.box[k].sign == 1;
+  cert.reason = Critical::none;
+  return cert;
+}
+
+// Whether make_pencil of this input is in the range the error bounds assume: normal squared
+// lengths and areas with room to spare (the lean path's own gate, generic.hpp).
+template <class T>
+P3P_INLINE bool pencil_in_range(const std::array<Vec3<T>, 3>& bearings, const Pencil<T>& P) {
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  constexpr T safe_min = std::numeric_limits<T>::min() / eps;
+  constexpr T huge = std::numeric_limits<T>::max();
+  for (int i = 0; i < 3; ++i) {
+    const T n = dot(bearings[i], bearings[i]);
+    if (!(n >= safe_min && n <= huge)) return false;
+  }
+  const T smallest = std::min(P.a12, std::min(P.a13, P.d23 * P.scale));
+  return smallest >= safe_min && P.scale <= huge && P.normal_sq >= safe_min;
+}
+
+template <bool for_poses, class T>
+P3P_COLD Certificate certify_rescaled(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                      Verified<T>& found, Pencil<T>& P) {
+  Certificate cert;
+  found.n = 0;
+  cert.status = input_status(bearings, points);
+  if (cert.status != Status::ok) {
+    cert.reason = Critical::invalid_input;
+    return cert;
+  }
+  const NormalizedInstance<T> N = normalized_instance(bearings, points);
+  if (camera_on_circumcircle(N.bearings, N.points)) {
+    cert.status = Status::infinite_solutions;
+    cert.reason = Critical::near_circumcircle;
+    return cert;
+  }
+  P = make_pencil<T, for_poses>(N.bearings, N.points);
+  if (!pencil_in_range(N.bearings, P)) {
+    cert.reason = Critical::unverified;
+    return cert;
+  }
+  return certify_pencil<for_poses>(P, found);
+}
+
+// The certificate with the pencil it was computed on (the poses and flags of
+// solve_certified use it: for_poses builds its pose part and refines the candidates).
+template <bool for_poses, class T>
+P3P_INLINE Certificate certify_with(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                    Verified<T>& found, Pencil<T>& P, bool& rescaled) {
+  P = make_pencil<T, for_poses>(bearings, points);
+  rescaled = !pencil_in_range(bearings, P);
+  if (!rescaled) {
+    Certificate cert = certify_pencil<for_poses>(P, found);
+    if (cert.certified() || cert.reason != Critical::unverified) return cert;
+  }
+  rescaled = true;
+  return certify_rescaled<for_poses>(bearings, points, found, P);
+}
+
+template <class T>
+std::array<Vec3<double>, 3> widened_rows(const std::array<Vec3<T>, 3>& v) {
+  return {Vec3<double>{v[0].x, v[0].y, v[0].z}, Vec3<double>{v[1].x, v[1].y, v[1].z},
+          Vec3<double>{v[2].x, v[2].y, v[2].z}};
+}
+
+}  // namespace detail
+
+template <class T>
+inline Certificate certify(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world) {
+  static_assert(std::is_floating_point<T>::value, "p3p::certify takes float, double or long double input");
+  if constexpr (std::is_same<T, float>::value) {
+    // float input is exactly representable in double: its certificate is the double one.
+    return certify(detail::widened_rows(bearings_in_cam), detail::widened_rows(points_in_world));
+  } else {
+    detail::Verified<T> found;
+    detail::Pencil<T> P;
+    bool rescaled = false;
+    return detail::certify_with<false>(bearings_in_cam, points_in_world, found, P, rescaled);
+  }
+}
+
+// Per pose of solve_certified: whether its error bound reaches a depth of 0 or another
+// solution. Both false on a certified instance.
+struct PoseFlags {
+  bool boundary = false;
+  bool near_double = false;
+};
+
+struct CertifiedSolutions {
+  int count = 0;                  // poses written
+  Status status = Status::no_solution;
+  Certificate certificate;
+};
+
+namespace detail {
+
+// The flags of one pose of the (possibly rescaled) instance whose pencil is P: its scaled
+// depths (norms of its camera points, the points scaled by point_scale), refined and
+// enclosed as in step 2.
+template <class T>
+PoseFlags flags_of_pose(const Pencil<T>& P, const Pose<T>& pose, const std::array<Vec3<T>, 3>& points, T point_scale) {
+  using std::sqrt;
+  PoseFlags f;
+  const T unit = point_scale / sqrt(P.scale);
+  Vec3<T> u;
+  for (int i = 0; i < 3; ++i) u[i] = norm(pose.cam_from_world(points[i])) * unit;
+  const Vec3<T> s = squared_distances(P, u);
+  Depths<T> d{u, {s.x - P.d12, s.y - P.d13, s.z - P.d23}, T(1) + dot(u, u), T(0)};
+  d.err = max_abs3(d.r);
+  const Enclosure<T> e = enclose_solution(P, refined<true>(P, d, 2).u);
+  f.near_double = !e.verified;
+  f.boundary = e.verified && e.sign < 0;
+  return f;
+}
+
+// solve_certified for T = double or long double (float is widened to double).
+template <class T>
+CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                        std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags,
+                                        std::array<bool, 4>* tangent) {
+  CertifiedSolutions out;
+  Verified<T> found;
+  Pencil<T> P;
+  bool rescaled = false;
+  out.certificate = certify_with<true>(bearings, points, found, P, rescaled);
+  if (out.certificate.status != Status::ok) {
+    out.status = out.certificate.status;
+    return out;
+  }
+  if (out.certificate.certified() && !rescaled) {
+    // The verified physical solutions become poses as in the lean path (generic.hpp): the
+    // rotation certified by the residual, and the invariant's full check for a depth far
+    // below the largest; a pose failing either is left to the complete solver.
+    const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
+    bool all = true;
+    int n = 0;
+    for (int k = 0; k < found.n && all; ++k) {
+      const Enclosure<T>& e = found.box[k];
+      if (e.sign != 1) continue;
+      const Vec3<T> u = e.refined_u.x > T(0) ? e.refined_u : T(-1) * e.refined_u;
+      const T u_min = std::min(u.x, std::min(u.y, u.z)), u_max = std::max(u.x, std::max(u.y, u.z));
+      all = u_min > T(0) && e.refined_err + rounding_floor(T(1) + dot(u, u)) <= rotation_residual &&
+            pose_from_depths(P, u, points[0], cam_from_world[n]) &&
+            (u_min >= T(1e-3) * u_max || satisfies_pose_invariant(cam_from_world[n], bearings, points));
+      ++n;
+    }
+    if (all && n == out.certificate.count) {
+      out.count = n;
+      out.status = n > 0 ? Status::ok : Status::no_solution;
+      return out;
+    }
+  }
+  const Solutions s = solve_checked(bearings, points, cam_from_world, tangent);
+  out.count = s.count;
+  out.status = s.status;
+  if (!out.certificate.certified() && flags) {
+    // The pencil is the rescaled instance's when the input was rescaled: depths scale with
+    // the points, by 2^-exponent.
+    const T point_scale = rescaled ? std::ldexp(T(1), -normalized_instance(bearings, points).exponent) : T(1);
+    for (int k = 0; k < out.count; ++k) (*flags)[k] = flags_of_pose(P, cam_from_world[k], points, point_scale);
+  }
+  return out;
+}
+
+}  // namespace detail
+
+// solve() and certify() in one computation (the contract comment). `flags` and `tangent`
+// may be null. float input is certified and solved in double, the poses rounded once
+// (solve.hpp), and flagged from the double poses.
+template <class T>
+inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings_in_cam,
+                                          const std::array<Vec3<T>, 3>& points_in_world,
+                                          std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags = nullptr,
+                                          std::array<bool, 4>* tangent = nullptr) {
+  static_assert(std::is_floating_point<T>::value, "p3p::solve_certified takes float, double or long double input");
+  if (flags) flags->fill(PoseFlags{});
+  if (tangent) tangent->fill(false);
+  if constexpr (std::is_same<T, float>::value) {
+    CertifiedSolutions out;
+    const auto b = detail::widened_rows(bearings_in_cam), X = detail::widened_rows(points_in_world);
+    std::array<Pose<double>, 4> wide;
+    std::array<PoseFlags, 4> wide_flags;
+    const CertifiedSolutions w = detail::solve_certified_wide(b, X, wide, &wide_flags, nullptr);
+    out.certificate = w.certificate;
+    const Solutions s = solve_checked(bearings_in_cam, points_in_world, cam_from_world, tangent);
+    out.count = s.count;
+    out.status = s.status;
+    // The float poses are the double ones rounded (solve.hpp), in the same order unless
+    // rounding dropped one: then each takes the flags of the nearest double pose.
+    for (int k = 0; flags && k < out.count; ++k) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < w.count; ++j) {
+        double dist = 0;
+        for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - wide[j].t[r]);
+        if (dist < best) best = dist, (*flags)[k] = wide_flags[j];
+      }
+    }
+    return out;
+  } else {
+    return detail::solve_certified_wide(bearings_in_cam, points_in_world, cam_from_world, flags, tangent);
+  }
+}
+
+}  // namespace p3p

@@ -1,0 +1,142 @@
+"""Certified counts (p3p.certify, certify_batch, solve(certify=True)) against the exact oracle."""
+
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+import pytest
+
+import p3p
+from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
+
+DELTAS = [0.0, 1e-9, 1e-3]
+
+
+def _exact(b, X):
+    try:
+        return p3p.exact_pose_count(b, X)
+    except ValueError:
+        return None
+
+
+@pytest.mark.parametrize("layout", ["random", *DEGENERATE_LAYOUTS])
+@pytest.mark.parametrize("delta", DELTAS)
+def test_a_certified_count_is_the_exact_count(layout, delta):
+    if layout == "random" and delta:
+        pytest.skip("random scenes have no delta")
+    rng = np.random.default_rng(zlib.crc32(f"{layout} {delta}".encode()))
+    for _ in range(25):
+        sc = random_scene(rng) if layout == "random" else degenerate_scene(rng, layout, delta)
+        c = p3p.certify(sc.bearings, sc.points)
+        if not c.critical:
+            assert c.count == _exact(sc.bearings, sc.points), (layout, delta, sc)
+        exact = p3p.certify(sc.bearings, sc.points, exact_fallback=True)
+        assert exact.count == _exact(sc.bearings, sc.points)
+        assert exact.exact == c.critical
+
+
+def test_random_scenes_are_certified():
+    rng = np.random.default_rng(1)
+    B, X = [], []
+    for fov in (60.0, 120.0):
+        for _ in range(3000):
+            sc = random_scene(rng, fov_deg=fov)
+            B.append(sc.bearings)
+            X.append(sc.points)
+    out = p3p.certify_batch(np.array(B), np.array(X))
+    assert (out.counts >= 0).mean() >= 0.999
+    assert set(np.unique(out.reasons[out.counts < 0])) <= {int(r) for r in p3p.Critical}
+
+
+def test_batch_rows_equal_single_calls_and_fallback_fills_critical_rows():
+    rng = np.random.default_rng(2)
+    scenes = [degenerate_scene(rng, "danger_cylinder", d) for d in (0.0, 1e-9, 1e-3) for _ in range(6)]
+    scenes += [random_scene(rng) for _ in range(12)]
+    B = np.array([s.bearings for s in scenes])
+    X = np.array([s.points for s in scenes])
+    out = p3p.certify_batch(B, X)
+    for i, s in enumerate(scenes):
+        c = p3p.certify(s.bearings, s.points)
+        assert out.counts[i] == (-1 if c.critical else c.count)
+        assert p3p.Critical(out.reasons[i]).label == c.reason
+    assert (out.counts < 0).any()
+    full = p3p.certify_batch(B, X, exact_fallback=True)
+    assert (full.exact == (out.counts < 0)).all()
+    assert [int(n) for n in full.counts] == [_exact(s.bearings, s.points) for s in scenes]
+    one_thread = p3p.certify_batch(B, X, threads=1)
+    assert (one_thread.counts == out.counts).all()
+
+
+def test_batch_row_problems_are_statuses_and_float32_is_float64():
+    X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])
+    B = np.array([X, X, X])
+    P = np.array([X, X, [[0.0, 0, 4], [1, 0, 5], [2, 0, 6]]])
+    B[1, 0] = np.nan
+    out = p3p.certify_batch(B, P)
+    assert out.counts.tolist() == [2, -1, -1]
+    assert out.status.tolist() == [p3p.Status.OK, p3p.Status.NON_FINITE_BEARING, p3p.Status.COLLINEAR_POINTS]
+    assert out.reasons[1] == p3p.Critical.INVALID_INPUT
+    f32 = p3p.certify_batch(X[None].astype(np.float32), X[None].astype(np.float32))
+    assert f32.counts.tolist() == [2]
+
+
+def test_invalid_input_raises_like_solve():
+    X = np.array([[0.0, 0, 4], [1, 0, 5], [2, 0, 6]])
+    with pytest.raises(ValueError, match="collinear"):
+        p3p.certify(X, X)
+    with pytest.raises(ValueError, match="shape"):
+        p3p.certify(X[:2], X[:2])
+
+
+def test_solve_with_certify_returns_poses_and_certificate():
+    X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])
+    res = p3p.solve(X, X, certify=True)
+    assert isinstance(res, p3p.CertifiedSolve)
+    assert res.certificate == p3p.Certificate(2, False, "certified", False)
+    assert len(res.poses) == 2 and not any(P.boundary or P.near_double for P in res.poses)
+    plain = p3p.solve(X, X)
+    assert all(not P.boundary and not P.near_double for P in plain)
+
+
+def _bearings_from(points, centre):
+    return points - centre
+
+
+def test_an_exact_double_root_is_critical_and_flagged():
+    # Integer danger cylinder: camera over a point of the circumcircle x^2 + y^2 = 25.
+    X = np.array([[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]])
+    b = _bearings_from(X, np.array([3.0, -4, 7]))
+    c = p3p.certify(b, X)
+    assert c.critical and c.reason == "near_double"
+    res = p3p.solve(b, X, certify=True)
+    assert any(P.near_double for P in res.poses)
+    assert p3p.certify(b, X, exact_fallback=True) == p3p.Certificate(_exact(b, X), False, "exact", True)
+
+
+@pytest.mark.parametrize("row, reason", [(0, "depth_near_zero"), (2, "near_infinity")])
+def test_a_camera_at_a_world_point_is_critical(row, reason):
+    # The depth of A (x = 0) or of C (x, y -> infinity) is 0; the camera's bearing of that
+    # point is then any direction: here one from a camera a little off it.
+    X = np.array([[0.1, 0.2, 0.0], [1, 0.1, 4], [-0.3, 1, 5]])
+    b = _bearings_from(X, X[row])
+    b[row] = X[row] - (X[row] + [0.05, -0.02, -1.0])
+    c = p3p.certify(b, X)
+    assert c.critical and c.reason == reason
+    # Either side of the boundary, by one rounding step of the camera: certified counts are
+    # exact, the rest are critical for that reason.
+    for step in (-1, 1):
+        centre = X[row] + step * np.spacing(1.0) * np.array([0.05, -0.02, 1.0])
+        bb = _bearings_from(X, centre)
+        bb[row] = b[row]
+        cc = p3p.certify(bb, X)
+        assert cc.reason in ("certified", reason, "near_double")
+        if not cc.critical:
+            assert cc.count == _exact(bb, X)
+
+
+def test_scale_does_not_change_the_certificate():
+    X = np.array([[0.1, 0.2, 4.0], [1, 0.1, 4], [-0.3, 1, 5]])
+    ref = p3p.certify(X, X)
+    for s in (1e-250, 1e-20, 1e20, 1e250):
+        assert p3p.certify(X / s, X * s) == ref
