@@ -7,7 +7,8 @@
 1. C++: builds bench/solve_bench.cpp with g++ -O3 -std=c++17 (no -march=native), times
    10^5 random problems (60 degree field of view, depths uniform in [1, 10], random
    rotation, translation uniform in [-5, 5]^3), median of 10 repetitions, and counts
-   instructions per solve with callgrind when valgrind is installed.
+   instructions per solve with callgrind when valgrind is installed; the same for
+   p3p::certify (count only) and p3p::solve_certified (poses and certificate).
 2. Python: solve_batch throughput on N = 10^6; per-call p3p.solve, poselib.p3p and
    cv2.solveP3P on the same scenes (the latter two only if installed: the test extra,
    or ".[compare]" alone, installs them; they are comparison targets, never dependencies).
@@ -58,12 +59,14 @@ def cpp_speed(problems: int, reps: int) -> dict:
         ["g++", "-O3", "-std=c++17", f"-I{ROOT / 'include'}", str(ROOT / "bench" / "solve_bench.cpp"), "-o", str(exe)],
         check=True,
     )
-    out = json.loads(subprocess.run([str(exe), str(problems), str(reps)], capture_output=True, text=True, check=True).stdout)
-    if shutil.which("valgrind"):
+    def timed(mode: str) -> dict:
+        return json.loads(subprocess.run([str(exe), str(problems), str(reps), mode], capture_output=True, text=True, check=True).stdout)
+
+    def instructions(mode: str) -> float:
         n = 20_000
-        cg = exe.parent / "callgrind.out"
+        cg = exe.parent / f"callgrind.{mode}.out"
         subprocess.run(
-            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", "--toggle-collect=*solve_one*", str(exe), str(n), "1"],
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", f"--toggle-collect=*{mode}_one*", str(exe), str(n), "1", mode],
             capture_output=True,
             check=True,
         )
@@ -71,7 +74,19 @@ def cpp_speed(problems: int, reps: int) -> dict:
         for line in cg.read_text().splitlines():
             if line.startswith("summary:") or line.startswith("totals:"):
                 total = int(line.split()[1])
-        out["instructions_per_solve"] = total / n
+        return total / n
+
+    # Each mode in its own process run on the same scenes, solve timed before and after the
+    # others (the machine's drift shows as their difference): solve, certify (the count
+    # alone), solve_certified (poses and certificate).
+    out = timed("solve")
+    out["certify_ns_per_solve"] = timed("certify")["ns_per_solve"]
+    out["solve_certified_ns_per_solve"] = timed("solve_certified")["ns_per_solve"]
+    out["solve_again_ns_per_solve"] = timed("solve")["ns_per_solve"]
+    if shutil.which("valgrind"):
+        out["instructions_per_solve"] = instructions("solve")
+        out["certify_instructions_per_solve"] = instructions("certify")
+        out["solve_certified_instructions_per_solve"] = instructions("solve_certified")
     return out
 
 
@@ -219,6 +234,10 @@ def main() -> None:
             [
                 ["C++ ns per solve", f"{speed['ns_per_solve']:.1f}", "see the side-by-side section", "—"],
                 ["C++ instructions per solve", f"{speed.get('instructions_per_solve', float('nan')):,.0f}", "see the side-by-side section", "—"],
+                ["C++ certify (count only): ns, instructions",
+                 f"{speed['certify_ns_per_solve']:.1f}, {speed.get('certify_instructions_per_solve', float('nan')):,.0f}", "—", "—"],
+                ["C++ solve_certified (poses + certificate): ns, instructions",
+                 f"{speed['solve_certified_ns_per_solve']:.1f}, {speed.get('solve_certified_instructions_per_solve', float('nan')):,.0f}", "—", "—"],
                 ["Python, per call (same scenes, one run)", *per_call],
                 [f"Python batch, N = {py['solve_batch_n']:,}, {py['threads']} cores",
                  f"{py['solve_batch_per_s'] / 1e6:.2f} M solves/s (`p3p.solve_batch`)", "—", "—"],

@@ -103,83 +103,120 @@ struct Certificate {
 
 namespace detail {
 
-// A box about u holding exactly one solution of F (when verified).
+// A box holding exactly one common point of the two conics (when verified), in the chart
+// of P^2 where the candidate's largest coordinate is 1: the point is z (z[chart] = 1) and
+// the box z +- radius in the two other coordinates.
 // (No default member values: Verified holds four, set only as they are found.)
 template <class T>
 struct Enclosure {
   bool verified;
-  Vec3<T> u;
+  int chart;      // the coordinate fixed to 1
+  Vec3<T> z;
   T radius;
   int sign;       // 1: all depths of one sign (physical), 0: mixed signs, -1: undecided
   int zero_axis;  // the row whose depth the box does not decide (sign == -1)
-  T residual;     // max |F(u)| as computed
-  Vec3<T> refined_u;  // (certify_pencil<true>, physical boxes) u after Newton steps, for the pose
-  T refined_err;      // its max |F| as computed
+  Vec3<T> refined_u;  // (certify_pencil<true>, physical boxes) scaled depths after Newton steps
+  T refined_err;      // their max |distance residual| as computed
 };
 
-// The existence and uniqueness test of step 2 (the contract comment), on scaled depths u.
+// The existence and uniqueness test of step 2 (the contract comment) for the candidate L.
 template <class T>
-P3P_INLINE Enclosure<T> enclose_solution(const Pencil<T>& P, const Vec3<T>& u) {
+P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   using std::fabs;
   constexpr T eps = std::numeric_limits<T>::epsilon();
   constexpr T up = T(1) + T(16) * eps;  // the bounds' own rounding
   Enclosure<T> e;
   e.verified = false;
-  e.u = u;
-  e.radius = T(0);
   e.sign = -1;
   e.zero_axis = -1;
-  const Vec3<T> s = squared_distances(P, u);
-  const Vec3<T> r = {s.x - P.d12, s.y - P.d13, s.z - P.d23};
-  e.residual = max_abs3(r);
-  const T m = max_abs3(u);
-  const HalfJacobian<T> H = half_jacobian(P, u);
-  // W = adj(H) (H = [al be 0; ga 0 de; 0 ep ze]); det H = -(t1 + t2).
-  // |W| (max row sum of adj H) <= 3 h^2, h the largest |entry| of H: each entry of W is a
-  // product of two of H's (a bound within a small factor of the row sums, at a third of
-  // their cost).
-  const T h = std::max(std::max(std::max(fabs(H.al), fabs(H.be)), std::max(fabs(H.ga), fabs(H.de))), std::max(fabs(H.ep), fabs(H.ze)));
-  const T wn = up * T(3) * h * h;
-  const T t1 = H.al * H.de * H.ep, t2 = H.be * H.ga * H.ze;
-  const T det = fabs(t1 + t2);
-  // |(-det) I - W H*| <= |det error| + |W| (u |H| + |H* - H|), |H| <= 4 |u|_max (1 + 14u).
-  const T kappa = up * (T(1.5) * eps * (fabs(t1) + fabs(t2)) + T(18) * eps * wn * m);
-  // |W F*(u)| <= |W| (|r| + 16 eps (1 + |u|^2)), halved (Y = W / (2 det)).
-  const T eta = up * T(0.5) * wn * (e.residual + T(16) * eps * (T(1) + dot(u, u)));
+  e.radius = T(0);
+  const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
+  const int k = a0 >= a1 ? (a0 >= a2 ? 0 : 2) : (a1 >= a2 ? 1 : 2);
+  // z = L / L_k with z_k = 1 (|z_i|, |z_j| <= 1: a smaller magnitude over a larger), and its
+  // free coordinates i < j written out per chart (runtime indexing costs here).
+  const T inv = T(1) / (k == 0 ? L.x : (k == 1 ? L.y : L.z));
+  Vec3<T> z;
+  if (k == 0) {
+    z = {T(1), inv * L.y, inv * L.z};
+  } else if (k == 1) {
+    z = {inv * L.x, T(1), inv * L.z};
+  } else {
+    z = {inv * L.x, inv * L.y, T(1)};
+  }
+  e.chart = k;
+  e.z = z;
+  const Vec3<T> v1 = D1_times(P, z), v2 = D2_times(P, z);
+  const T F1 = dot(v1, z), F2 = dot(v2, z);
+  const T v1i = k == 0 ? v1.y : v1.x, v1j = k == 2 ? v1.y : v1.z;
+  const T v2i = k == 0 ? v2.y : v2.x, v2j = k == 2 ? v2.y : v2.z;
+  const T zi = k == 0 ? z.y : z.x, zj = k == 2 ? z.y : z.z;
+  const int i = k == 0 ? 1 : 0, j = k == 2 ? 1 : 2;  // their indices
+  // V = [v1_i v1_j; v2_i v2_j] (the Jacobian is 2V), adj V exact, det V = t1 - t2.
+  const T t1 = v1i * v2j, t2 = v1j * v2i;
+  const T det = fabs(t1 - t2);
+  const T adj = std::max(fabs(v2j) + fabs(v1j), fabs(v2i) + fabs(v1i));
+  // |det_fl I - adj(V) V*| <= |det error| + |adj| |V* - V|: 2u (|t1| + |t2|) + 72 eps |adj|.
+  const T kappa = up * (eps * (fabs(t1) + fabs(t2)) + T(72) * eps * adj);
+  // |adj(V) F*(z)| / 2 <= |adj| (|F| + E_F) / 2, E_F = 128 eps.
+  const T eta = up * T(0.5) * adj * (std::max(fabs(F1), fabs(F2)) + T(128) * eps);
   const T gap = (det - kappa) * (T(1) - T(4) * eps);
-  if (!(gap > T(0) && T(16) * wn * eta * up < gap * gap * (T(1) - T(4) * eps))) return e;
+  if (!(gap > T(0) && T(16) * adj * eta * up < gap * gap * (T(1) - T(4) * eps))) return e;
   const T rho = up * T(2) * eta / gap;
-  if (!(rho == rho) || !(m < std::numeric_limits<T>::max())) return e;
+  if (!(rho < T(1))) return e;  // (NaN fails too)
   e.verified = true;
   e.radius = rho;
-  const bool pos[3] = {u.x > rho, u.y > rho, u.z > rho};
-  const bool neg[3] = {u.x < -rho, u.y < -rho, u.z < -rho};
-  const bool any_pos = pos[0] || pos[1] || pos[2], any_neg = neg[0] || neg[1] || neg[2];
-  if (any_pos && any_neg) {
-    e.sign = 0;
-  } else if ((pos[0] && pos[1] && pos[2]) || (neg[0] && neg[1] && neg[2])) {
+  if (zi < -rho || zj < -rho) {
+    e.sign = 0;  // a depth of the other sign than the chart's
+  } else if (zi > rho && zj > rho) {
     e.sign = 1;
   } else {
-    e.sign = -1;
-    for (int i = 0; i < 3; ++i)
-      if (!pos[i] && !neg[i]) e.zero_axis = e.zero_axis < 0 ? i : e.zero_axis;
+    e.zero_axis = zi > rho ? j : i;
   }
   return e;
 }
 
-// Whether two boxes are certainly apart, as boxes and as each other's negative (a solution
-// and its negative are the same base point).
+// [lo, hi] widened outward by the rounding of its computation (a few operations).
+template <class T>
+struct Interval {
+  T lo, hi;
+};
+template <class T>
+P3P_INLINE Interval<T> around(T centre, T radius) {
+  constexpr T w = std::numeric_limits<T>::epsilon() * T(4);
+  const T r = radius + w * std::fabs(centre);
+  return {centre - r, centre + r};
+}
+template <class T>
+P3P_INLINE bool disjoint(const Interval<T>& a, const Interval<T>& b) {
+  return a.hi < b.lo || b.hi < a.lo;
+}
+
+// Whether two verified boxes certainly hold different points of P^2. In one chart: apart
+// in a free coordinate. In charts ka != kb: the same point would have a_kb * b_ka = 1 (a is
+// b scaled by 1 / b_ka), so a product interval without 1 separates them; else b is mapped
+// into a's chart (its coordinate ka, near +-1 then, divides) and compared there.
+template <class T>
+P3P_INLINE bool apart_across_charts(const Enclosure<T>& a, const Enclosure<T>& b) {
+  constexpr T w = std::numeric_limits<T>::epsilon() * T(8);
+  const int ka = a.chart, kb = b.chart, c = 3 - ka - kb;
+  const Interval<T> ia = around(a.z[kb], a.radius), ib = around(b.z[ka], b.radius);
+  const T p[4] = {ia.lo * ib.lo, ia.lo * ib.hi, ia.hi * ib.lo, ia.hi * ib.hi};
+  const T plo = std::min(std::min(p[0], p[1]), std::min(p[2], p[3])), phi = std::max(std::max(p[0], p[1]), std::max(p[2], p[3]));
+  if (phi * (T(1) + w) < T(1) || plo * (T(1) - w) > T(1)) return true;
+  if (!(ib.lo > T(0) || ib.hi < T(0))) return false;
+  const Interval<T> nc = around(b.z[c], b.radius);
+  const T q[4] = {nc.lo / ib.lo, nc.lo / ib.hi, nc.hi / ib.lo, nc.hi / ib.hi};
+  const T qlo = std::min(std::min(q[0], q[1]), std::min(q[2], q[3])), qhi = std::max(std::max(q[0], q[1]), std::max(q[2], q[3]));
+  const Interval<T> mapped{qlo - w * std::fabs(qlo), qhi + w * std::fabs(qhi)};
+  return disjoint(around(a.z[c], a.radius), mapped);
+}
+
 template <class T>
 P3P_INLINE bool apart(const Enclosure<T>& a, const Enclosure<T>& b) {
-  using std::fabs;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
-  const T reach = (a.radius + b.radius) * (T(1) + T(4) * eps);
-  bool same = false, opposite = false;
-  for (int i = 0; i < 3; ++i) {
-    same = same || fabs(a.u[i] - b.u[i]) * (T(1) - T(2) * eps) > reach;
-    opposite = opposite || fabs(a.u[i] + b.u[i]) * (T(1) - T(2) * eps) > reach;
-  }
-  return same && opposite;
+  if (a.chart != b.chart) return apart_across_charts(a, b);
+  const int i = a.chart == 0 ? 1 : 0, j = a.chart == 2 ? 1 : 2;
+  return disjoint(around(a.z[i], a.radius), around(b.z[i], b.radius)) ||
+         disjoint(around(a.z[j], a.radius), around(b.z[j], b.radius));
 }
 
 // The discriminant of the binary cubic c3 g^3 + c2 g^2 h + c1 g h^2 + c0 h^3 (a, b, c, d),
@@ -189,7 +226,7 @@ P3P_INLINE bool apart(const Enclosure<T>& a, const Enclosure<T>& b) {
 // theorem |Delta* - Delta| <= delta_c sum_k max |d_k Delta| over the box, and each gradient
 // entry moves by at most 228 C^2 delta_c there (the largest absolute row sum of Delta's
 // Hessian coefficients: 54 + 18 + 30 + 126); the gradient's own evaluation errs by at most
-// 6u 76 C^3 and Delta's by 8u 54 C^4 (absolute coefficient sums 76 and 54). The gradient
+// 6u 76 C^3 and Delta's by 10u 54 C^4 (absolute coefficient sums 76 and 54). The gradient
 // keeps the bound tight where the roots cluster (Delta and its gradient both small).
 // Returns +1 or -1 for a proved sign, 0 otherwise.
 template <class T>
@@ -197,15 +234,22 @@ P3P_INLINE int discriminant_sign(const Cubic<T>& c, T delta_c) {
   using std::fabs;
   constexpr T eps = std::numeric_limits<T>::epsilon();
   const T a = c.c3, b = c.c2, cc = c.c1, d = c.c0;
-  const T D = T(18) * a * b * cc * d - T(4) * b * b * b * d + b * b * cc * cc - T(4) * a * cc * cc * cc - T(27) * a * a * d * d;
+  // Shared products (each term of Delta at most 8 roundings deep with the sum).
+  const T bc = b * cc, ad = a * d, c2 = cc * cc, b2 = b * b;
+  const T D = bc * bc - T(4) * (a * (c2 * cc) + (b2 * b) * d) - T(27) * (ad * ad) + T(18) * (ad * bc);
+  const T C = std::max(std::max(fabs(a), fabs(b)), std::max(fabs(cc), fabs(d))) + delta_c;
+  const T C2 = C * C;
+  // First the bound without the gradient (every entry of which is at most 76 C^3 on the
+  // box): enough unless the roots cluster.
+  const T coarse = (T(1) + T(16) * eps) * (delta_c * T(4) * T(76) * C2 * C + T(5) * eps * T(54) * C2 * C2);
+  if (D > coarse) return 1;
+  if (D < -coarse) return -1;
   const T da = T(18) * b * cc * d - T(4) * cc * cc * cc - T(54) * a * d * d;
   const T db = T(18) * a * cc * d - T(12) * b * b * d + T(2) * b * cc * cc;
   const T dc = T(18) * a * b * d + T(2) * b * b * cc - T(12) * a * cc * cc;
   const T dd = T(18) * a * b * cc - T(4) * b * b * b - T(54) * a * a * d;
-  const T C = std::max(std::max(fabs(a), fabs(b)), std::max(fabs(cc), fabs(d))) + delta_c;
-  const T C2 = C * C;
   const T gradient = fabs(da) + fabs(db) + fabs(dc) + fabs(dd) + T(4) * (T(228) * C2 * delta_c + T(3) * eps * T(76) * C2 * C);
-  const T bound = (T(1) + T(16) * eps) * (delta_c * gradient + T(4) * eps * T(54) * C2 * C2);
+  const T bound = (T(1) + T(16) * eps) * (delta_c * gradient + T(5) * eps * T(54) * C2 * C2);
   if (D > bound) return 1;
   if (D < -bound) return -1;
   return 0;
@@ -300,11 +344,17 @@ P3P_COLD bool best_member(const Pencil<T>& P, const Cubic<T>& c, bool in_g, bool
 }
 
 // What step 1 and 2 found: the verified solutions (physical ones first is not required).
-// (At most two lines of two points each: four.)
+// (At most two lines of two points each: four. The boxes are left unset until found: a
+// union with an empty constructor, as their Vec3s would otherwise be zeroed.)
 template <class T>
 struct Verified {
-  Enclosure<T> box[4];
+  union Boxes {
+    Boxes() {}
+    Enclosure<T> box[4];
+  } storage;
   int n = 0;
+  Enclosure<T>& operator[](int k) { return storage.box[k]; }
+  const Enclosure<T>& operator[](int k) const { return storage.box[k]; }
 };
 
 // Steps 1-3 on a pencil in range (make_pencil of valid, normally scaled input). `refine`:
@@ -379,12 +429,11 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
           cert.reason = Critical::near_double;  // the two points of the line coincide at 0
           return cert;
         }
-        const Depths<T> d = scaled_to_distances(P, L);
-        Enclosure<T>& e = found.box[found.n];  // kept only if accepted (found.n + 1)
-        e = enclose_solution(P, d.u);
+        Enclosure<T>& e = found[found.n];  // kept only if accepted (found.n + 1)
+        e = enclose_point(P, L);
         if (refine && e.sign == 1) {
           // The pose wants the solution to working precision (the box is proved as it is).
-          const Depths<T> r = refined<false>(P, d, 2);
+          const Depths<T> r = refined<false>(P, scaled_to_distances(P, e.z), 2);
           e.refined_u = r.u;
           e.refined_err = r.err;
         }
@@ -397,7 +446,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
           return cert;
         }
         for (int k = 0; k < found.n; ++k) {
-          if (!apart(found.box[k], e)) {
+          if (!apart(found[k], e)) {
             cert.reason = Critical::near_double;
             return cert;
           }
@@ -426,7 +475,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
     return cert;
   }
   cert.count = 0;
-  for (int k = 0; k < found.n; ++k) cert.count += found.box[k].sign == 1;
+  for (int k = 0; k < found.n; ++k) cert.count += found[k].sign == 1;
   cert.reason = Critical::none;
   return cert;
 }
@@ -462,7 +511,7 @@ P3P_COLD Certificate certify_rescaled(const std::array<Vec3<T>, 3>& bearings, co
     cert.reason = Critical::near_circumcircle;
     return cert;
   }
-  P = make_pencil<T, for_poses>(N.bearings, N.points);
+  fill_pencil<T, for_poses>(P, N.bearings, N.points);
   if (!pencil_in_range(N.bearings, P)) {
     cert.reason = Critical::unverified;
     return cert;
@@ -475,7 +524,7 @@ P3P_COLD Certificate certify_rescaled(const std::array<Vec3<T>, 3>& bearings, co
 template <bool for_poses, class T>
 P3P_INLINE Certificate certify_with(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                                     Verified<T>& found, Pencil<T>& P, bool& rescaled) {
-  P = make_pencil<T, for_poses>(bearings, points);
+  fill_pencil<T, for_poses>(P, bearings, points);
   rescaled = !pencil_in_range(bearings, P);
   if (!rescaled) {
     Certificate cert = certify_pencil<for_poses>(P, found);
@@ -535,7 +584,7 @@ PoseFlags flags_of_pose(const Pencil<T>& P, const Pose<T>& pose, const std::arra
   const Vec3<T> s = squared_distances(P, u);
   Depths<T> d{u, {s.x - P.d12, s.y - P.d13, s.z - P.d23}, T(1) + dot(u, u), T(0)};
   d.err = max_abs3(d.r);
-  const Enclosure<T> e = enclose_solution(P, refined<true>(P, d, 2).u);
+  const Enclosure<T> e = enclose_point(P, refined<true>(P, d, 2).u);
   f.near_double = !e.verified;
   f.boundary = e.verified && e.sign < 0;
   return f;
@@ -563,7 +612,7 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
     bool all = true;
     int n = 0;
     for (int k = 0; k < found.n && all; ++k) {
-      const Enclosure<T>& e = found.box[k];
+      const Enclosure<T>& e = found[k];
       if (e.sign != 1) continue;
       const Vec3<T> u = e.refined_u.x > T(0) ? e.refined_u : T(-1) * e.refined_u;
       const T u_min = std::min(u.x, std::min(u.y, u.z)), u_max = std::max(u.x, std::max(u.y, u.z));

@@ -74,11 +74,12 @@ struct Pencil {
   Vec3<T> world_inverse[3];
 };
 
-// with_pose = false leaves world_inverse unset (certify.hpp needs no pose).
+// fill_pencil writes P in place (a Pencil is 40 numbers: returning one into an existing
+// variable costs a copy); with_pose = false leaves world_inverse unset (certify.hpp needs
+// no pose).
 template <class T, bool with_pose = true>
-P3P_INLINE Pencil<T> make_pencil(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+P3P_INLINE void fill_pencil(Pencil<T>& P, const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
   using std::sqrt;
-  Pencil<T> P;
   for (int i = 0; i < 3; ++i) {
     P.x[i] = (T(1) / sqrt(dot(bearings[i], bearings[i]))) * bearings[i];
   }
@@ -106,6 +107,12 @@ P3P_INLINE Pencil<T> make_pencil(const std::array<Vec3<T>, 3>& bearings, const s
     P.world_inverse[1] = inn * cross(normal, e01);
     P.world_inverse[2] = inn * normal;
   }
+}
+
+template <class T>
+P3P_INLINE Pencil<T> make_pencil(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+  Pencil<T> P;
+  fill_pencil(P, bearings, points);
   return P;
 }
 
