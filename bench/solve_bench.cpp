@@ -2,7 +2,7 @@
 // [1, 10], random rotation, translation uniform in [-5, 5]^3), inputs generated before
 // timing. Prints one JSON object: ns_per_solve (median of repetitions), solutions_per_problem.
 // Built and run by bench/solve_bench.py (which adds callgrind instruction counts).
-#include <p3p/certify.hpp>
+#include <p3p/solve_certified.hpp>
 #include <p3p/solve.hpp>
 
 #include <cstring>

@@ -10,11 +10,7 @@
 // Status (input.hpp): a certificate is given only for valid input. No threshold is tuned:
 // every comparison is of a computed value against a proved bound on its error, so a
 // certified count is never wrong (tests/cpp/test_certify.cpp, bench/certify_bench.py).
-//   CertifiedSolutions p3p::solve_certified(bearings_in_cam, points_in_world, poses, flags)
-// is solve() (solve.hpp) with the certificate of the same computation: on a certified
-// instance the poses are the verified solutions; on a critical one they are solve()'s, and
-// each pose is flagged `boundary` (a depth within its error bound of 0) or `near_double`
-// (no unique solution could be proved near it: another solution is within its error).
+// solve_certified.hpp gives the poses with the certificate of the same computation.
 //
 // Method (derived for p3p; Krawczyk 1969 / Moore 1977 for the existence test). Scaled depths
 // u (pencil.hpp: unit bearings x_i, squared distances d_ij over `scale`) solve the square
@@ -64,8 +60,8 @@
 #include "p3p/circumcircle.hpp"
 #include "p3p/input.hpp"
 #include "p3p/pencil.hpp"
+#include "p3p/invariant.hpp"
 #include "p3p/roots.hpp"
-#include "p3p/solve.hpp"
 
 namespace p3p {
 
@@ -495,6 +491,28 @@ P3P_INLINE bool pencil_in_range(const std::array<Vec3<T>, 3>& bearings, const Pe
   return smallest >= safe_min && P.scale <= huge && P.normal_sq >= safe_min;
 }
 
+// Whether the input is certainly one that input_status (input.hpp) accepts, from what the
+// pencil holds: bearings not all parallel (a cosine clear of +-1), points not coincident
+// (each squared side above 64 eps^2 times a bound on the squared coordinates: a max-norm
+// difference above 4 eps of the coordinates, input_status's test, with a factor 2 to
+// spare) and not collinear (the sine at A above 4e-14, twice input_status's bound beyond
+// rounding). Anything else takes input_status itself (certify_rescaled), so certify and
+// solve judge every input alike.
+template <class T>
+P3P_INLINE bool clearly_valid(const std::array<Vec3<T>, 3>& points, const Pencil<T>& P) {
+  using std::fabs;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  constexpr T not_parallel = T(1) - T(1024) * eps;
+  if (!(fabs(P.b12) < not_parallel || fabs(P.b13) < not_parallel || fabs(P.b23) < not_parallel)) return false;
+  // Every coordinate is within |X_A| + |X_i - X_A| of 0: its square below 2 (|X_A|^2 + scale).
+  const T m0 = max_abs3(points[0]);
+  const T coincident = T(128) * eps * eps * (m0 * m0 + P.scale);
+  const T a23 = P.d23 * P.scale;
+  constexpr T sine = T(4e-14);
+  return P.a12 > coincident && P.a13 > coincident && a23 > coincident * (T(1) + T(8) * eps) &&
+         P.normal_sq > sine * sine * P.a12 * P.a13;
+}
+
 template <bool for_poses, class T>
 P3P_COLD Certificate certify_rescaled(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                                       Verified<T>& found, Pencil<T>& P) {
@@ -525,7 +543,7 @@ template <bool for_poses, class T>
 P3P_INLINE Certificate certify_with(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                                     Verified<T>& found, Pencil<T>& P, bool& rescaled) {
   fill_pencil<T, for_poses>(P, bearings, points);
-  rescaled = !pencil_in_range(bearings, P);
+  rescaled = !(pencil_in_range(bearings, P) && clearly_valid(points, P));
   if (!rescaled) {
     Certificate cert = certify_pencil<for_poses>(P, found);
     if (cert.certified() || cert.reason != Critical::unverified) return cert;
@@ -556,126 +574,33 @@ inline Certificate certify(const std::array<Vec3<T>, 3>& bearings_in_cam, const 
   }
 }
 
-// Per pose of solve_certified: whether its error bound reaches a depth of 0 or another
-// solution. Both false on a certified instance.
-struct PoseFlags {
-  bool boundary = false;
-  bool near_double = false;
-};
-
-struct CertifiedSolutions {
-  int count = 0;                  // poses written
-  Status status = Status::no_solution;
-  Certificate certificate;
-};
-
 namespace detail {
 
-// The flags of one pose of the (possibly rescaled) instance whose pencil is P: its scaled
-// depths (norms of its camera points, the points scaled by point_scale), refined and
-// enclosed as in step 2.
+// The poses of the physical boxes of a certificate computed with certify_pencil<true> on the
+// pencil P (built with its pose part) of the instance with world points `points`, as in the
+// lean path (generic.hpp): the rotation certified by the residual, else (a depth far below
+// the largest, or a far camera whose residual is above that bound) the invariant's full
+// check. Returns their number, or -1 if one fails (the caller then keeps another solver's
+// poses).
 template <class T>
-PoseFlags flags_of_pose(const Pencil<T>& P, const Pose<T>& pose, const std::array<Vec3<T>, 3>& points, T point_scale) {
-  using std::sqrt;
-  PoseFlags f;
-  const T unit = point_scale / sqrt(P.scale);
-  Vec3<T> u;
-  for (int i = 0; i < 3; ++i) u[i] = norm(pose.cam_from_world(points[i])) * unit;
-  const Vec3<T> s = squared_distances(P, u);
-  Depths<T> d{u, {s.x - P.d12, s.y - P.d13, s.z - P.d23}, T(1) + dot(u, u), T(0)};
-  d.err = max_abs3(d.r);
-  const Enclosure<T> e = enclose_point(P, refined<true>(P, d, 2).u);
-  f.near_double = !e.verified;
-  f.boundary = e.verified && e.sign < 0;
-  return f;
-}
-
-// solve_certified for T = double or long double (float is widened to double).
-template <class T>
-CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                                        std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags,
-                                        std::array<bool, 4>* tangent) {
-  CertifiedSolutions out;
-  Verified<T> found;
-  Pencil<T> P;
-  bool rescaled = false;
-  out.certificate = certify_with<true>(bearings, points, found, P, rescaled);
-  if (out.certificate.status != Status::ok) {
-    out.status = out.certificate.status;
-    return out;
+int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::array<Vec3<T>, 3>& bearings,
+                   const std::array<Vec3<T>, 3>& points, std::array<Pose<T>, 4>& cam_from_world) {
+  const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
+  int n = 0;
+  for (int k = 0; k < found.n; ++k) {
+    const Enclosure<T>& e = found[k];
+    if (e.sign != 1) continue;
+    const Vec3<T> u = e.refined_u.x > T(0) ? e.refined_u : T(-1) * e.refined_u;
+    const T u_min = std::min(u.x, std::min(u.y, u.z)), u_max = std::max(u.x, std::max(u.y, u.z));
+    const bool cheap = e.refined_err + rounding_floor(T(1) + dot(u, u)) <= rotation_residual && u_min >= T(1e-3) * u_max;
+    const bool ok = u_min > T(0) && pose_from_depths(P, u, points[0], cam_from_world[n]) &&
+                    (cheap || satisfies_pose_invariant(cam_from_world[n], bearings, points));
+    if (!ok) return -1;
+    ++n;
   }
-  if (out.certificate.certified() && !rescaled) {
-    // The verified physical solutions become poses as in the lean path (generic.hpp): the
-    // rotation certified by the residual, and the invariant's full check for a depth far
-    // below the largest; a pose failing either is left to the complete solver.
-    const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
-    bool all = true;
-    int n = 0;
-    for (int k = 0; k < found.n && all; ++k) {
-      const Enclosure<T>& e = found[k];
-      if (e.sign != 1) continue;
-      const Vec3<T> u = e.refined_u.x > T(0) ? e.refined_u : T(-1) * e.refined_u;
-      const T u_min = std::min(u.x, std::min(u.y, u.z)), u_max = std::max(u.x, std::max(u.y, u.z));
-      all = u_min > T(0) && e.refined_err + rounding_floor(T(1) + dot(u, u)) <= rotation_residual &&
-            pose_from_depths(P, u, points[0], cam_from_world[n]) &&
-            (u_min >= T(1e-3) * u_max || satisfies_pose_invariant(cam_from_world[n], bearings, points));
-      ++n;
-    }
-    if (all && n == out.certificate.count) {
-      out.count = n;
-      out.status = n > 0 ? Status::ok : Status::no_solution;
-      return out;
-    }
-  }
-  const Solutions s = solve_checked(bearings, points, cam_from_world, tangent);
-  out.count = s.count;
-  out.status = s.status;
-  if (!out.certificate.certified() && flags) {
-    // The pencil is the rescaled instance's when the input was rescaled: depths scale with
-    // the points, by 2^-exponent.
-    const T point_scale = rescaled ? std::ldexp(T(1), -normalized_instance(bearings, points).exponent) : T(1);
-    for (int k = 0; k < out.count; ++k) (*flags)[k] = flags_of_pose(P, cam_from_world[k], points, point_scale);
-  }
-  return out;
+  return n;
 }
 
 }  // namespace detail
-
-// solve() and certify() in one computation (the contract comment). `flags` and `tangent`
-// may be null. float input is certified and solved in double, the poses rounded once
-// (solve.hpp), and flagged from the double poses.
-template <class T>
-inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings_in_cam,
-                                          const std::array<Vec3<T>, 3>& points_in_world,
-                                          std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags = nullptr,
-                                          std::array<bool, 4>* tangent = nullptr) {
-  static_assert(std::is_floating_point<T>::value, "p3p::solve_certified takes float, double or long double input");
-  if (flags) flags->fill(PoseFlags{});
-  if (tangent) tangent->fill(false);
-  if constexpr (std::is_same<T, float>::value) {
-    CertifiedSolutions out;
-    const auto b = detail::widened_rows(bearings_in_cam), X = detail::widened_rows(points_in_world);
-    std::array<Pose<double>, 4> wide;
-    std::array<PoseFlags, 4> wide_flags;
-    const CertifiedSolutions w = detail::solve_certified_wide(b, X, wide, &wide_flags, nullptr);
-    out.certificate = w.certificate;
-    const Solutions s = solve_checked(bearings_in_cam, points_in_world, cam_from_world, tangent);
-    out.count = s.count;
-    out.status = s.status;
-    // The float poses are the double ones rounded (solve.hpp), in the same order unless
-    // rounding dropped one: then each takes the flags of the nearest double pose.
-    for (int k = 0; flags && k < out.count; ++k) {
-      double best = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < w.count; ++j) {
-        double dist = 0;
-        for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - wide[j].t[r]);
-        if (dist < best) best = dist, (*flags)[k] = wide_flags[j];
-      }
-    }
-    return out;
-  } else {
-    return detail::solve_certified_wide(bearings_in_cam, points_in_world, cam_from_world, flags, tangent);
-  }
-}
 
 }  // namespace p3p

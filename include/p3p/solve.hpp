@@ -54,6 +54,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "p3p/certify.hpp"
 #include "p3p/circumcircle.hpp"
 #include "p3p/ddouble.hpp"
 #include "p3p/generic.hpp"
@@ -576,6 +577,20 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     passes[k] = satisfies_pose_invariant(pose_of_given(N, poses[k]), bearings, points);
     all_pass = all_pass && passes[k];
   }
+  // The certificate of the instance (certify.hpp): a complete solver that finds fewer
+  // poses than it proves has lost a solution to rounding (a far camera with nearly parallel
+  // bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings), and is rerun in
+  // double-double as for a pose that fails the invariant.
+  int certified = -1;
+  Pencil<T> P;
+  Verified<T> found;
+  if constexpr (std::is_floating_point<T>::value) {
+    fill_pencil(P, N.bearings, N.points);
+    if (pencil_in_range(N.bearings, P)) certified = certify_pencil<true>(P, found).count;
+    int passing = 0;
+    for (int k = 0; k < m; ++k) passing += passes[k];
+    all_pass = all_pass && passing >= certified;
+  }
   if constexpr (!std::is_same<T, ddouble>::value) {
     if (!all_pass) {
       // A pose the working precision could not make accurate enough (an ill-conditioned
@@ -593,6 +608,25 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
         }
         tan[k] = wide_tan[k];
         passes[k] = satisfies_pose_invariant(pose_of_given(N, poses[k]), bearings, points);
+      }
+    }
+  }
+  if constexpr (std::is_floating_point<T>::value) {
+    // Still fewer poses than the certificate proves: the certificate's verified
+    // solutions, refined and checked, are the poses.
+    int passing = 0;
+    for (int k = 0; k < m; ++k) passing += passes[k];
+    std::array<Pose<T>, 4> boxed;
+    if (certified > passing && poses_of_boxes(P, found, N.bearings, N.points, boxed) == certified) {
+      bool all = true;
+      for (int k = 0; k < certified; ++k) all = all && satisfies_pose_invariant(pose_of_given(N, boxed[k]), bearings, points);
+      if (all) {
+        for (int k = 0; k < certified; ++k) {
+          cam_from_world[k] = pose_of_given(N, boxed[k]);
+          if (tangent) (*tangent)[k] = false;
+        }
+        status = certified > 0 ? Status::ok : Status::no_solution;
+        return certified;
       }
     }
   }

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "p3p/certify.hpp"
+#include "p3p/solve_certified.hpp"
 #include "p3p/input.hpp"
 #include "p3p/params.hpp"
 #include "p3p/solve.hpp"

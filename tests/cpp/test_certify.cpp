@@ -1,7 +1,8 @@
-// p3p::certify and p3p::solve_certified against the complete solver, with certify.hpp as
-// the only include: on random scenes the certificate is given and equals the number of
-// poses; on constructed boundary cases (a camera at a world point, an exact double root of
-// the danger cylinder) it is refused with the right reason and the poses are flagged.
+// p3p::certify with certify.hpp as the only include: on scenes seen from a known camera the
+// certificate is given almost always and one of its verified physical boxes holds the true
+// pose's depths; float input is certified as its exact double value; invalid input gets
+// its status; a camera at a world point is critical with the reason of that point's row;
+// an exact double root (the danger cylinder) is critical; the scale changes nothing.
 #include <p3p/certify.hpp>
 
 #include "check.hpp"
@@ -18,24 +19,39 @@ using Rows = std::array<V, 3>;
 // Bearings of points seen from camera centre c (identity rotation).
 Rows bearings_from(const Rows& X, const V& c) { return {X[0] - c, X[1] - c, X[2] - c}; }
 
+// Whether a physical box of the certificate holds the depths |X_i - c| (in the box's chart:
+// the depths divided by the depth of the chart's row, within the radius plus rounding).
+bool true_depths_in_a_box(const Rows& b, const Rows& X, const V& c) {
+  p3p::detail::Pencil<double> P;
+  p3p::detail::fill_pencil<double, false>(P, b, X);
+  p3p::detail::Verified<double> found;
+  if (!p3p::detail::certify_pencil<false>(P, found).certified()) return true;  // nothing claimed
+  const V depth{p3p::norm(X[0] - c), p3p::norm(X[1] - c), p3p::norm(X[2] - c)};
+  for (int k = 0; k < found.n; ++k) {
+    const auto& e = found[k];
+    if (e.sign != 1) continue;
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) inside = inside && std::fabs(depth[i] / depth[e.chart] - e.z[i]) <= e.radius + 1e-12;
+    if (inside) return true;
+  }
+  return false;
+}
+
 void random_scenes() {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> uni(-3, 3);
   int certified = 0, n = 20000;
   for (int it = 0; it < n; ++it) {
     Rows X;
     for (auto& x : X) x = {gauss(rng), gauss(rng), gauss(rng) + 5};
-    const Rows b = bearings_from(X, {0, 0, 0});
-    const p3p::Certificate c = p3p::certify(b, X);
-    std::array<p3p::Pose<double>, 4> poses, certified_poses;
-    const int m = p3p::solve(b, X, poses);
-    std::array<p3p::PoseFlags, 4> flags;
-    const p3p::CertifiedSolutions s = p3p::solve_certified(b, X, certified_poses, &flags);
-    CHECK(s.certificate.count == c.count && s.certificate.reason == c.reason, "solve_certified's certificate is certify's");
-    if (!c.certified()) continue;
+    const V c{uni(rng), uni(rng), uni(rng) - 2};
+    const Rows b = bearings_from(X, c);
+    const p3p::Certificate cert = p3p::certify(b, X);
+    if (!cert.certified()) continue;
     ++certified;
-    CHECK(c.count == m && s.count == m, "certified %d, solve %d, solve_certified %d poses", c.count, m, s.count);
-    for (int k = 0; k < s.count; ++k) CHECK(!flags[k].boundary && !flags[k].near_double, "no flags on a certified instance");
+    CHECK(cert.count >= 1 && cert.count <= 4, "a real scene has 1 to 4 poses, certified %d", cert.count);
+    CHECK(true_depths_in_a_box(b, X, c), "the true pose is in a verified box (scene %d)", it);
   }
   CHECK(certified >= n * 999 / 1000, "certified %d of %d random scenes", certified, n);
   std::printf("random scenes: %d of %d certified\n", certified, n);
@@ -59,45 +75,28 @@ void invalid_input_has_a_status() {
   CHECK(p3p::certify(b, Y).status == p3p::Status::zero_bearing, "zero bearing");
 }
 
-// The camera at world point A: the true pose has the depth of A equal to 0, a solution on
-// the physical boundary (the bearing of A is then any direction; here that of a nearby
-// point).
+// The camera at world point `row`: that depth is 0 (the point's bearing is then any
+// direction; here that of a camera a little off it). Row A: x = 0; row C: x, y -> infinity.
 void camera_at_a_world_point() {
   const Rows X = {V{0.1, 0.2, 0.0}, V{1, 0.1, 4}, V{-0.3, 1, 5}};
-  const V c = X[0];
-  Rows b = bearings_from(X, c);
-  b[0] = {0.05, -0.02, 1};
-  const p3p::Certificate cert = p3p::certify(b, X);
-  CHECK(!cert.certified() && cert.reason == p3p::Critical::depth_near_zero, "camera at A: reason %d (%s)", int(cert.reason),
-        p3p::describe(cert.reason));
-  std::array<p3p::Pose<double>, 4> poses;
-  std::array<p3p::PoseFlags, 4> flags;
-  const p3p::CertifiedSolutions s = p3p::solve_certified(b, X, poses, &flags);
-  bool any_boundary = false;
-  for (int k = 0; k < s.count; ++k) any_boundary = any_boundary || flags[k].boundary;
-  // The boundary solution itself may be returned (depth +0) or dropped (-0); either way the
-  // certificate says why the count is unknown.
-  std::printf("camera at A: %d poses, %s boundary flag\n", s.count, any_boundary ? "a" : "no");
+  const p3p::Critical expected[3] = {p3p::Critical::depth_near_zero, p3p::Critical::depth_near_zero, p3p::Critical::near_infinity};
+  for (int row = 0; row < 3; ++row) {
+    Rows b = bearings_from(X, X[row]);
+    b[row] = {0.05, -0.02, 1};
+    const p3p::Certificate cert = p3p::certify(b, X);
+    CHECK(!cert.certified() && cert.reason == expected[row], "camera at row %d: reason %d (%s)", row, int(cert.reason),
+          p3p::describe(cert.reason));
+  }
 }
 
-// The danger cylinder with integer data: camera on the vertical line over a point of the
-// circumcircle of A, B, C (the circle x^2 + y^2 = 25 through (5,0), (0,5), (-3,4), (3,-4)):
-// the true pose is a double root.
+// The danger cylinder with integer data: the camera on the vertical line over a point of
+// the circumcircle x^2 + y^2 = 25 of A, B, C: the true pose is a double root.
 void exact_double_root() {
   const Rows X = {V{5, 0, 0}, V{0, 5, 0}, V{-3, 4, 0}};
-  const V c{3, -4, 7};
-  const Rows b = bearings_from(X, c);
-  const p3p::Certificate cert = p3p::certify(b, X);
+  const p3p::Certificate cert = p3p::certify(bearings_from(X, {3, -4, 7}), X);
   CHECK(!cert.certified() && cert.reason == p3p::Critical::near_double, "danger cylinder: reason %d", int(cert.reason));
-  std::array<p3p::Pose<double>, 4> poses;
-  std::array<p3p::PoseFlags, 4> flags;
-  const p3p::CertifiedSolutions s = p3p::solve_certified(b, X, poses, &flags);
-  bool any_double = false;
-  for (int k = 0; k < s.count; ++k) any_double = any_double || flags[k].near_double;
-  CHECK(s.count >= 1 && any_double, "the double pose is flagged near_double (%d poses)", s.count);
 }
 
-// Far from every boundary the same scene at any scale is certified with the same count.
 void scale_invariance() {
   const Rows X = {V{0.1, 0.2, 4.0}, V{1, 0.1, 4}, V{-0.3, 1, 5}};
   const Rows b = bearings_from(X, {0, 0, 0});

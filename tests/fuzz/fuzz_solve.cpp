@@ -1,11 +1,14 @@
 // libFuzzer harness for p3p::solve_checked: any 18 numbers (bearings then points, rows A,
 // B, C) in double and in float must give either a status and no pose, or poses that pass
 // an independent check of the pose invariant (include/p3p/invariant.hpp), computed here
-// in long double on rescaled vectors so that no magnitude overflows. A violation aborts.
+// in long double on rescaled vectors so that no magnitude overflows; and p3p::certify must
+// agree with it: a certified count is the number of poses, and the certificate's status is
+// the solver's for invalid input. A violation aborts.
 //
 //   clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
 //       tests/fuzz/fuzz_solve.cpp -o fuzz_solve
 //   ./fuzz_solve -max_total_time=60 tests/fuzz/corpus     (tests/fuzz/make_corpus.py)
+#include <p3p/solve_certified.hpp>
 #include <p3p/p3p.hpp>
 
 #include <cmath>
@@ -46,6 +49,18 @@ void check(const std::array<p3p::Vec3<T>, 3>& b, const std::array<p3p::Vec3<T>, 
   const bool answered = solved.status == p3p::Status::ok || solved.status == p3p::Status::unresolved;
   if ((solved.status == p3p::Status::ok && solved.count == 0) || (solved.count > 0 && !answered))
     fail("status disagrees with the count", solved.count);
+  const p3p::Certificate cert = p3p::certify(b, X);
+  if (cert.certified() && solved.status != p3p::Status::unresolved && cert.count != solved.count) {
+    std::fprintf(stderr, "certified %d poses, solve returned %d (status %d)\n", cert.count, solved.count, int(solved.status));
+    std::abort();
+  }
+  if (cert.status != p3p::Status::ok && cert.status != p3p::Status::infinite_solutions && cert.status != solved.status)
+    fail("certify's input status differs from solve's", int(cert.status));
+  std::array<p3p::Pose<T>, 4> certified_poses;
+  std::array<p3p::PoseFlags, 4> flags;
+  const p3p::CertifiedSolutions cs = p3p::solve_certified(b, X, certified_poses, &flags);
+  if (cs.certificate.count != cert.count || (cert.certified() && cs.status != p3p::Status::unresolved && cs.count != cert.count))
+    fail("solve_certified disagrees with certify", cs.count);
   for (int k = 0; k < solved.count; ++k) {
     const auto& R = poses[k].R.m;
     for (int i = 0; i < 3; ++i) {
