@@ -1,7 +1,12 @@
 """The p3p command line and the demo."""
 
+import json
 import subprocess
 import sys
+
+import numpy as np
+
+import p3p
 
 from p3p.cli import main
 
@@ -112,3 +117,37 @@ def test_map_and_demo_pictures(tmp_path, capsys):
     assert (tmp_path / "fig2.png").stat().st_size > 10_000
     assert main(["demo", "--plot", str(tmp_path / "scene.png")]) == 0
     assert (tmp_path / "scene.png").stat().st_size > 10_000 and "Scene view" in capsys.readouterr().out
+
+
+def _certify_problems(tmp_path):
+    X = [[0.0, 0, 4], [1, 0, 5], [0, 1, 6]]
+    Xd = [[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]]  # integer danger cylinder: an exact double root
+    bd = [[p[0] - 3, p[1] + 4, p[2] - 7] for p in Xd]
+    path = tmp_path / "p.json"
+    path.write_text(json.dumps([{"bearings": X, "points": X}, {"bearings": bd, "points": Xd}]))
+    return path
+
+
+def test_solve_certify_reports_certificates_and_flags(tmp_path, capsys):
+    path = _certify_problems(tmp_path)
+    assert main(["solve", str(path), "--certify", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert rows[0]["certified_count"] == 2 and not rows[0]["critical"]
+    assert rows[1]["critical"] and rows[1]["reason"] == "near_double" and rows[1]["certified_count"] is None
+    assert any(p["near_double"] for p in rows[1]["poses"])
+    assert main(["solve", str(path), "--certify", "--exact-fallback", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert rows[1]["exact"] and rows[1]["certified_count"] == p3p.exact_pose_count(
+        np.array([[2.0, 4, -7], [-3, 9, -7], [-6, 8, -7]]), np.array([[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]]))
+    assert main(["solve", str(path), "--certify"]) == 0
+    assert "critical (near_double)" in capsys.readouterr().out
+
+
+def test_classify_instances_prints_the_certificate(tmp_path, capsys):
+    assert main(["classify", "--file", str(_certify_problems(tmp_path))]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert "certified in floating point" in out[0] and "2 physical solutions" in out[0]
+    assert "critical: near double" in out[1]
+    with pytest.raises(SystemExit) as usage:
+        main(["classify", "1", "2"])
+    assert usage.value.code == 2

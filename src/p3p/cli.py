@@ -1,7 +1,9 @@
 """The ``p3p`` command.
 
     p3p classify 1 1 3/2 3/2 4/3      # a b p q r, any rationals or decimals: exact count
+    p3p classify --file scene.json    # instances (bearings + points): certificate and exact count
     p3p solve problems.json --json    # every pose of many problems (JSON, CSV, .npy, .npz)
+    p3p solve problems.json --certify # ... with each problem's certified count (or why critical)
     p3p map --res 200 --out map.png   # exact count map of a 2-D parameter slice
     p3p reproduce --quick --out DIR   # both papers' claims, judged exactly, with figures
     p3p demo [--plot scene.png]       # the papers' examples and a random scene
@@ -110,24 +112,59 @@ def _progress(total: int, what: str):
     return update
 
 
-def _solved_rows(B, X, chunk: int = 50_000):
-    """One dict per problem, solved chunk by chunk (a progress bar on long inputs)."""
+def _certificate_fields(count: int, reason: int, exact: bool) -> dict:
+    """The certificate of one row of certify_batch as the output's fields."""
+    from p3p.certify import Critical
+
+    if exact:
+        return {"certified_count": None if count < 0 else int(count), "critical": True, "reason": Critical(reason).label,
+                "exact": True}
+    return {"certified_count": None if count < 0 else int(count), "critical": count < 0,
+            "reason": Critical(reason).label, "exact": False}
+
+
+def _solved_rows(B, X, chunk: int = 50_000, certify: bool = False, exact_fallback: bool = False):
+    """One dict per problem, solved chunk by chunk (a progress bar on long inputs); with
+    ``certify`` each carries its certificate and each pose its flags."""
+    from p3p.certify import certify_batch, solve_certified
     from p3p.geometry import quaternion_from_rotation
     from p3p.solver import Status, solve_batch
 
     progress = _progress(len(B), "problems") if len(B) > chunk else None
     for s0 in range(0, len(B), chunk):
-        out = solve_batch(B[s0:s0 + chunk], X[s0:s0 + chunk])
+        b, x = B[s0:s0 + chunk], X[s0:s0 + chunk]
+        out = solve_batch(b, x)
+        cert = certify_batch(b, x, exact_fallback=exact_fallback) if certify else None
         for i in range(len(out.counts)):
+            flags = None
+            if certify and cert.counts[i] < 0 or (certify and cert.exact[i]):
+                try:  # the flags of a critical row's poses (solve_certified: the same poses)
+                    flags = [(P.boundary, P.near_double) for P in solve_certified(b[i], x[i]).poses]
+                except ValueError:
+                    flags = None
             poses = []
             for k in range(int(out.counts[i])):
                 R, t = out.R[i, k], out.t[i, k]
-                poses.append({"R": R.tolist(), "t": t.tolist(), "quaternion_wxyz": quaternion_from_rotation(R).tolist(),
-                              "multiplicity": 2 if out.tangent[i, k] else 1})
-            yield {"problem": s0 + i, "status": Status(int(out.status[i])).name.lower(), "count": int(out.counts[i]),
+                pose = {"R": R.tolist(), "t": t.tolist(), "quaternion_wxyz": quaternion_from_rotation(R).tolist(),
+                        "multiplicity": 2 if out.tangent[i, k] else 1}
+                if certify:
+                    boundary, near_double = flags[k] if flags and k < len(flags) else (False, False)
+                    pose |= {"boundary": bool(boundary), "near_double": bool(near_double)}
+                poses.append(pose)
+            row = {"problem": s0 + i, "status": Status(int(out.status[i])).name.lower(), "count": int(out.counts[i]),
                    "poses": poses}
+            if certify:
+                row |= _certificate_fields(int(cert.counts[i]), int(cert.reasons[i]), bool(cert.exact[i]))
+            yield row
         if progress:
             progress(min(len(B), s0 + chunk), len(B))
+
+
+def _certificate_text(r: dict) -> str:
+    if r["exact"]:
+        n = r["certified_count"]
+        return f"exact {n}" if n is not None else "exact: infinitely many"
+    return f"{r['certified_count']}" if not r["critical"] else f"critical ({r['reason']})"
 
 
 def _solve(args) -> int:
@@ -138,7 +175,8 @@ def _solve(args) -> int:
         fx, fy, cx, cy = args.K
         K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
     B, X = read_problems(args.file, K)
-    rows = _solved_rows(B, X)
+    certify = args.certify or args.exact_fallback
+    rows = _solved_rows(B, X, certify=certify, exact_fallback=args.exact_fallback)
     if args.json:  # streamed: one problem per line of the array
         sys.stdout.write("[")
         for n, r in enumerate(rows):
@@ -146,26 +184,55 @@ def _solve(args) -> int:
         sys.stdout.write("\n]\n")
     elif args.csv:
         w = csv.writer(sys.stdout)
-        w.writerow(["problem", "status", "count", "pose", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "multiplicity"])
+        cert_cols = ["certified_count", "critical", "reason", "exact"] if certify else []
+        flag_cols = ["boundary", "near_double"] if certify else []
+        w.writerow(["problem", "status", "count"] + cert_cols + ["pose", "qw", "qx", "qy", "qz", "tx", "ty", "tz", "multiplicity"] + flag_cols)
         for r in rows:
+            cert = ["" if r[c] is None else r[c] for c in cert_cols]
             if not r["poses"]:
-                w.writerow([r["problem"], r["status"], 0] + [""] * 9)
+                w.writerow([r["problem"], r["status"], 0] + cert + [""] * (9 + len(flag_cols)))
             for k, pz in enumerate(r["poses"]):
-                w.writerow([r["problem"], r["status"], r["count"], k] + [f"{v:.17g}" for v in pz["quaternion_wxyz"] + pz["t"]] + [pz["multiplicity"]])
+                w.writerow([r["problem"], r["status"], r["count"]] + cert + [k] + [f"{v:.17g}" for v in pz["quaternion_wxyz"] + pz["t"]]
+                           + [pz["multiplicity"]] + [pz[c] for c in flag_cols])
     else:
-        print(f"{'problem':>7}  {'status':<18} {'poses':>5}  quaternion (w, x, y, z) and t of each pose")
+        cert_head = f" {'certified':<24}" if certify else ""
+        print(f"{'problem':>7}  {'status':<18} {'poses':>5}{cert_head}  quaternion (w, x, y, z) and t of each pose")
+        width = 32 + (25 if certify else 0)
         for r in rows:
             first = True
             for pz in r["poses"] or [None]:
-                lead = f"{r['problem']:>7}  {r['status']:<18} {r['count']:>5}" if first else " " * 32
+                cert = f" {_certificate_text(r):<24}" if certify else ""
+                lead = f"{r['problem']:>7}  {r['status']:<18} {r['count']:>5}{cert}" if first else " " * width
                 first = False
                 if pz is None:
                     print(lead)
                 else:
                     q = " ".join(f"{v:+.6f}" for v in pz["quaternion_wxyz"])
                     t = " ".join(f"{v:+.6g}" for v in pz["t"])
-                    dbl = "  (double)" if pz["multiplicity"] > 1 else ""
-                    print(f"{lead}  q = {q}  t = {t}{dbl}")
+                    notes = [n for n, on in (("double", pz["multiplicity"] > 1), ("boundary", pz.get("boundary")),
+                                             ("near double", pz.get("near_double"))) if on]
+                    print(f"{lead}  q = {q}  t = {t}" + (f"  ({', '.join(notes)})" if notes else ""))
+    return 0
+
+
+def _classify_instances(path: str, K) -> int:
+    """The certificate and the exact count of each instance (bearings + points) in a file."""
+    from p3p.certify import certify
+    from p3p.geometry import exact_pose_count
+    from p3p.problem_files import read_problems
+
+    B, X = read_problems(path, K)
+    for i, (b, x) in enumerate(zip(B, X)):
+        c = certify(b, x)
+        try:
+            exact = f"{exact_pose_count(b, x)} physical solutions"
+        except ValueError:
+            exact = "infinitely many physical solutions"
+        if c.critical:
+            cert = f"critical: {c.reason.replace('_', ' ')} (the float fast path cannot certify the count)"
+        else:
+            cert = f"{c.count} physical solutions, certified in floating point"
+        print(f"instance {i}: certificate: {cert}; exact value of the float data: {exact}")
     return 0
 
 
@@ -214,8 +281,10 @@ def _map(args) -> int:
 
 
 EXAMPLES = {
-    "classify": "example:\n  p3p classify 1 1 3/2 3/2 4/3\n  p3p classify 1 1 5/6 -3/2 1     # negative values are fine",
+    "classify": "examples:\n  p3p classify 1 1 3/2 3/2 4/3\n  p3p classify 1 1 5/6 -3/2 1     # negative values are fine\n"
+    "  p3p classify --file scene.json   # instances: the float certificate and the exact count",
     "solve": "examples:\n  p3p solve problems.json\n  p3p solve scenes.csv --K 500 500 320 240 --csv > poses.csv\n"
+    "  p3p solve problems.json --certify --exact-fallback\n"
     "  p3p solve batch.npz --json\n\n" + "formats: see p3p.problem_files (JSON objects with bearings or pixels+K, CSV columns\n"
     "bAx..bCz or uA vA..vC and XAx..XCz, .npy (N,2,3,3), .npz arrays bearings/pixels/K/dist/points)",
     "map": "examples:\n  p3p map --out fig2.png                      # Gao et al. Fig. 2: a = b = 1, r = q, over (q, p)\n"
@@ -243,14 +312,19 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
     cls = sub.add_parser("classify", help="count the physical solutions of a b p q r exactly", epilog=EXAMPLES["classify"],
                          formatter_class=fmt)
-    for name in "abpqr":
-        cls.add_argument(name, help=f"parameter {name} (int, decimal or fraction like 3/2)")
+    cls.add_argument("params", nargs="*", metavar="a b p q r", help="the five parameters (int, decimal or fraction like 3/2)")
+    cls.add_argument("--file", help="classify instances instead: a problem file as for 'p3p solve' (bearings + points)")
+    cls.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input (--file)")
     sol = sub.add_parser("solve", help="every pose of the problems in a file", epilog=EXAMPLES["solve"], formatter_class=fmt)
     sol.add_argument("file", help="a .json, .csv, .npy or .npz file of problems")
     sol.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input")
     out = sol.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="JSON output")
     out.add_argument("--csv", action="store_true", help="CSV output, one row per pose")
+    sol.add_argument("--certify", action="store_true",
+                     help="add each problem's certified count (or why it is critical) and each pose's flags")
+    sol.add_argument("--exact-fallback", action="store_true",
+                     help="with --certify: decide critical problems by the exact oracle on the float data")
     mp = sub.add_parser("map", help="exact count map of a 2-D slice of (a, b, p, q, r)", epilog=EXAMPLES["map"],
                         formatter_class=fmt)
     mp.add_argument("--x", nargs=3, metavar=("NAME", "LOW", "HIGH"), help="horizontal parameter and range")
@@ -275,12 +349,22 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["classify"] and "--" not in argv and not any(a in ("-h", "--help") for a in argv[1:]):
+    if (argv[:1] == ["classify"] and "--" not in argv and not any(a in ("-h", "--help") for a in argv[1:])
+            and not any(a.startswith("--file") or a == "--K" for a in argv[1:])):
         argv.insert(1, "--")  # so that negative values like -7/4 are not read as options
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command == "classify" and (args.file is None) == (len(args.params) != 5):
+        parser.error("classify takes five parameters a b p q r, or --file with instances")
     try:
         if args.command == "classify":
-            print(describe(tuple(getattr(args, n) for n in "abpqr")))
+            if args.file is not None:
+                K = None
+                if args.K is not None:
+                    fx, fy, cx, cy = args.K
+                    K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
+                return _classify_instances(args.file, K)
+            print(describe(tuple(args.params)))
         elif args.command == "solve":
             return _solve(args)
         elif args.command == "map":
