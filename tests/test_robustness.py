@@ -313,3 +313,17 @@ def test_chunks_of_a_memory_mapped_batch_equal_the_whole_batch(tmp_path):
     assert starts == [0, 1000, 2000]
     with pytest.raises(ValueError, match="chunk_size"):
         next(p3p.solve_batch_chunks(Bm, Xm, chunk_size=0))
+
+
+def test_the_certificate_findings_of_the_fuzzer():
+    # The far camera: the complete solver had lost both poses; certificate, poses and the
+    # exact oracle now agree. The coincident points: certify judges them as solve does.
+    from pathlib import Path
+
+    regressions = Path(__file__).parent / "fuzz" / "regressions"
+    v = np.frombuffer((regressions / "far_camera_nearly_parallel_bearings").read_bytes()[:144], "<f8").reshape(2, 3, 3)
+    c = p3p.certify(v[0], v[1])
+    assert c.count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == 2
+    v = np.frombuffer((regressions / "coincident_points_judged_alike").read_bytes()[:144], "<f8").reshape(2, 3, 3)
+    out = p3p.certify_batch(v[0][None], v[1][None])
+    assert out.status[0] == p3p.solve_batch(v[0][None], v[1][None]).status[0] == p3p.Status.COINCIDENT_POINTS
