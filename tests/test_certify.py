@@ -53,17 +53,24 @@ def test_batch_rows_equal_single_calls_and_fallback_fills_critical_rows():
     rng = np.random.default_rng(2)
     scenes = [degenerate_scene(rng, "danger_cylinder", d) for d in (0.0, 1e-9, 1e-3) for _ in range(6)]
     scenes += [random_scene(rng) for _ in range(12)]
-    B = np.array([s.bearings for s in scenes])
-    X = np.array([s.points for s in scenes])
+    B = [s.bearings for s in scenes]
+    X = [s.points for s in scenes]
+    # Exact double roots (integer danger cylinder, camera over a point of x^2 + y^2 = 25):
+    # critical at every precision.
+    D = np.array([[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]])
+    for h in (7.0, 3.0, 11.0):
+        B.append(D - [3.0, -4, h])
+        X.append(D)
+    B, X = np.array(B), np.array(X)
     out = p3p.certify_batch(B, X)
-    for i, s in enumerate(scenes):
-        c = p3p.certify(s.bearings, s.points)
+    for i in range(len(B)):
+        c = p3p.certify(B[i], X[i])
         assert out.counts[i] == (-1 if c.critical else c.count)
         assert p3p.Critical(out.reasons[i]).label == c.reason
-    assert (out.counts < 0).any()
+    assert (out.counts[-3:] < 0).all()
     full = p3p.certify_batch(B, X, exact_fallback=True)
     assert (full.exact == (out.counts < 0)).all()
-    assert [int(n) for n in full.counts] == [_exact(s.bearings, s.points) for s in scenes]
+    assert [int(n) for n in full.counts] == [_exact(b, x) for b, x in zip(B, X)]
     one_thread = p3p.certify_batch(B, X, threads=1)
     assert (one_thread.counts == out.counts).all()
 
@@ -116,17 +123,18 @@ def test_an_exact_double_root_is_critical_and_flagged():
 
 @pytest.mark.parametrize("row, reason", [(0, "depth_near_zero"), (2, "near_infinity")])
 def test_a_camera_at_a_world_point_is_critical(row, reason):
-    # The depth of A (x = 0) or of C (x, y -> infinity) is 0; the camera's bearing of that
-    # point is then any direction: here one from a camera a little off it.
-    X = np.array([[0.1, 0.2, 0.0], [1, 0.1, 4], [-0.3, 1, 5]])
+    # The depth of A (x = 0) or of C (x, y -> infinity) is exactly 0 (integer data, exact
+    # differences); the bearing of that point is then any direction.
+    X = np.array([[1.0, 2, 0], [10, 1, 40], [-3, 10, 50]])
     b = _bearings_from(X, X[row])
-    b[row] = X[row] - (X[row] + [0.05, -0.02, -1.0])
+    b[row] = [5.0, -2, 100]
     c = p3p.certify(b, X)
     assert c.critical and c.reason == reason
-    # Either side of the boundary, by one rounding step of the camera: certified counts are
-    # exact, the rest are critical for that reason.
-    for step in (-1, 1):
-        centre = X[row] + step * np.spacing(1.0) * np.array([0.05, -0.02, 1.0])
+    assert p3p.certify(b, X, exact_fallback=True).count == _exact(b, X)
+    # Either side of the boundary, the camera moved by a few rounding steps along the
+    # bearing: certified counts are exact, the rest critical for that reason.
+    for step in (-4, -1, 1, 4):
+        centre = X[row] + step * np.spacing(100.0) * np.array([5.0, -2, 100]) / 100
         bb = _bearings_from(X, centre)
         bb[row] = b[row]
         cc = p3p.certify(bb, X)

@@ -58,6 +58,7 @@
 #include <limits>
 
 #include "p3p/circumcircle.hpp"
+#include "p3p/ddouble.hpp"
 #include "p3p/input.hpp"
 #include "p3p/pencil.hpp"
 #include "p3p/invariant.hpp"
@@ -99,6 +100,19 @@ struct Certificate {
 
 namespace detail {
 
+// The rounding unit the bounds below are written in, eps = 2u: every +, -, *, /, sqrt of T
+// errs by at most u relative. For IEEE types u is half the machine epsilon; for ddouble
+// (ddouble.hpp: accurate addition, fma products, long division, one Newton step for sqrt,
+// each within a few units of 2^-106) 2^-100 covers all of them with room.
+template <class T>
+inline T certified_epsilon() {
+  if constexpr (std::is_same<T, ddouble>::value) {
+    return T(0x1p-99);
+  } else {
+    return std::numeric_limits<T>::epsilon();
+  }
+}
+
 // A box holding exactly one common point of the two conics (when verified), in the chart
 // of P^2 where the candidate's largest coordinate is 1: the point is z (z[chart] = 1) and
 // the box z +- radius in the two other coordinates.
@@ -115,12 +129,14 @@ struct Enclosure {
   T refined_err;      // their max |distance residual| as computed
 };
 
-// The existence and uniqueness test of step 2 (the contract comment) for the candidate L.
-template <class T>
+// The existence and uniqueness test of step 2 (the contract comment) for the candidate L,
+// after `newton` Newton steps on the two conics in its chart (the double-double retry's
+// candidates come from a cubic root of long double accuracy).
+template <int newton = 0, class T>
 P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   using std::fabs;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
-  constexpr T up = T(1) + T(16) * eps;  // the bounds' own rounding
+  const T eps = certified_epsilon<T>();
+  const T up = T(1) + T(16) * eps;  // the bounds' own rounding
   Enclosure<T> e;
   e.verified = false;
   e.sign = -1;
@@ -139,6 +155,21 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   } else {
     z = {inv * L.x, inv * L.y, T(1)};
   }
+  for (int step = 0; step < newton; ++step) {
+    // z_free -= V^-1 F / 2 (the Jacobian is 2V), z_k = 1 kept.
+    const Vec3<T> w1 = D1_times(P, z), w2 = D2_times(P, z);
+    const T G1 = dot(w1, z), G2 = dot(w2, z);
+    const T a = k == 0 ? w1.y : w1.x, b = k == 2 ? w1.y : w1.z, c = k == 0 ? w2.y : w2.x, d = k == 2 ? w2.y : w2.z;
+    const T h = T(0.5) / (a * d - b * c);
+    const T di = h * (d * G1 - b * G2), dj = h * (a * G2 - c * G1);
+    if (k == 0) {
+      z.y -= di, z.z -= dj;
+    } else if (k == 1) {
+      z.x -= di, z.z -= dj;
+    } else {
+      z.x -= di, z.y -= dj;
+    }
+  }
   e.chart = k;
   e.z = z;
   const Vec3<T> v1 = D1_times(P, z), v2 = D2_times(P, z);
@@ -146,6 +177,9 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   const T v1i = k == 0 ? v1.y : v1.x, v1j = k == 2 ? v1.y : v1.z;
   const T v2i = k == 0 ? v2.y : v2.x, v2j = k == 2 ? v2.y : v2.z;
   const T zi = k == 0 ? z.y : z.x, zj = k == 2 ? z.y : z.z;
+  // (After Newton steps |z_i|, |z_j| may exceed 1 by the steps' size: the bounds below
+  // assume 1, so such a point is left unverified.)
+  if (newton > 0 && !(fabs(zi) <= T(1) && fabs(zj) <= T(1))) return e;
   const int i = k == 0 ? 1 : 0, j = k == 2 ? 1 : 2;  // their indices
   // V = [v1_i v1_j; v2_i v2_j] (the Jacobian is 2V), adj V exact, det V = t1 - t2.
   const T t1 = v1i * v2j, t2 = v1j * v2i;
@@ -178,8 +212,9 @@ struct Interval {
 };
 template <class T>
 P3P_INLINE Interval<T> around(T centre, T radius) {
-  constexpr T w = std::numeric_limits<T>::epsilon() * T(4);
-  const T r = radius + w * std::fabs(centre);
+  using std::fabs;
+  const T w = certified_epsilon<T>() * T(4);
+  const T r = radius + w * fabs(centre);
   return {centre - r, centre + r};
 }
 template <class T>
@@ -193,7 +228,8 @@ P3P_INLINE bool disjoint(const Interval<T>& a, const Interval<T>& b) {
 // into a's chart (its coordinate ka, near +-1 then, divides) and compared there.
 template <class T>
 P3P_INLINE bool apart_across_charts(const Enclosure<T>& a, const Enclosure<T>& b) {
-  constexpr T w = std::numeric_limits<T>::epsilon() * T(8);
+  using std::fabs;
+  const T w = certified_epsilon<T>() * T(8);
   const int ka = a.chart, kb = b.chart, c = 3 - ka - kb;
   const Interval<T> ia = around(a.z[kb], a.radius), ib = around(b.z[ka], b.radius);
   const T p[4] = {ia.lo * ib.lo, ia.lo * ib.hi, ia.hi * ib.lo, ia.hi * ib.hi};
@@ -203,7 +239,7 @@ P3P_INLINE bool apart_across_charts(const Enclosure<T>& a, const Enclosure<T>& b
   const Interval<T> nc = around(b.z[c], b.radius);
   const T q[4] = {nc.lo / ib.lo, nc.lo / ib.hi, nc.hi / ib.lo, nc.hi / ib.hi};
   const T qlo = std::min(std::min(q[0], q[1]), std::min(q[2], q[3])), qhi = std::max(std::max(q[0], q[1]), std::max(q[2], q[3]));
-  const Interval<T> mapped{qlo - w * std::fabs(qlo), qhi + w * std::fabs(qhi)};
+  const Interval<T> mapped{qlo - w * fabs(qlo), qhi + w * fabs(qhi)};
   return disjoint(around(a.z[c], a.radius), mapped);
 }
 
@@ -228,7 +264,7 @@ P3P_INLINE bool apart(const Enclosure<T>& a, const Enclosure<T>& b) {
 template <class T>
 P3P_INLINE int discriminant_sign(const Cubic<T>& c, T delta_c) {
   using std::fabs;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T eps = certified_epsilon<T>();
   const T a = c.c3, b = c.c2, cc = c.c1, d = c.c0;
   // Shared products (each term of Delta at most 8 roundings deep with the sum).
   const T bc = b * cc, ad = a * d, c2 = cc * cc, b2 = b * b;
@@ -258,7 +294,7 @@ P3P_INLINE int discriminant_sign(const Cubic<T>& c, T delta_c) {
 template <class T>
 bool member_definite(const Pencil<T>& P, T g1, T g2) {
   using std::fabs;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T eps = certified_epsilon<T>();
   const T G = std::max(fabs(g1), fabs(g2));
   const T eM = T(32) * eps * G, S = T(2) * G + eM;
   const Sym3<T> M = pencil_member(P, g1, g2);
@@ -295,7 +331,8 @@ template <class T>
 P3P_INLINE void member_of_root(T t, bool in_g, T& g1, T& g2) {
   g1 = in_g ? T(1) : t;
   g2 = in_g ? t : T(1);
-  if (std::fabs(t) > T(1)) {
+  using std::fabs;
+  if (fabs(t) > T(1)) {
     const T it = T(1) / t;
     g1 = in_g ? it : T(1);
     g2 = in_g ? T(1) : it;
@@ -309,6 +346,7 @@ P3P_INLINE void member_of_root(T t, bool in_g, T& g1, T& g2) {
 // candidates depend on this choice; the boxes prove. False if no member is a real pair.
 template <class T>
 P3P_COLD bool best_member(const Pencil<T>& P, const Cubic<T>& c, bool in_g, bool lead_tiny, T& g1, T& g2) {
+  using std::fabs;
   T pairs[3][2];
   int n = 0;
   if (lead_tiny) {
@@ -316,7 +354,7 @@ P3P_COLD bool best_member(const Pencil<T>& P, const Cubic<T>& c, bool in_g, bool
     pairs[n][0] = T(0), pairs[n][1] = T(1), ++n;
     if (c.c2 != T(0) || c.c1 != T(0)) {
       // c2 g + c1 = 0: the member c2 D1 - c1 D2, scaled.
-      const T s = std::max(std::fabs(c.c2), std::fabs(c.c1));
+      const T s = std::max(fabs(c.c2), fabs(c.c1));
       pairs[n][0] = c.c2 / s, pairs[n][1] = -c.c1 / s, ++n;
     }
   } else {
@@ -360,7 +398,7 @@ template <bool refine, class T>
 P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
   using std::fabs;
   using std::sqrt;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const T eps = certified_epsilon<T>();
   const T delta_c = T(512) * eps;  // the cubic coefficients' error bound (contract comment)
   Certificate cert;
   found.n = 0;
@@ -426,7 +464,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
           return cert;
         }
         Enclosure<T>& e = found[found.n];  // kept only if accepted (found.n + 1)
-        e = enclose_point(P, L);
+        e = enclose_point<std::is_same<T, ddouble>::value ? 2 : 0>(P, L);
         if (refine && e.sign == 1) {
           // The pose wants the solution to working precision (the box is proved as it is).
           const Depths<T> r = refined<false>(P, scaled_to_distances(P, e.z), 2);
@@ -480,9 +518,9 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
 // lengths and areas with room to spare (the lean path's own gate, generic.hpp).
 template <class T>
 P3P_INLINE bool pencil_in_range(const std::array<Vec3<T>, 3>& bearings, const Pencil<T>& P) {
-  constexpr T eps = std::numeric_limits<T>::epsilon();
-  constexpr T safe_min = std::numeric_limits<T>::min() / eps;
-  constexpr T huge = std::numeric_limits<T>::max();
+  const T eps = certified_epsilon<T>();
+  const T safe_min = std::numeric_limits<T>::min() / eps;
+  const T huge = std::numeric_limits<T>::max();
   for (int i = 0; i < 3; ++i) {
     const T n = dot(bearings[i], bearings[i]);
     if (!(n >= safe_min && n <= huge)) return false;
@@ -501,14 +539,14 @@ P3P_INLINE bool pencil_in_range(const std::array<Vec3<T>, 3>& bearings, const Pe
 template <class T>
 P3P_INLINE bool clearly_valid(const std::array<Vec3<T>, 3>& points, const Pencil<T>& P) {
   using std::fabs;
-  constexpr T eps = std::numeric_limits<T>::epsilon();
-  constexpr T not_parallel = T(1) - T(1024) * eps;
+  const T eps = certified_epsilon<T>();
+  const T not_parallel = T(1) - T(1024) * eps;
   if (!(fabs(P.b12) < not_parallel || fabs(P.b13) < not_parallel || fabs(P.b23) < not_parallel)) return false;
   // Every coordinate is within |X_A| + |X_i - X_A| of 0: its square below 2 (|X_A|^2 + scale).
   const T m0 = max_abs3(points[0]);
   const T coincident = T(128) * eps * eps * (m0 * m0 + P.scale);
   const T a23 = P.d23 * P.scale;
-  constexpr T sine = T(4e-14);
+  const T sine = T(4e-14);
   return P.a12 > coincident && P.a13 > coincident && a23 > coincident * (T(1) + T(8) * eps) &&
          P.normal_sq > sine * sine * P.a12 * P.a13;
 }
@@ -552,6 +590,32 @@ P3P_INLINE Certificate certify_with(const std::array<Vec3<T>, 3>& bearings, cons
   return certify_rescaled<for_poses>(bearings, points, found, P);
 }
 
+// The retry of a critical valid instance in double-double (about 2^-100 instead of 2^-53):
+// the same proof on the exactly rescaled instance, converted exactly. Cold: critical
+// instances are ~0.02% of random scenes; at a degenerate layout this decides all but
+// those within ~1e-30 of it. Returns the certificate, or `critical` if it fails too.
+template <class T>
+P3P_COLD Certificate certify_in_double_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                              const Certificate& critical) {
+  if constexpr (std::is_same<T, double>::value) {
+    const NormalizedInstance<T> N = normalized_instance(bearings, points);
+    std::array<Vec3<ddouble>, 3> b, X;
+    for (int i = 0; i < 3; ++i) {
+      b[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
+      X[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
+    }
+    Pencil<ddouble> P;
+    fill_pencil<ddouble, false>(P, b, X);
+    if (!pencil_in_range(b, P)) return critical;
+    Verified<ddouble> found;
+    const Certificate wide = certify_pencil<false>(P, found);
+    return wide.certified() ? wide : critical;
+  } else {
+    (void)bearings, (void)points;
+    return critical;
+  }
+}
+
 template <class T>
 std::array<Vec3<double>, 3> widened_rows(const std::array<Vec3<T>, 3>& v) {
   return {Vec3<double>{v[0].x, v[0].y, v[0].z}, Vec3<double>{v[1].x, v[1].y, v[1].z},
@@ -570,7 +634,9 @@ inline Certificate certify(const std::array<Vec3<T>, 3>& bearings_in_cam, const 
     detail::Verified<T> found;
     detail::Pencil<T> P;
     bool rescaled = false;
-    return detail::certify_with<false>(bearings_in_cam, points_in_world, found, P, rescaled);
+    const Certificate cert = detail::certify_with<false>(bearings_in_cam, points_in_world, found, P, rescaled);
+    if (cert.certified() || cert.status != Status::ok) return cert;
+    return detail::certify_in_double_double(bearings_in_cam, points_in_world, cert);
   }
 }
 

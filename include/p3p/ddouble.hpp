@@ -98,5 +98,9 @@ class numeric_limits<p3p::ddouble> {
   static constexpr bool is_specialized = true;
   static constexpr p3p::ddouble epsilon() { return p3p::ddouble(4.93038065763132e-32); }  // 2^-104
   static constexpr p3p::ddouble infinity() { return p3p::ddouble(numeric_limits<double>::infinity()); }
+  // The range in which hi + lo keeps its ~106 bits (lo a normal double) with room to spare,
+  // and stays finite: certify.hpp's range gate for its double-double retry.
+  static constexpr p3p::ddouble min() { return p3p::ddouble(0x1p-900); }
+  static constexpr p3p::ddouble max() { return p3p::ddouble(0x1p+1000); }
 };
 }  // namespace std

@@ -6,7 +6,9 @@
 // with the certificate of certify.hpp from the same computation. On a certified instance
 // the poses are the certificate's verified physical solutions, refined (two Newton steps
 // on the distance equations) and checked as the lean path checks its own (generic.hpp), and
-// no pose is flagged. On a critical one they are solve_checked's, and each pose is flagged
+// no pose is flagged; an instance certified only by certify()'s double-double retry is
+// certified here when solve_checked returns that many poses. On a critical one the poses
+// are solve_checked's, and each pose is flagged
 // `boundary` (a depth within its proved error bound of 0) or `near_double` (no unique
 // solution could be proved near it: another is within its error). Preconditions: none
 // (invalid input gets its Status, as from solve_checked).
@@ -82,6 +84,12 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
   const Solutions s = solve_checked(bearings, points, cam_from_world, tangent);
   out.count = s.count;
   out.status = s.status;
+  if (!out.certificate.certified() && s.status != Status::unresolved) {
+    // certify()'s double-double retry; its count stands with these poses only if it is
+    // their number (a certificate never disagrees with the poses it comes with).
+    const Certificate wide = certify_in_double_double(bearings, points, out.certificate);
+    if (wide.certified() && wide.count == s.count) out.certificate = wide;
+  }
   if (!out.certificate.certified() && flags) {
     // The pencil is the rescaled instance's when the input was rescaled: depths scale with
     // the points, by 2^-exponent.

@@ -17,11 +17,13 @@
 #include <vector>
 
 #include "p3p/solve_certified.hpp"
+#include "threads.hpp"
 #include "p3p/input.hpp"
 #include "p3p/params.hpp"
 #include "p3p/solve.hpp"
 
 namespace nb = nanobind;
+using p3p_bindings::parallel_for;
 
 namespace {
 
@@ -37,24 +39,6 @@ void check_same_n(size_t nb_, size_t np_) {
   if (nb_ != np_)
     throw std::invalid_argument("bearings has shape (" + std::to_string(nb_) + ",3,3) but points has shape (" +
                                 std::to_string(np_) + ",3,3); expected the same N");
-}
-
-// Run body(begin, end) over [0, n) on `threads` threads (0: all hardware threads).
-template <class F>
-void parallel_for(size_t n, int threads, F body) {
-  size_t t = threads > 0 ? size_t(threads) : std::max(1u, std::thread::hardware_concurrency());
-  t = std::min(t, std::max<size_t>(1, n / 256));
-  if (t <= 1) {
-    body(size_t(0), n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  const size_t chunk = (n + t - 1) / t;
-  for (size_t k = 0; k < t; ++k) {
-    const size_t b = k * chunk, e = std::min(n, b + chunk);
-    if (b < e) pool.emplace_back(body, b, e);
-  }
-  for (auto& th : pool) th.join();
 }
 
 // An output buffer owned here until it is handed to numpy: if anything throws before
@@ -338,6 +322,7 @@ nb::tuple certify_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
 }  // namespace
 
 void bind_ransac(nb::module_& m);  // _ransac.cpp
+void bind_sweep(nb::module_& m);   // _sweep.cpp
 
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of p3p (header-only C++17 library bound with nanobind).";
@@ -387,4 +372,5 @@ NB_MODULE(_core, m) {
   for (int k = 0; k < p3p::critical_count; ++k) reasons.append(p3p::describe(static_cast<p3p::Critical>(k)));
   m.attr("CRITICAL_DESCRIPTIONS") = reasons;
   bind_ransac(m);
+  bind_sweep(m);
 }

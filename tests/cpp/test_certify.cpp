@@ -78,11 +78,11 @@ void invalid_input_has_a_status() {
 // The camera at world point `row`: that depth is 0 (the point's bearing is then any
 // direction; here that of a camera a little off it). Row A: x = 0; row C: x, y -> infinity.
 void camera_at_a_world_point() {
-  const Rows X = {V{0.1, 0.2, 0.0}, V{1, 0.1, 4}, V{-0.3, 1, 5}};
+  const Rows X = {V{1, 2, 0}, V{10, 1, 40}, V{-3, 10, 50}};  // integers: the differences are exact
   const p3p::Critical expected[3] = {p3p::Critical::depth_near_zero, p3p::Critical::depth_near_zero, p3p::Critical::near_infinity};
   for (int row = 0; row < 3; ++row) {
     Rows b = bearings_from(X, X[row]);
-    b[row] = {0.05, -0.02, 1};
+    b[row] = {5, -2, 100};
     const p3p::Certificate cert = p3p::certify(b, X);
     CHECK(!cert.certified() && cert.reason == expected[row], "camera at row %d: reason %d (%s)", row, int(cert.reason),
           p3p::describe(cert.reason));

@@ -47,10 +47,10 @@ void random_scenes() {
 // the physical boundary (the bearing of A is then any direction; here that of a nearby
 // point).
 void camera_at_a_world_point() {
-  const Rows X = {V{0.1, 0.2, 0.0}, V{1, 0.1, 4}, V{-0.3, 1, 5}};
+  const Rows X = {V{1, 2, 0}, V{10, 1, 40}, V{-3, 10, 50}};  // integers: the differences are exact
   const V c = X[0];
   Rows b = bearings_from(X, c);
-  b[0] = {0.05, -0.02, 1};
+  b[0] = {5, -2, 100};
   const p3p::Certificate cert = p3p::certify(b, X);
   CHECK(!cert.certified() && cert.reason == p3p::Critical::depth_near_zero, "camera at A: reason %d (%s)", int(cert.reason),
         p3p::describe(cert.reason));

@@ -2,8 +2,9 @@
 // B, C) in double and in float must give either a status and no pose, or poses that pass
 // an independent check of the pose invariant (include/p3p/invariant.hpp), computed here
 // in long double on rescaled vectors so that no magnitude overflows; and p3p::certify must
-// agree with it: a certified count is the number of poses, and the certificate's status is
-// the solver's for invalid input. A violation aborts.
+// agree with it: a certified count is the number of poses (unless one is a tangent pose, a
+// pair merged within rounding), solve_certified certifies only what certify does, and the
+// certificate's status is the solver's for invalid input. A violation aborts.
 //
 //   clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -Iinclude \
 //       tests/fuzz/fuzz_solve.cpp -o fuzz_solve
@@ -50,7 +51,11 @@ void check(const std::array<p3p::Vec3<T>, 3>& b, const std::array<p3p::Vec3<T>, 
   if ((solved.status == p3p::Status::ok && solved.count == 0) || (solved.count > 0 && !answered))
     fail("status disagrees with the count", solved.count);
   const p3p::Certificate cert = p3p::certify(b, X);
-  if (cert.certified() && solved.status != p3p::Status::unresolved && cert.count != solved.count) {
+  bool any_tangent = false;
+  for (int k = 0; k < solved.count; ++k) any_tangent = any_tangent || tangent[k];
+  // (A pair closer than the solver's rounding is one tangent pose by solve's contract; the
+  // double-double certificate may count it as two.)
+  if (cert.certified() && solved.status != p3p::Status::unresolved && !any_tangent && cert.count != solved.count) {
     std::fprintf(stderr, "certified %d poses, solve returned %d (status %d)\n", cert.count, solved.count, int(solved.status));
     std::abort();
   }
@@ -59,7 +64,9 @@ void check(const std::array<p3p::Vec3<T>, 3>& b, const std::array<p3p::Vec3<T>, 
   std::array<p3p::Pose<T>, 4> certified_poses;
   std::array<p3p::PoseFlags, 4> flags;
   const p3p::CertifiedSolutions cs = p3p::solve_certified(b, X, certified_poses, &flags);
-  if (cs.certificate.count != cert.count || (cert.certified() && cs.status != p3p::Status::unresolved && cs.count != cert.count))
+  if ((cs.certificate.certified() && (cs.certificate.count != cert.count || cs.count != cert.count) &&
+       cs.status != p3p::Status::unresolved) ||
+      (!cert.certified() && cs.certificate.certified()))
     fail("solve_certified disagrees with certify", cs.count);
   for (int k = 0; k < solved.count; ++k) {
     const auto& R = poses[k].R.m;
