@@ -6,6 +6,7 @@
     p3p solve problems.json --certify # ... with each problem's certified count (or why critical)
     p3p map --res 200 --out map.png   # exact count map of a 2-D parameter slice
     p3p reproduce --quick --out DIR   # both papers' claims, judged exactly, with figures
+    p3p sweep --n 10**6 --fov 60      # how often 0..4 poses: certified Monte-Carlo (all cores or Dask)
     p3p demo [--plot scene.png]       # the papers' examples and a random scene
 
 Errors are one line on stderr with exit status 2; no traceback for a user's mistake.
@@ -236,6 +237,58 @@ def _classify_instances(path: str, K) -> int:
     return 0
 
 
+def _count_arg(text: str) -> int:
+    """An int as people write large ones: 1000000, 10**6, 1e6, 2*10**8."""
+    import re
+
+    t = text.replace("_", "").strip()
+    if re.fullmatch(r"\d+", t):
+        return int(t)
+    m = re.fullmatch(r"(?:(\d+)\*)?(\d+)\*\*(\d+)", t)
+    if m:
+        return int(m.group(1) or 1) * int(m.group(2)) ** int(m.group(3))
+    m = re.fullmatch(r"(\d+(?:\.\d+)?)[eE](\d+)", t)
+    if m and float(t).is_integer():
+        return int(float(t))
+    raise argparse.ArgumentTypeError(f"not a count: {text!r} (write e.g. 1000000, 10**6 or 1e6)")
+
+
+def _sweep(args) -> int:
+    from p3p.sweep import SweepSpec, run_sweep
+
+    scheduler, cluster = args.scheduler, None
+    if args.cluster is not None:
+        kind, n = args.cluster
+        if kind != "local":
+            raise ValueError(f"--cluster takes 'local N', got {kind!r}")
+        cluster = _count_arg(n)
+    results = []
+    for fov in args.fov:
+        spec = SweepSpec(n=args.n, fov=fov, depth=tuple(args.depth), layout=args.layout, delta=args.delta, seed=args.seed,
+                         chunk=args.chunk)
+        resume = args.resume if len(args.fov) == 1 else (f"{args.resume}.fov{fov:g}" if args.resume else None)
+        results.append(run_sweep(spec, scheduler=scheduler, cluster=cluster, resume=resume, progress=not args.json))
+    if args.json:
+        print(json.dumps([r.to_json() for r in results], indent=1))
+    else:
+        what = "fov" if args.layout == "random" else f"{args.layout}, δ = {args.delta:g}, fov"
+        print(f"{what:>5} {'n':>12}  " + "  ".join(f"P({k} poses) [95% interval]".ljust(30) for k in range(5))
+              + "  critical share        samples/s")
+        for r in results:
+            cells = []
+            for k in range(5):
+                p, lo, hi = r.share(k)
+                cells.append(f"{p:.6f} [{lo:.6f}, {hi:.6f}]".ljust(30))
+            c, clo, chi = r.critical_share()
+            rate = r.n / r.seconds if r.seconds else float("nan")
+            print(f"{r.spec.fov:>5g} {r.n:>12,}  " + "  ".join(cells) + f"  {c:.2e} [{clo:.1e}, {chi:.1e}]  {rate:,.0f}")
+    if args.plot:
+        from p3p.plots import plot_count_distribution
+
+        print(f"wrote {plot_count_distribution(results, args.plot)}", file=sys.stderr)
+    return 0
+
+
 def _key_values(items: list[str], what: str) -> dict:
     out = {}
     for item in items or []:
@@ -291,6 +344,10 @@ EXAMPLES = {
     "  p3p map --x p -2 2 --y q -2 2 --fix a=1 b=1 --tie r=q --res 400 --json grid.json\n"
     "  p3p map --x a 1/10 3 --y b 1/10 3 --fix p=1 q=1 r=1 --npy counts.npy",
     "demo": "example:\n  p3p demo --plot scene.png",
+    "sweep": "examples:\n  p3p sweep --n 10**6 --fov 60\n  p3p sweep --n 10**8 --fov 60 120 --json > sweep.json\n"
+    "  p3p sweep --n 10**6 --cluster local 2            # the same aggregates on a Dask LocalCluster\n"
+    "  p3p sweep --n 10**5 --layout danger_cylinder --delta 1e-6 --chunk 10**4\n"
+    "  p3p sweep --n 10**6 --fov 10 30 50 70 90 110 130 150 170 --plot fov.png",
     "reproduce": "example:\n  p3p reproduce --quick --out repro   # report.md, claims.json and the figures in repro/",
 }
 
@@ -341,6 +398,21 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--out", default="reproduce", help="output directory (default ./reproduce)")
     rp.add_argument("--quick", action="store_true", help="smaller samples: under a minute on 2 cores")
     rp.add_argument("--only", help="only the claims whose id starts with this")
+    sw = sub.add_parser("sweep", help="how often 0..4 poses: a certified Monte-Carlo sweep", epilog=EXAMPLES["sweep"],
+                        formatter_class=fmt)
+    sw.add_argument("--n", type=_count_arg, default=10**6, help="samples per field of view (1000000, 10**6, 1e6; default 10**6)")
+    sw.add_argument("--fov", type=float, nargs="+", default=[60.0], help="field(s) of view in degrees (default 60)")
+    sw.add_argument("--depth", type=float, nargs=2, default=[1.0, 10.0], metavar=("MIN", "MAX"), help="depth range (default 1 10)")
+    sw.add_argument("--layout", default="random", help="'random' (default) or a degenerate layout of p3p.scenes")
+    sw.add_argument("--delta", type=float, default=0.0, help="the layout's perturbation δ (relative)")
+    sw.add_argument("--seed", type=int, default=0, help="seed (default 0): equal seeds give equal aggregates")
+    sw.add_argument("--chunk", type=_count_arg, default=10**6, help="samples per task (default 10**6)")
+    where = sw.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="a Dask scheduler address, tcp://HOST:PORT")
+    where.add_argument("--cluster", nargs=2, metavar=("local", "N"), help="start a Dask LocalCluster of N workers")
+    sw.add_argument("--resume", help="JSON-lines file of finished chunks: read first, appended to")
+    sw.add_argument("--json", action="store_true", help="JSON output")
+    sw.add_argument("--plot", help="with several --fov: the count distribution against the field of view, as PNG")
     dm = sub.add_parser("demo", help="classify the papers' examples and solve a random scene", epilog=EXAMPLES["demo"],
                         formatter_class=fmt)
     dm.add_argument("--plot", help="where to write the 3-D view of the random scene (default: the temporary directory)")
@@ -369,6 +441,8 @@ def main(argv: list[str] | None = None) -> int:
             return _solve(args)
         elif args.command == "map":
             return _map(args)
+        elif args.command == "sweep":
+            return _sweep(args)
         elif args.command == "reproduce":
             from p3p.reproduce import main as reproduce_main
 

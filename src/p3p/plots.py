@@ -94,6 +94,31 @@ def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
     return saved(fig, path)
 
 
+def plot_count_distribution(results: Sequence, path: Path) -> Path:
+    """PNG of sweep results (p3p.sweep.SweepResult, one per field of view): the share of
+    scenes with 1, 2, 3 and 4 physical solutions against the field of view, with the 95%
+    intervals as bands (on a log scale: the rare counts stay visible)."""
+    plt = require_matplotlib()
+    results = sorted(results, key=lambda r: r.spec.fov)
+    fov = np.array([r.spec.fov for r in results])
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
+    for k in range(0, 5):
+        shares = np.array([r.share(k) for r in results])
+        if not (shares[:, 0] > 0).any():
+            continue
+        colour = COUNT_COLOURS.get(k, "#777777")
+        ax.plot(fov, shares[:, 0], "o-", color=colour, label=f"{k} pose{'s' if k != 1 else ''}")
+        ax.fill_between(fov, np.maximum(shares[:, 1], 1e-12), shares[:, 2], color=colour, alpha=0.25)
+    ax.set_yscale("log")
+    ax.set_xlabel("field of view (degrees)")
+    ax.set_ylabel("share of random scenes")
+    n = min(r.n for r in results)
+    ax.set_title(f"How many poses a camera sees: certified counts, {n:,} scenes per field of view", fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return saved(fig, path)
+
+
 def plot_scene(bearings: Any, points: Any, poses: Sequence, path: Path, truth: Optional[Any] = None) -> Path:
     """PNG of a P3P scene: the triangle ABC, every candidate camera centre with its rays
     to A, B, C, and (if given) the true camera."""

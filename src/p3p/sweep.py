@@ -1,0 +1,318 @@
+"""Sweeps at scale: how often a camera sees 0, 1, 2, 3 or 4 P3P poses, every sample certified.
+
+A Monte-Carlo sweep draws scenes (random: bearings uniform on the cap of a field of view,
+depths uniform in a range; or a degenerate layout of :mod:`p3p.scenes` moved off by δ),
+classifies each by the certified count (:func:`p3p.certify_batch`, critical samples decided
+by the exact oracle on the same float data) and aggregates: the number of samples with
+each count, the share the float certificate could not decide (with its reasons), and
+Wilson 95% intervals. No aggregate holds a guessed count.
+
+Work is split into chunks of ``chunk`` samples; a random sample depends on (seed, index)
+alone and a layout chunk on (seed, chunk index), so the local backend (all cores of this
+machine) and a Dask cluster (``scheduler="tcp://HOST:PORT"`` or ``cluster=N`` for a
+``LocalCluster`` of N worker processes) give identical aggregates. Finished chunks are
+appended to ``resume`` (JSON lines) as they arrive, so an interrupted sweep continues
+where it stopped; a Dask worker lost mid-sweep has its chunks rerun by the scheduler.
+
+>>> r = run_sweep(SweepSpec(n=20_000, fov=60, chunk=10_000), progress=False)
+>>> r.n, sum(r.counts) == r.n, r.counts[0]
+(20000, True, 0)
+
+A grid sweep over a parameter slice is :func:`p3p.countmap.count_map` (``p3p map``): exact
+per pixel, parallel over cores.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable, Optional
+
+import numpy as np
+
+from p3p import _core
+
+__all__ = ["SweepResult", "SweepSpec", "run_sweep", "wilson_interval"]
+
+MAX_COUNT = 4  #: at most four physical solutions
+N_REASONS = 7  #: p3p.Critical codes
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """What a sweep samples: ``n`` scenes of ``layout`` ("random" or a name of
+    ``p3p.scenes.DEGENERATE_LAYOUTS`` with ``delta``), field of view ``fov`` degrees and
+    depths in ``depth`` for random scenes, drawn from ``seed`` in chunks of ``chunk``."""
+
+    n: int
+    fov: float = 60.0
+    depth: tuple = (1.0, 10.0)
+    layout: str = "random"
+    delta: float = 0.0
+    seed: int = 0
+    chunk: int = 1_000_000
+
+    def __post_init__(self):
+        from p3p.scenes import DEGENERATE_LAYOUTS
+
+        if isinstance(self.n, bool) or not isinstance(self.n, (int, np.integer)) or self.n < 1:
+            raise ValueError(f"n must be a positive int, got {self.n!r}")
+        if isinstance(self.chunk, bool) or not isinstance(self.chunk, (int, np.integer)) or self.chunk < 1:
+            raise ValueError(f"chunk must be a positive int, got {self.chunk!r}")
+        if not 0 < float(self.fov) < 180:
+            raise ValueError(f"fov must be in (0, 180) degrees, got {self.fov!r}")
+        d0, d1 = (float(v) for v in self.depth)
+        if not 0 < d0 <= d1 < math.inf:
+            raise ValueError(f"depth must be (min, max) with 0 < min <= max, got {self.depth!r}")
+        object.__setattr__(self, "depth", (d0, d1))
+        if self.layout != "random" and self.layout not in DEGENERATE_LAYOUTS:
+            raise ValueError(f"layout must be 'random' or one of {sorted(DEGENERATE_LAYOUTS)}, got {self.layout!r}")
+        if not (self.delta >= 0 and math.isfinite(self.delta)):
+            raise ValueError(f"delta must be a finite number >= 0, got {self.delta!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or not 0 <= self.seed < 2**63:
+            raise ValueError(f"seed must be an int in [0, 2^63), got {self.seed!r}")
+
+    @property
+    def chunks(self) -> int:
+        return -(-self.n // self.chunk)
+
+    def key(self) -> dict:
+        """The spec as JSON (what a resume file is tied to)."""
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+
+
+def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """The Wilson score interval (95% by default) for k successes of n."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    den = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return (0.0 if k == 0 else max(0.0, centre - half), 1.0 if k == n else min(1.0, centre + half))
+
+
+@dataclass
+class SweepResult:
+    """Aggregates of a sweep. ``counts[k]``: samples with exactly k physical solutions (the
+    truth: certified, or decided exactly); ``critical``: samples the float certificate
+    could not decide (``reasons``: per :class:`p3p.Critical` code, ``exact`` of them then
+    decided by the oracle); ``infinite``: samples with infinitely many solutions;
+    ``invalid``: samples that are not P3P instances (degenerate layouts only)."""
+
+    spec: SweepSpec
+    counts: list = field(default_factory=lambda: [0] * (MAX_COUNT + 1))
+    critical: int = 0
+    reasons: list = field(default_factory=lambda: [0] * N_REASONS)
+    infinite: int = 0
+    invalid: int = 0
+    chunks_done: int = 0
+    seconds: float = 0.0
+
+    @property
+    def n(self) -> int:
+        return sum(self.counts) + self.infinite + self.invalid
+
+    def add(self, part: dict) -> None:
+        for k in range(MAX_COUNT + 1):
+            self.counts[k] += part["counts"][k]
+        for k in range(N_REASONS):
+            self.reasons[k] += part["reasons"][k]
+        self.critical += part["critical"]
+        self.infinite += part["infinite"]
+        self.invalid += part["invalid"]
+        self.chunks_done += 1
+
+    def share(self, k: int) -> tuple[float, float, float]:
+        """(probability, low, high) of exactly k physical solutions, 95% Wilson interval."""
+        valid = sum(self.counts) + self.infinite
+        p = self.counts[k] / valid if valid else float("nan")
+        return (p, *wilson_interval(self.counts[k], valid))
+
+    def critical_share(self) -> tuple[float, float, float]:
+        valid = sum(self.counts) + self.infinite
+        return (self.critical / valid if valid else float("nan"), *wilson_interval(self.critical, valid))
+
+    def aggregates(self) -> dict:
+        """Everything but timing: equal for equal specs whatever the backend."""
+        return {"spec": self.spec.key(), "counts": list(self.counts), "critical": self.critical,
+                "reasons": list(self.reasons), "infinite": self.infinite, "invalid": self.invalid}
+
+    def to_json(self) -> dict:
+        out = self.aggregates()
+        out["shares"] = {str(k): self.share(k) for k in range(MAX_COUNT + 1)}
+        out["critical_share"] = self.critical_share()
+        out["seconds"] = self.seconds
+        out["samples_per_second"] = self.n / self.seconds if self.seconds else None
+        return out
+
+
+def _random_chunk(spec: SweepSpec, k: int, threads: int) -> dict:
+    start = k * spec.chunk
+    m = min(spec.chunk, spec.n - start)
+    counts, reasons, critical = _core.certify_random_chunk(spec.seed, start, m, spec.fov, spec.depth[0], spec.depth[1], threads)
+    counts = [int(c) for c in counts]
+    infinite = 0
+    if len(critical):
+        from p3p.certify import _exact_count
+
+        for index in critical:  # the exact oracle on the critical samples' float data
+            b, X = _core.random_scenes(spec.seed, int(index), 1, spec.fov, spec.depth[0], spec.depth[1])
+            n = _exact_count(b[0], X[0])
+            if n is None:
+                infinite += 1
+            else:
+                counts[n] += 1
+    return {"chunk": k, "counts": counts, "critical": int(len(critical)), "reasons": [int(r) for r in reasons],
+            "infinite": infinite, "invalid": 0}
+
+
+def _layout_chunk(spec: SweepSpec, k: int, threads: int) -> dict:
+    from p3p.certify import certify_batch
+    from p3p.scenes import degenerate_scene
+
+    start = k * spec.chunk
+    m = min(spec.chunk, spec.n - start)
+    rng = np.random.default_rng([spec.seed, k])
+    scenes = [degenerate_scene(rng, spec.layout, spec.delta) for _ in range(m)]
+    B = np.array([s.bearings for s in scenes])
+    X = np.array([s.points for s in scenes])
+    out = certify_batch(B, X, exact_fallback=True, threads=threads or None)
+    valid = out.counts >= 0
+    counts = np.bincount(out.counts[valid], minlength=MAX_COUNT + 1)
+    reasons = np.bincount(out.reasons, minlength=N_REASONS)
+    infinite = int((out.status == 10).sum())
+    return {"chunk": k, "counts": [int(c) for c in counts], "critical": int(out.exact.sum()),
+            "reasons": [int(r) for r in reasons], "infinite": infinite, "invalid": int(m - valid.sum() - infinite)}
+
+
+def sweep_chunk(spec: SweepSpec, k: int, threads: int = 0) -> dict:
+    """The aggregates of chunk k of a sweep (what a backend's task computes)."""
+    if not 0 <= k < spec.chunks:
+        raise ValueError(f"chunk {k} outside 0 .. {spec.chunks - 1}")
+    return _random_chunk(spec, k, threads) if spec.layout == "random" else _layout_chunk(spec, k, threads)
+
+
+def _read_resume(path: Path, spec: SweepSpec) -> dict[int, dict]:
+    done: dict[int, dict] = {}
+    if not path.exists():
+        return done
+    lines = path.read_text().splitlines()
+    if not lines:
+        return done
+    head = json.loads(lines[0])
+    if head.get("spec") != spec.key():
+        raise ValueError(f"{path} belongs to another sweep ({head.get('spec')}); use another --resume file")
+    for line in lines[1:]:
+        try:
+            part = json.loads(line)
+        except json.JSONDecodeError:  # a line cut short by the interruption
+            continue
+        done[int(part["chunk"])] = part
+    return done
+
+
+class _Writer:
+    """Appends finished chunks to the resume file, one JSON line each, flushed at once."""
+
+    def __init__(self, path: Optional[Path], spec: SweepSpec):
+        self.file = None
+        if path is not None:
+            new = not path.exists() or path.stat().st_size == 0
+            self.file = path.open("a")
+            if new:
+                self.file.write(json.dumps({"spec": spec.key()}) + "\n")
+                self.file.flush()
+
+    def write(self, part: dict) -> None:
+        if self.file:
+            self.file.write(json.dumps(part) + "\n")
+            self.file.flush()
+            os.fsync(self.file.fileno())
+
+    def close(self) -> None:
+        if self.file:
+            self.file.close()
+
+
+def _bar(total: int, initial: int, enabled: bool):
+    if not enabled:
+        return None
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, initial=initial, desc="sweep", unit="chunk", file=sys.stderr, leave=False)
+
+
+def run_sweep(spec: SweepSpec, *, scheduler: Optional[str] = None, cluster: Optional[int] = None,
+              resume: Optional[str | Path] = None, progress: bool = True, threads: int = 0,
+              on_chunk: Optional[Callable[[dict], None]] = None) -> SweepResult:
+    """Run a sweep: locally on all cores (default), on the Dask scheduler at ``scheduler``,
+    or on a ``LocalCluster`` of ``cluster`` worker processes. ``resume``: a JSON-lines file
+    of finished chunks, read first and appended to (the sweep continues where it stopped).
+    """
+    if scheduler is not None and cluster is not None:
+        raise ValueError("give scheduler or cluster, not both")
+    path = Path(resume) if resume is not None else None
+    done = _read_resume(path, spec) if path is not None else {}
+    result = SweepResult(spec)
+    for part in done.values():
+        result.add(part)
+    todo = [k for k in range(spec.chunks) if k not in done]
+    writer = _Writer(path, spec)
+    bar = _bar(spec.chunks, len(done), progress)
+    t0 = time.perf_counter()
+
+    def finished(part: dict) -> None:
+        writer.write(part)
+        result.add(part)
+        if bar is not None:
+            bar.update(1)
+        if on_chunk is not None:
+            on_chunk(part)
+
+    try:
+        if scheduler is None and cluster is None:
+            for k in todo:
+                finished(sweep_chunk(spec, k, threads))
+        else:
+            for part in _dask_parts(spec, todo, scheduler, cluster):
+                finished(part)
+    finally:
+        writer.close()
+        if bar is not None:
+            bar.close()
+    result.seconds = time.perf_counter() - t0
+    return result
+
+
+def _dask_parts(spec: SweepSpec, todo: list[int], scheduler: Optional[str], cluster: Optional[int]) -> Iterable[dict]:
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise ImportError('the Dask backend needs dask.distributed: pip install "p3p[dist]"') from None
+    local = None
+    if cluster is not None:
+        if isinstance(cluster, bool) or not isinstance(cluster, int) or cluster < 1:
+            raise ValueError(f"cluster must be a positive number of workers, got {cluster!r}")
+        local = LocalCluster(n_workers=cluster, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(local)
+    else:
+        client = Client(scheduler)
+    try:
+        # One task per chunk, each on one thread: the cluster's parallelism is its worker
+        # threads. pure=False: a rerun after a lost worker recomputes, it does not reuse a
+        # cached result.
+        futures = client.map(sweep_chunk, [spec] * len(todo), todo, threads=1, pure=False)
+        for future in as_completed(futures):
+            yield future.result()
+    finally:
+        client.close()
+        if local is not None:
+            local.close()
