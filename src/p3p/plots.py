@@ -97,22 +97,26 @@ def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
 def plot_count_distribution(results: Sequence, path: Path) -> Path:
     """PNG of sweep results (p3p.sweep.SweepResult, one per field of view): the share of
     scenes with 1, 2, 3 and 4 physical solutions against the field of view, with the 95%
-    intervals as bands (on a log scale: the rare counts stay visible)."""
+    intervals as bands (on a log scale: the rare counts stay visible; a count never seen
+    at a field of view has no point there, only its interval's upper end)."""
     plt = require_matplotlib()
     results = sorted(results, key=lambda r: r.spec.fov)
     fov = np.array([r.spec.fov for r in results])
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
+    n = min(r.n for r in results)
+    floor = 0.3 / n  # below any non-zero share: where a count was never seen
     for k in range(0, 5):
         shares = np.array([r.share(k) for r in results])
-        if not (shares[:, 0] > 0).any():
+        seen = shares[:, 0] > 0
+        if not seen.any():
             continue
         colour = COUNT_COLOURS.get(k, "#777777")
-        ax.plot(fov, shares[:, 0], "o-", color=colour, label=f"{k} pose{'s' if k != 1 else ''}")
-        ax.fill_between(fov, np.maximum(shares[:, 1], 1e-12), shares[:, 2], color=colour, alpha=0.25)
+        ax.plot(fov[seen], shares[seen, 0], "o-", color=colour, label=f"{k} pose{'s' if k != 1 else ''}")
+        ax.fill_between(fov, np.maximum(shares[:, 1], floor), np.maximum(shares[:, 2], floor), color=colour, alpha=0.25)
     ax.set_yscale("log")
+    ax.set_ylim(floor, 1.5)
     ax.set_xlabel("field of view (degrees)")
     ax.set_ylabel("share of random scenes")
-    n = min(r.n for r in results)
     ax.set_title(f"How many poses a camera sees: certified counts, {n:,} scenes per field of view", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
