@@ -13,6 +13,9 @@
    exact one on every instance.
 2. Throughput: certify_batch (with and without the fallback) against solve_batch on the same
    random scenes, all cores.
+3. Cost per instance in C++ (bench/solve_bench.cpp, g++ -O3, one thread, 10^5 random 60°
+   scenes, median of 10 repetitions; instructions by callgrind on 2·10^4): p3p::solve,
+   p3p::certify (the count alone) and p3p::solve_certified (poses and certificate).
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from fractions import Fraction
 import numpy as np
 
 from report import add_docs_argument, publish, table
-from solve_bench import vectorised_scenes
+from solve_bench import cpp_speed, vectorised_scenes
 
 import p3p
 from p3p.experiments.zhou_wang_examples import EXAMPLES
@@ -122,6 +125,17 @@ def throughput(n: int) -> dict:
     }
 
 
+def cost_rows(c: dict) -> list[list[str]]:
+    ns = (c["ns_per_solve"] + c["solve_again_ns_per_solve"]) / 2  # solve timed before and after
+    rows = []
+    for name, key in (("p3p::solve", ""), ("p3p::certify", "certify_"), ("p3p::solve_certified", "solve_certified_")):
+        t = ns if not key else c[f"{key}ns_per_solve"]
+        ins = c.get(f"{key}instructions_per_solve" if key else "instructions_per_solve")
+        base = c.get("instructions_per_solve")
+        rows.append([name, f"{t:.1f}", f"{t / ns:.2f}", f"{ins:,.0f}" if ins else "—", f"{ins / base:.2f}" if ins and base else "—"])
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1_000_000, help="random scenes per field of view (default 10^6)")
@@ -145,6 +159,7 @@ def main() -> None:
         B, X, _ = paper_scenes(args.grid)
         results["papers"] = check(B, X, pool)
     results["throughput"] = throughput(min(args.n, 1_000_000))
+    results["cost"] = cpp_speed(100_000, 10)
     results["wall_s"] = time.perf_counter() - start
     if args.json:
         print(json.dumps(results))
@@ -172,6 +187,11 @@ def main() -> None:
         f"with `exact_fallback=True` {t['certify_batch_fallback_per_s'] / 1e6:.2f} M/s "
         f"({t['critical_rows']} critical rows decided exactly; "
         f"{t['certify_batch_fallback_per_s'] / t['solve_batch_per_s']:.2f}× `solve_batch`).",
+        "",
+        "Cost per instance in C++ (`bench/solve_bench.cpp`, g++ -O3, one thread, 10^5 random 60° scenes, "
+        "median of 10 repetitions, each mode in its own process run; instructions by callgrind on 2·10^4):",
+        "",
+        table(["call", "ns", "× solve", "instructions", "× solve"], cost_rows(results["cost"])),
         "",
         f"Wall time of this run: {results['wall_s']:.0f} s.",
     ]

@@ -12,43 +12,49 @@
 // certified count is never wrong (tests/cpp/test_certify.cpp, bench/certify_bench.py).
 // solve_certified.hpp gives the poses with the certificate of the same computation.
 //
-// Method (derived for p3p; Krawczyk 1969 / Moore 1977 for the existence test). Scaled depths
-// u (pencil.hpp: unit bearings x_i, squared distances d_ij over `scale`) solve the square
-// system F(u) = 0 of the three distance equations
-//   F_ij(u) = u_i^2 + u_j^2 - 2 b_ij u_i u_j - d_ij,   ij = 12, 13, 23,
-// whose real solutions come in pairs +-u, one pair per real point of the pencil's base locus
-// (for real u != 0 the squared distances are positive, so every real base point has a real
-// scale); a solution is physical iff its three depths have one sign.
+// Method (derived for p3p; Krawczyk 1969 / Moore 1977 for the existence test). With unit
+// bearings and the squared distances over their maximum (pencil.hpp), the depths are the
+// common points of the two conics L^T D1 L = L^T D2 L = 0 of P^2; a real common point is a
+// physical solution iff its three coordinates have one sign (every real point has a real
+// scale: its squared camera distances are positive).
 //  1. Candidates: the lean path's construction (generic.hpp): a real root of the pencil's
-//     cubic, its member's two lines, their points on one conic, scaled and refined (two
-//     Newton steps on F).
-//  2. Each candidate u is enclosed (enclose_solution): with Y = (2H)^-1 approximated by
-//     adj(H) / det(H) (H the halved Jacobian at u), eta >= |Y F(u)|, kappa >= |I - Y J(u)|
-//     (max-norms; |adj H| <= 3 max|H_ij|^2, the inverse's rounding bounded a priori) and
-//     the Lipschitz constant 8 of J (|b_ij| <= 1), the Krawczyk / Kantorovich test
-//     4 |Y| 8 eta < (1 - kappa)^2 proves exactly one solution in the max-norm box of radius
-//     rho = 2 eta / (1 - kappa) about u, and none other within twice that. The box decides
-//     the signs of the depths, or it straddles 0 (Critical::depth_near_zero; for the depth of
-//     C, x = |PA| / |PC| and y run off to infinity: Critical::near_infinity).
+//     cubic, its member's two lines, their points on one conic.
+//  2. Each candidate is enclosed (enclose_point) in the chart where its largest coordinate
+//     is 1: there the conics are two quadratics F in two unknowns z with Jacobian 2V,
+//     V = [D1 z, D2 z] restricted to the free coordinates, which moves by at most 4 per
+//     unit step (entries of size <= 1). With Y = adj(V) / (2 det V), eta >= |Y F(z)| and
+//     kappa >= |I - Y J(z)| (max-norms), the test 16 |adj V| eta < (det V - kappa)^2 proves
+//     exactly one solution in the box of radius rho = 2 eta / (det V - kappa) about z. The
+//     box decides the depths' signs, or it straddles 0 (Critical::depth_near_zero; for the
+//     depth of C, x = |PA| / |PC| and y run off to infinity: Critical::near_infinity).
+//     Boxes must be apart (in one chart, in a coordinate; across charts by the product of
+//     the two cross coordinates, 1 for one point, or after mapping one into the other's).
 //  3. Completeness: the conics meet in four points counted with multiplicity. The binary
 //     cubic det(D1 + g D2) has discriminant Delta != 0 exactly when the four are distinct,
 //     and then Delta < 0 means exactly two are real, Delta > 0 four or none. So four
-//     disjoint boxes are all the solutions; two are when Delta < 0 is proved; none are when a
-//     member of the pencil is proved definite (Sylvester's criterion with error bounds).
-//     Boxes that may overlap, or a count short of these, are Critical::near_double.
-// Error bounds (u = eps / 2, IEEE round to nearest; |b| <= 1 and 0 <= d <= 1 by scaling):
+//     proved boxes are all the solutions; two are when Delta < 0 is proved; none are when
+//     a member of the pencil is proved definite (Sylvester's criterion with error bounds).
+//     Anything short of this is critical (Critical::near_double, or near_circumcircle when
+//     every cubic coefficient is within its bound of 0).
+//  4. A critical valid instance is proved again in double-double (certify_in_double_double:
+//     the same steps at rounding unit 2^-100, two Newton steps on each candidate first):
+//     this decides all but the instances within ~1e-30 of a configuration where the count
+//     changes.
+// Error bounds (u = eps / 2 of the working type, certified_epsilon; IEEE round to nearest —
+// a fused multiply-add only removes a rounding; under -ffast-math nothing is certified):
 //   b_ij: the bearings are normalised (1/sqrt: 4.5u per component) and dotted (3u):
 //         |b - b*| <= 12u;  d_ij: differences, squares, sum and the division by the float
-//         `scale`: |d - d*| <= 7u.  So each entry of D1, D2 is within 20u of the exact one,
-//         and each cubic coefficient, a sum of at most 9 products of three entries of size
-//         <= 1 evaluated with 5 roundings, within 27 * 20u + 45u < delta_c = 512 eps.
-//   F(u) as computed (squared_distances, minus d): within 22u (u_i^2 + u_j^2) + 8u of the
-//         exact value: 16 eps (1 + |u|^2).  H's entries: within 15u |u|_max (16 eps per row).
-//   adj(H): single products (u each); det(H) = -(t1 + t2): within 3u (|t1| + |t2|).
-// Each bound below carries a factor (1 + 16 eps) for the rounding of the bound itself, and
+//         `scale`: |d - d*| <= 7u.  So each entry of D1, D2 (all of size <= 1) is within 20u
+//         of the exact one, and each cubic coefficient, a sum of at most 9 products of three
+//         entries evaluated with 5 roundings, within 27 * 20u + 45u < delta_c = 512 eps.
+//   F(z) as computed (D z, then the dot with z; |z| <= 1): coefficients 9 * 20u, rounding
+//         6u * 9: within 128 eps.  V's entries: 3 * 20u + 9u, 72 eps per row.
+//   adj V is exact (V's own entries); det V = t1 - t2 within 2u (|t1| + |t2|).
+// Each bound carries a factor (1 + 16 eps) for the rounding of the bound itself, and
 // Sylvester's and the discriminant's bounds follow from delta_c as written beside them.
-// Outside the lean path's range (huge, tiny or subnormal squares) the instance is first
-// rescaled exactly by powers of two (input.hpp), which changes no count.
+// Outside the lean path's range (huge, tiny or subnormal squares), and for input that
+// input_status might reject, the instance is judged by input_status and rescaled exactly
+// by powers of two (input.hpp), which changes no count.
 #pragma once
 
 #include <algorithm>
@@ -402,6 +408,12 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
   const T delta_c = T(512) * eps;  // the cubic coefficients' error bound (contract comment)
   Certificate cert;
   found.n = 0;
+#ifdef __FAST_MATH__
+  // -ffast-math reorders and contracts arithmetic past the bounds' rounding model: nothing
+  // is proved (solve() still works; every certificate says why not).
+  cert.reason = Critical::unverified;
+  return cert;
+#endif
   const Cubic<T> c = pencil_cubic(P);
   const bool in_g = fabs(c.c3) >= fabs(c.c0);
   const T lead = in_g ? c.c3 : c.c0;
