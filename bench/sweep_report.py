@@ -26,13 +26,18 @@ from p3p.sweep import SweepSpec, run_sweep
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def number(v: float) -> str:
+    """Six decimals, or three significant digits below 1e-3 (the rare counts' bounds)."""
+    return "0" if v == 0 else (f"{v:.6f}" if v >= 1e-3 else f"{v:.2e}")
+
+
 def cells(r) -> list[str]:
     out = []
     for k in range(5):
         p, lo, hi = r.share(k)
-        out.append(f"{p:.6f} [{lo:.6f}, {hi:.6f}]")
+        out.append(f"{number(p)} [{number(lo)}, {number(hi)}]")
     c, clo, chi = r.critical_share()
-    out.append(f"{c:.2e} [{clo:.1e}, {chi:.1e}]")
+    out.append(f"{number(c)} [{number(clo)}, {number(chi)}]")
     return out
 
 

@@ -103,3 +103,20 @@ def test_the_sweep_command(capsys, tmp_path):
     assert main(["sweep", "--n", "1e4", "--fov", "40", "80", "--plot", str(tmp_path / "fov.png")]) == 0
     assert (tmp_path / "fov.png").stat().st_size > 0
     assert main(["sweep", "--n", "10", "--fov", "200"]) == 2
+
+
+def test_a_grid_sweep_on_dask_is_the_count_map(tmp_path):
+    from p3p.countmap import FIG2_SLICE, Slice, count_map
+    from p3p.sweep import run_grid_sweep
+
+    s = Slice.parse(FIG2_SLICE.x, FIG2_SLICE.x_range, FIG2_SLICE.y, FIG2_SLICE.y_range, FIG2_SLICE.fixed, FIG2_SLICE.tied, 12)
+    reference = count_map(s, jobs=1)
+    on_cluster = run_grid_sweep(s, cluster=2, progress=False)
+    assert (on_cluster.counts == reference.counts).all() and (on_cluster.realizable == reference.realizable).all()
+    path = tmp_path / "rows.jsonl"
+    half = run_grid_sweep(s, resume=path, progress=False)
+    assert (half.counts == reference.counts).all()
+    lines = path.read_text().splitlines()
+    path.write_text("\n".join(lines[: 1 + 5]) + "\n")  # as if stopped after 5 rows
+    resumed = run_grid_sweep(s, resume=path, progress=False)
+    assert (resumed.counts == reference.counts).all()

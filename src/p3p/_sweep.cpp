@@ -17,22 +17,14 @@
 #include <vector>
 
 #include "p3p/certify.hpp"
+#include "p3p/ransac.hpp"
 #include "threads.hpp"
 
 namespace nb = nanobind;
 
 namespace {
 
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
+using Rng = p3p::detail::SplitMix64;  // ransac.hpp's
 
 Rng sample_rng(std::uint64_t seed, std::uint64_t index) {
   Rng r{seed * 0xd1b54a32d192ed03ULL ^ index};

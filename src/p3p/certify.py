@@ -15,7 +15,6 @@ Certificate(count=2, critical=False, reason='certified', exact=False)
 from __future__ import annotations
 
 import enum
-import numbers
 import os
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, NamedTuple
@@ -171,20 +170,10 @@ def certify_batch(bearings: Any, points: Any, exact_fallback: bool = False, thre
     """Certificates of N instances (arrays (N,3,3), float32 or float64): all cores, GIL
     released. With ``exact_fallback`` the critical rows (only those) are decided by the
     exact oracle, in parallel over ``threads`` processes (default: all cores)."""
-    from p3p.solver import _batch_array
+    from p3p.solver import batch_arguments
 
-    b = _batch_array(bearings, "bearings")
-    X = _batch_array(points, "points")
-    if b.shape[0] != X.shape[0]:
-        raise ValueError(f"bearings has {b.shape[0]} instances but points has {X.shape[0]}")
-    if b.dtype != X.dtype:
-        b, X = b.astype(np.float64), X.astype(np.float64)
-    if threads is not None:
-        if isinstance(threads, bool) or not isinstance(threads, numbers.Integral):
-            raise TypeError(f"threads must be an int, got {type(threads).__name__}")
-        if threads < 1:
-            raise ValueError(f"threads must be >= 1, got {threads}")
-    counts, reasons, status = _core.certify_batch(np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads))
+    b, X, nthreads = batch_arguments(bearings, points, threads)
+    counts, reasons, status = _core.certify_batch(b, X, nthreads)
     exact = np.zeros(len(counts), dtype=bool)
     if exact_fallback:
         rows = np.flatnonzero((counts < 0) & ((status == 0) | (status == 1)))

@@ -312,7 +312,17 @@ def _map(args) -> int:
         s = Slice.parse(args.x[0], args.x[1:], args.y[0], args.y[1:], _key_values(args.fix, "--fix"),
                         _key_values(args.tie, "--tie"), args.res)
     print(f"p3p map: {s.describe()}", file=sys.stderr)
-    cmap = count_map(s, jobs=args.jobs, progress=_progress(s.res, "rows"))
+    if args.scheduler or args.cluster or args.resume:
+        from p3p.sweep import run_grid_sweep
+
+        cluster = None
+        if args.cluster is not None:
+            if args.cluster[0] != "local":
+                raise ValueError(f"--cluster takes 'local N', got {args.cluster[0]!r}")
+            cluster = _count_arg(args.cluster[1])
+        cmap = run_grid_sweep(s, scheduler=args.scheduler, cluster=cluster, jobs=args.jobs, resume=args.resume)
+    else:
+        cmap = count_map(s, jobs=args.jobs, progress=_progress(s.res, "rows"))
     if args.json:
         Path(args.json).write_text(json.dumps(cmap.to_json()))
         print(f"grid written to {args.json}", file=sys.stderr)
@@ -342,7 +352,8 @@ EXAMPLES = {
     "bAx..bCz or uA vA..vC and XAx..XCz, .npy (N,2,3,3), .npz arrays bearings/pixels/K/dist/points)",
     "map": "examples:\n  p3p map --out fig2.png                      # Gao et al. Fig. 2: a = b = 1, r = q, over (q, p)\n"
     "  p3p map --x p -2 2 --y q -2 2 --fix a=1 b=1 --tie r=q --res 400 --json grid.json\n"
-    "  p3p map --x a 1/10 3 --y b 1/10 3 --fix p=1 q=1 r=1 --npy counts.npy",
+    "  p3p map --x a 1/10 3 --y b 1/10 3 --fix p=1 q=1 r=1 --npy counts.npy\n"
+    "  p3p map --res 400 --cluster local 2 --resume rows.jsonl --out fig2.png   # on Dask, resumable",
     "demo": "example:\n  p3p demo --plot scene.png",
     "sweep": "examples:\n  p3p sweep --n 10**6 --fov 60\n  p3p sweep --n 10**8 --fov 60 120 --json > sweep.json\n"
     "  p3p sweep --n 10**6 --cluster local 2            # the same aggregates on a Dask LocalCluster\n"
@@ -393,6 +404,10 @@ def _parser() -> argparse.ArgumentParser:
     mp.add_argument("--out", help="write the map as PNG (needs matplotlib: pip install \"p3p[plot]\")")
     mp.add_argument("--json", help="write the grid and counts as JSON")
     mp.add_argument("--npy", help="write the counts as .npy (rows: y, columns: x; -1 = infinitely many)")
+    mwhere = mp.add_mutually_exclusive_group()
+    mwhere.add_argument("--scheduler", help="compute the rows on the Dask scheduler at tcp://HOST:PORT")
+    mwhere.add_argument("--cluster", nargs=2, metavar=("local", "N"), help="compute the rows on a Dask LocalCluster of N workers")
+    mp.add_argument("--resume", help="JSON-lines file of finished rows: read first, appended to")
     rp = sub.add_parser("reproduce", help="regenerate and judge both papers' checkable claims", epilog=EXAMPLES["reproduce"],
                         formatter_class=fmt)
     rp.add_argument("--out", default="reproduce", help="output directory (default ./reproduce)")

@@ -93,6 +93,12 @@ class Slice:
             values[name] = values[target]
         return values
 
+    def to_json_key(self) -> dict:
+        """The slice as JSON (what a grid sweep's resume file is tied to)."""
+        return {"x": self.x, "x_range": [str(v) for v in self.x_range], "y": self.y,
+                "y_range": [str(v) for v in self.y_range], "fixed": {k: str(v) for k, v in self.fixed.items()},
+                "tied": dict(self.tied), "res": self.res}
+
     def describe(self) -> str:
         parts = [f"{self.x} in [{self.x_range[0]}, {self.x_range[1]}]", f"{self.y} in [{self.y_range[0]}, {self.y_range[1]}]"]
         parts += [f"{k} = {v}" for k, v in self.fixed.items()] + [f"{k} = {v}" for k, v in self.tied.items()]

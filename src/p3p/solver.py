@@ -121,6 +121,13 @@ def solve_batch(bearings: Any, points: Any, threads: int | None = None) -> Batch
     mix is solved in float64 (never a silent downcast). The GIL is released and the batch
     is split over ``threads`` threads (default: all cores).
     """
+    out = _core.solve_batch(*batch_arguments(bearings, points, threads))
+    return BatchSolution(*out)
+
+
+def batch_arguments(bearings: Any, points: Any, threads: int | None) -> tuple[np.ndarray, np.ndarray, int]:
+    """The checked arguments of a batch call: C-contiguous (N,3,3) arrays of one dtype
+    (float32 only if both are, else float64) and the thread count (0: all cores)."""
     b = _batch_array(bearings, "bearings")
     X = _batch_array(points, "points")
     if b.shape[0] != X.shape[0]:
@@ -132,8 +139,7 @@ def solve_batch(bearings: Any, points: Any, threads: int | None = None) -> Batch
             raise TypeError(f"threads must be an int, got {type(threads).__name__}")
         if threads < 1:
             raise ValueError(f"threads must be >= 1, got {threads}")
-    out = _core.solve_batch(np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads))
-    return BatchSolution(*out)
+    return np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads)
 
 
 def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, threads: int | None = None):

@@ -18,8 +18,9 @@ where it stopped; a Dask worker lost mid-sweep has its chunks rerun by the sched
 >>> r.n, sum(r.counts) == r.n, r.counts[0]
 (20000, True, 0)
 
-A grid sweep over a parameter slice is :func:`p3p.countmap.count_map` (``p3p map``): exact
-per pixel, parallel over cores.
+A grid sweep over a parameter slice (:func:`run_grid_sweep`, ``p3p map``) is the exact count
+at every grid point of a :class:`p3p.countmap.Slice`, one task per row, on the same
+backends, resumable the same way.
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ import numpy as np
 
 from p3p import _core
 
-__all__ = ["SweepResult", "SweepSpec", "run_sweep", "wilson_interval"]
+__all__ = ["SweepResult", "SweepSpec", "run_grid_sweep", "run_sweep", "wilson_interval"]
 
 MAX_COUNT = 4  #: at most four physical solutions
 N_REASONS = 7  #: p3p.Critical codes
@@ -198,7 +199,11 @@ def sweep_chunk(spec: SweepSpec, k: int, threads: int = 0) -> dict:
     return _random_chunk(spec, k, threads) if spec.layout == "random" else _layout_chunk(spec, k, threads)
 
 
-def _read_resume(path: Path, spec: SweepSpec) -> dict[int, dict]:
+def _key_of(spec) -> dict:
+    return spec if isinstance(spec, dict) else spec.key()
+
+
+def _read_resume(path: Path, spec) -> dict[int, dict]:
     done: dict[int, dict] = {}
     if not path.exists():
         return done
@@ -206,7 +211,7 @@ def _read_resume(path: Path, spec: SweepSpec) -> dict[int, dict]:
     if not lines:
         return done
     head = json.loads(lines[0])
-    if head.get("spec") != spec.key():
+    if head.get("spec") != _key_of(spec):
         raise ValueError(f"{path} belongs to another sweep ({head.get('spec')}); use another --resume file")
     for line in lines[1:]:
         try:
@@ -220,13 +225,13 @@ def _read_resume(path: Path, spec: SweepSpec) -> dict[int, dict]:
 class _Writer:
     """Appends finished chunks to the resume file, one JSON line each, flushed at once."""
 
-    def __init__(self, path: Optional[Path], spec: SweepSpec):
+    def __init__(self, path: Optional[Path], spec):
         self.file = None
         if path is not None:
             new = not path.exists() or path.stat().st_size == 0
             self.file = path.open("a")
             if new:
-                self.file.write(json.dumps({"spec": spec.key()}) + "\n")
+                self.file.write(json.dumps({"spec": _key_of(spec)}) + "\n")
                 self.file.flush()
 
     def write(self, part: dict) -> None:
@@ -240,14 +245,14 @@ class _Writer:
             self.file.close()
 
 
-def _bar(total: int, initial: int, enabled: bool):
+def _bar(total: int, initial: int, enabled: bool, unit: str = "task"):
     if not enabled:
         return None
     try:
         from tqdm import tqdm
     except ImportError:
         return None
-    return tqdm(total=total, initial=initial, desc="sweep", unit="chunk", file=sys.stderr, leave=False)
+    return tqdm(total=total, initial=initial, desc="sweep", unit=unit, file=sys.stderr, leave=False)
 
 
 def run_sweep(spec: SweepSpec, *, scheduler: Optional[str] = None, cluster: Optional[int] = None,
@@ -292,7 +297,65 @@ def run_sweep(spec: SweepSpec, *, scheduler: Optional[str] = None, cluster: Opti
     return result
 
 
+def _grid_row(s, j: int) -> dict:
+    from p3p.countmap import _row
+
+    counts, real = _row((s, j))
+    return {"chunk": j, "counts": counts, "realizable": real}
+
+
+def run_grid_sweep(s, *, scheduler: Optional[str] = None, cluster: Optional[int] = None, jobs: Optional[int] = None,
+                   resume: Optional[str | Path] = None, progress: bool = True):
+    """The exact count at every point of the slice ``s`` (:class:`p3p.countmap.Slice`),
+    one task per row: locally over ``jobs`` processes (default: all cores), on the Dask
+    scheduler at ``scheduler`` or on a ``LocalCluster`` of ``cluster`` workers. ``resume``
+    as for :func:`run_sweep`. Returns a :class:`p3p.countmap.CountMap`."""
+    from p3p.countmap import CountMap, count_map
+
+    if scheduler is not None and cluster is not None:
+        raise ValueError("give scheduler or cluster, not both")
+    if scheduler is None and cluster is None and resume is None:
+        bar = _bar(s.res, 0, progress)
+        try:
+            return count_map(s, jobs=jobs, progress=(lambda done, _total: bar.update(done - bar.n)) if bar else None)
+        finally:
+            if bar is not None:
+                bar.close()
+    key = s.to_json_key()
+    path = Path(resume) if resume is not None else None
+    done = _read_resume(path, key) if path is not None else {}
+    counts = np.zeros((s.res, s.res), dtype=np.int8)
+    real = np.zeros((s.res, s.res), dtype=bool)
+
+    def store(part: dict) -> None:
+        counts[part["chunk"]] = part["counts"]
+        real[part["chunk"]] = part["realizable"]
+
+    for part in done.values():
+        store(part)
+    todo = [j for j in range(s.res) if j not in done]
+    writer = _Writer(path, key)
+    bar = _bar(s.res, len(done), progress)
+    try:
+        parts = (_grid_row(s, j) for j in todo) if scheduler is None and cluster is None else \
+            _dask_tasks(_grid_row, [(s, j) for j in todo], scheduler, cluster)
+        for part in parts:
+            writer.write(part)
+            store(part)
+            if bar is not None:
+                bar.update(1)
+    finally:
+        writer.close()
+        if bar is not None:
+            bar.close()
+    return CountMap(s, counts, real)
+
+
 def _dask_parts(spec: SweepSpec, todo: list[int], scheduler: Optional[str], cluster: Optional[int]) -> Iterable[dict]:
+    return _dask_tasks(sweep_chunk, [(spec, k, 1) for k in todo], scheduler, cluster)
+
+
+def _dask_tasks(function: Callable, arguments: list[tuple], scheduler: Optional[str], cluster: Optional[int]) -> Iterable[dict]:
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:
@@ -309,7 +372,7 @@ def _dask_parts(spec: SweepSpec, todo: list[int], scheduler: Optional[str], clus
         # One task per chunk, each on one thread: the cluster's parallelism is its worker
         # threads. pure=False: a rerun after a lost worker recomputes, it does not reuse a
         # cached result.
-        futures = client.map(sweep_chunk, [spec] * len(todo), todo, threads=1, pure=False)
+        futures = client.map(function, *zip(*arguments), pure=False) if arguments else []
         for future in as_completed(futures):
             yield future.result()
     finally:
