@@ -679,6 +679,48 @@ int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::arra
   return n;
 }
 
+
+// certify_in_double_double with the poses of its verified physical solutions (built in
+// double-double from the refined depths and rounded to T; the caller checks them against
+// the pose invariant in T) for the complete solver's careful path (solve.hpp), on the
+// rescaled instance N as given. Returns the certified count (or -1); `poses_found` is the
+// number of poses written, or -1 if one could not be built.
+template <class T>
+P3P_COLD int certified_poses_in_double_double(const NormalizedInstance<T>& N, std::array<Pose<T>, 4>& poses, int& poses_found) {
+  poses_found = -1;
+  if constexpr (std::is_same<T, double>::value) {
+    std::array<Vec3<ddouble>, 3> b, X;
+    for (int i = 0; i < 3; ++i) {
+      b[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
+      X[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
+    }
+    Pencil<ddouble> P;
+    fill_pencil<ddouble, true>(P, b, X);
+    if (!pencil_in_range(b, P)) return -1;
+    Verified<ddouble> found;
+    const Certificate cert = certify_pencil<true>(P, found);
+    if (!cert.certified()) return -1;
+    int n = 0;
+    for (int k = 0; k < found.n; ++k) {
+      const Enclosure<ddouble>& e = found[k];
+      if (e.sign != 1) continue;
+      const Vec3<ddouble> u = e.refined_u.x > ddouble(0) ? e.refined_u : ddouble(-1) * e.refined_u;
+      Pose<ddouble> wide;
+      if (!(std::min(u.x, std::min(u.y, u.z)) > ddouble(0)) || !pose_from_depths(P, u, X[0], wide)) return cert.count;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) poses[n].R.m[r][c] = double(wide.R.m[r][c]);
+        poses[n].t[r] = double(wide.t[r]);
+      }
+      ++n;
+    }
+    poses_found = n;
+    return cert.count;
+  } else {
+    (void)N, (void)poses;
+    return -1;
+  }
+}
+
 }  // namespace detail
 
 }  // namespace p3p

@@ -581,12 +581,17 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
   // poses than it proves has lost a solution to rounding (a far camera with nearly parallel
   // bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings), and is rerun in
   // double-double as for a pose that fails the invariant.
-  int certified = -1;
+  // A certificate critical in double is tried in double-double (certify.hpp), whose poses
+  // then stand ready (a far camera's coplanar bearings or huge points, found by the fuzzer:
+  // tests/fuzz/regressions/ddouble_certificate_*).
+  int certified = -1, wide_found = -1;
   Pencil<T> P;
   Verified<T> found;
+  std::array<Pose<T>, 4> wide_boxed;
   if constexpr (std::is_floating_point<T>::value) {
     fill_pencil(P, N.bearings, N.points);
     if (pencil_in_range(N.bearings, P)) certified = certify_pencil<true>(P, found).count;
+    if (certified < 0) certified = certified_poses_in_double_double(N, wide_boxed, wide_found);
     int passing = 0;
     for (int k = 0; k < m; ++k) passing += passes[k];
     all_pass = all_pass && passing >= certified;
@@ -617,7 +622,9 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     int passing = 0;
     for (int k = 0; k < m; ++k) passing += passes[k];
     std::array<Pose<T>, 4> boxed;
-    if (certified > passing && poses_of_boxes(P, found, N.bearings, N.points, boxed) == certified) {
+    const bool from_wide = wide_found >= 0;
+    if (from_wide) boxed = wide_boxed;
+    if (certified > passing && (from_wide ? wide_found : poses_of_boxes(P, found, N.bearings, N.points, boxed)) == certified) {
       bool all = true;
       for (int k = 0; k < certified; ++k) all = all && satisfies_pose_invariant(pose_of_given(N, boxed[k]), bearings, points);
       if (all) {
