@@ -324,6 +324,9 @@ def test_the_certificate_findings_of_the_fuzzer():
     v = np.frombuffer((regressions / "far_camera_nearly_parallel_bearings").read_bytes()[:144], "<f8").reshape(2, 3, 3)
     c = p3p.certify(v[0], v[1])
     assert c.count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == 2
+    for name in ("ddouble_certificate_huge_and_tiny_points", "ddouble_certificate_coplanar_camera"):
+        v = np.frombuffer((regressions / name).read_bytes()[:144], "<f8").reshape(2, 3, 3)
+        assert p3p.certify(v[0], v[1]).count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == 1
     v = np.frombuffer((regressions / "coincident_points_judged_alike").read_bytes()[:144], "<f8").reshape(2, 3, 3)
     out = p3p.certify_batch(v[0][None], v[1][None])
     assert out.status[0] == p3p.solve_batch(v[0][None], v[1][None]).status[0] == p3p.Status.COINCIDENT_POINTS
