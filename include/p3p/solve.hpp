@@ -637,7 +637,7 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
       }
     }
   }
-  int n = 0;
+  int n = 0, tangents = 0;
   for (int k = 0; k < m; ++k) {
     Pose<T> pose = pose_of_given(N, poses[k]);
     if (!passes[k]) {
@@ -650,8 +650,13 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
       }
     }
     if (tangent) (*tangent)[n] = tan[k];
+    tangents += tan[k];
     cam_from_world[n++] = pose;
   }
+  // Fewer poses than the certificate proves (a tangent pose counting for the two it
+  // merges), none of the ways above able to return them all (a pose of the certificate
+  // failed the invariant at this scale): the count is a lower bound, and the status says so.
+  if (certified > n + tangents) rejected = true;
   status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
   return n;
 }

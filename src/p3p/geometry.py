@@ -119,8 +119,8 @@ def check_bearings(bearings: Any) -> np.ndarray:
     problem = _core.bearing_problem(arr)
     if problem:
         raise ValueError(problem)
-    scale = np.ldexp(1.0, -np.frexp(np.abs(arr).max(axis=1))[1])
-    arr = arr * scale[:, None]
+    # ldexp of the rows themselves: 2^-e alone overflows for subnormal rows (e < -1021).
+    arr = np.ldexp(arr, -np.frexp(np.abs(arr).max(axis=1))[1][:, None])
     return arr / np.linalg.norm(arr, axis=1)[:, None]
 
 
