@@ -327,6 +327,12 @@ def test_the_certificate_findings_of_the_fuzzer():
     for name in ("ddouble_certificate_huge_and_tiny_points", "ddouble_certificate_coplanar_camera"):
         v = np.frombuffer((regressions / name).read_bytes()[:144], "<f8").reshape(2, 3, 3)
         assert p3p.certify(v[0], v[1]).count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == 1
+    # Subnormal data: 2 poses proved (the oracle, on bearings of 1e-311, agrees), one of them
+    # not returnable at that scale: the status says the answer is partial.
+    v = np.frombuffer((regressions / "unresolved_when_short_of_the_certificate").read_bytes()[:144], "<f8").reshape(2, 3, 3)
+    out = p3p.solve_batch(v[0][None], v[1][None])
+    assert p3p.certify(v[0], v[1]).count == p3p.exact_pose_count(v[0], v[1]) == 2
+    assert out.status[0] == p3p.Status.UNRESOLVED and out.counts[0] < 2
     v = np.frombuffer((regressions / "coincident_points_judged_alike").read_bytes()[:144], "<f8").reshape(2, 3, 3)
     out = p3p.certify_batch(v[0][None], v[1][None])
     assert out.status[0] == p3p.solve_batch(v[0][None], v[1][None]).status[0] == p3p.Status.COINCIDENT_POINTS
