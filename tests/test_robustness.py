@@ -333,6 +333,9 @@ def test_the_certificate_findings_of_the_fuzzer():
     out = p3p.solve_batch(v[0][None], v[1][None])
     assert p3p.certify(v[0], v[1]).count == p3p.exact_pose_count(v[0], v[1]) == 2
     assert out.status[0] == p3p.Status.UNRESOLVED and out.counts[0] < 2
+    # A camera in the plane of the points: solve had returned a second, spurious pose.
+    v = np.frombuffer((regressions / "more_poses_than_the_certificate").read_bytes()[:144], "<f8").reshape(2, 3, 3)
+    assert p3p.certify(v[0], v[1]).count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == 1
     v = np.frombuffer((regressions / "coincident_points_judged_alike").read_bytes()[:144], "<f8").reshape(2, 3, 3)
     out = p3p.certify_batch(v[0][None], v[1][None])
     assert out.status[0] == p3p.solve_batch(v[0][None], v[1][None]).status[0] == p3p.Status.COINCIDENT_POINTS

@@ -617,14 +617,18 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     }
   }
   if constexpr (std::is_floating_point<T>::value) {
-    // Still fewer poses than the certificate proves: the certificate's verified
-    // solutions, refined and checked, are the poses.
-    int passing = 0;
-    for (int k = 0; k < m; ++k) passing += passes[k];
+    // Still fewer poses than the certificate proves, or more with no tangent pose among them
+    // (a spurious or repeated one; a camera in the plane of the points, found by the
+    // fuzzer: tests/fuzz/regressions/more_poses_than_the_certificate): the certificate's
+    // verified solutions, refined and checked, are the poses.
+    int passing = 0, passing_tangents = 0;
+    for (int k = 0; k < m; ++k) passing += passes[k], passing_tangents += passes[k] && tan[k];
     std::array<Pose<T>, 4> boxed;
     const bool from_wide = wide_found >= 0;
     if (from_wide) boxed = wide_boxed;
-    if (certified > passing && (from_wide ? wide_found : poses_of_boxes(P, found, N.bearings, N.points, boxed)) == certified) {
+    const bool short_of_it = certified > passing, beyond_it = certified >= 0 && certified < passing && passing_tangents == 0;
+    if ((short_of_it || beyond_it) &&
+        (from_wide ? wide_found : poses_of_boxes(P, found, N.bearings, N.points, boxed)) == certified) {
       bool all = true;
       for (int k = 0; k < certified; ++k) all = all && satisfies_pose_invariant(pose_of_given(N, boxed[k]), bearings, points);
       if (all) {
