@@ -20,11 +20,11 @@ def _exact(b, X):
         return None
 
 
-@pytest.mark.parametrize("layout", ["random", *DEGENERATE_LAYOUTS])
-@pytest.mark.parametrize("delta", DELTAS)
+CASES = [("random", 0.0)] + [(layout, delta) for layout in DEGENERATE_LAYOUTS for delta in DELTAS]
+
+
+@pytest.mark.parametrize("layout, delta", CASES)
 def test_a_certified_count_is_the_exact_count(layout, delta):
-    if layout == "random" and delta:
-        pytest.skip("random scenes have no delta")
     rng = np.random.default_rng(zlib.crc32(f"{layout} {delta}".encode()))
     for _ in range(25):
         sc = random_scene(rng) if layout == "random" else degenerate_scene(rng, layout, delta)
