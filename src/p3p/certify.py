@@ -23,6 +23,7 @@ import numpy as np
 
 from p3p import _core
 from p3p.geometry import Pose
+from p3p.solver import instance_arrays
 
 __all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "certify", "certify_batch", "solve_certified"]
 
@@ -86,18 +87,6 @@ class BatchCertificate(NamedTuple):
     exact: np.ndarray
 
 
-def _float_rows(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
-    try:
-        b = np.asarray(bearings, dtype=np.float64)
-        X = np.asarray(points, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError("bearings and points must be numeric arrays of shape (3, 3)") from None
-    for name, arr in (("bearings", b), ("points", X)):
-        if arr.shape != (3, 3):
-            raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
-    return b, X
-
-
 def _exact_count(b: np.ndarray, X: np.ndarray) -> int | None:
     """The exact oracle on the float data (None: infinitely many solutions)."""
     from p3p.geometry import exact_pose_count
@@ -120,7 +109,7 @@ def certify(bearings: Any, points: Any, exact_fallback: bool = False) -> Certifi
 
     Raises ValueError for input that is not an instance, as :func:`p3p.solve` does.
     """
-    b, X = _float_rows(bearings, points)
+    b, X = instance_arrays(bearings, points)
     count, reason, status = _core.certify_one(b, X)
     if status not in (0, 1) and status != 10:
         raise ValueError(_core.instance_problem(b, X, status))
@@ -138,7 +127,7 @@ def solve_certified(bearings: Any, points: Any, exact_fallback: bool = False) ->
     critical one they are :func:`p3p.solve`'s, each flagged ``boundary`` or
     ``near_double`` where its error bound reaches a depth of 0 or another solution.
     """
-    b, X = _float_rows(bearings, points)
+    b, X = instance_arrays(bearings, points)
     poses, count, reason = _core.solve_certified_one(b, X)
     if count >= 0:
         return CertifiedSolve(poses, Certificate(count, False, "certified", False))

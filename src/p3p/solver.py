@@ -41,6 +41,11 @@ def solve(bearings: Any, points: Any, certify: bool = False):
         return _core.solve_one(bearings, points)
     except TypeError:
         pass  # anything else (lists, other dtypes or shapes) is converted and checked here
+    return _core.solve_one(*instance_arrays(bearings, points))
+
+
+def instance_arrays(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
+    """bearings and points of one instance as float64 (3,3) arrays, or ValueError."""
     try:
         b = np.asarray(bearings, dtype=np.float64)
         X = np.asarray(points, dtype=np.float64)
@@ -49,7 +54,7 @@ def solve(bearings: Any, points: Any, certify: bool = False):
     for name, arr in (("bearings", b), ("points", X)):
         if arr.shape != (3, 3):
             raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
-    return _core.solve_one(b, X)
+    return b, X
 
 
 def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pose]:
