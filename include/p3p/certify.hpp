@@ -602,6 +602,25 @@ P3P_INLINE Certificate certify_with(const std::array<Vec3<T>, 3>& bearings, cons
   return certify_rescaled<for_poses>(bearings, points, found, P);
 }
 
+// The proof of step 4 on the rescaled double instance N converted exactly to ddouble
+// (for_poses: the pencil's pose part and refined depths too, for the careful path's poses).
+struct WideCertificate {
+  std::array<Vec3<ddouble>, 3> bearings, points;
+  Pencil<ddouble> P;
+  Verified<ddouble> found;
+  Certificate cert;
+};
+
+template <bool for_poses>
+void certify_widened(const NormalizedInstance<double>& N, WideCertificate& W) {
+  for (int i = 0; i < 3; ++i) {
+    W.bearings[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
+    W.points[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
+  }
+  fill_pencil<ddouble, for_poses>(W.P, W.bearings, W.points);
+  if (pencil_in_range(W.bearings, W.P)) W.cert = certify_pencil<for_poses>(W.P, W.found);
+}
+
 // The retry of a critical valid instance in double-double (about 2^-100 instead of 2^-53):
 // the same proof on the exactly rescaled instance, converted exactly. Cold: critical
 // instances are ~0.02% of random scenes; at a degenerate layout this decides all but
@@ -610,18 +629,9 @@ template <class T>
 P3P_COLD Certificate certify_in_double_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                                               const Certificate& critical) {
   if constexpr (std::is_same<T, double>::value) {
-    const NormalizedInstance<T> N = normalized_instance(bearings, points);
-    std::array<Vec3<ddouble>, 3> b, X;
-    for (int i = 0; i < 3; ++i) {
-      b[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
-      X[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
-    }
-    Pencil<ddouble> P;
-    fill_pencil<ddouble, false>(P, b, X);
-    if (!pencil_in_range(b, P)) return critical;
-    Verified<ddouble> found;
-    const Certificate wide = certify_pencil<false>(P, found);
-    return wide.certified() ? wide : critical;
+    WideCertificate W;
+    certify_widened<false>(normalized_instance(bearings, points), W);
+    return W.cert.certified() ? W.cert : critical;
   } else {
     (void)bearings, (void)points;
     return critical;
@@ -689,17 +699,13 @@ template <class T>
 P3P_COLD int certified_poses_in_double_double(const NormalizedInstance<T>& N, std::array<Pose<T>, 4>& poses, int& poses_found) {
   poses_found = -1;
   if constexpr (std::is_same<T, double>::value) {
-    std::array<Vec3<ddouble>, 3> b, X;
-    for (int i = 0; i < 3; ++i) {
-      b[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
-      X[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
-    }
-    Pencil<ddouble> P;
-    fill_pencil<ddouble, true>(P, b, X);
-    if (!pencil_in_range(b, P)) return -1;
-    Verified<ddouble> found;
-    const Certificate cert = certify_pencil<true>(P, found);
+    WideCertificate W;
+    certify_widened<true>(N, W);
+    const Certificate& cert = W.cert;
     if (!cert.certified()) return -1;
+    const Pencil<ddouble>& P = W.P;
+    const Verified<ddouble>& found = W.found;
+    const std::array<Vec3<ddouble>, 3>& X = W.points;
     int n = 0;
     for (int k = 0; k < found.n; ++k) {
       const Enclosure<ddouble>& e = found[k];
