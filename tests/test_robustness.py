@@ -6,7 +6,7 @@ import threading
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import p3p
@@ -21,8 +21,10 @@ def unit(v):
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
-def assert_invariant(pose, bearings, points, tol=1e-9, angle=1e-6):
-    """R a rotation, t finite, every depth positive, every bearing matched (scale-free)."""
+def assert_invariant(pose, bearings, points, tol=1e-9, angle=1e-6, eps=None):
+    """R a rotation, t finite, every depth positive, every bearing matched (scale-free).
+
+    ``eps``: the rounding unit R and t were stored in (float64's unless given)."""
     R, t = np.asarray(pose.R, dtype=float), np.asarray(pose.t, dtype=float)
     assert np.all(np.isfinite(R)) and np.all(np.isfinite(t))
     assert np.abs(R.T @ R - np.eye(3)).max() <= tol
@@ -32,7 +34,7 @@ def assert_invariant(pose, bearings, points, tol=1e-9, angle=1e-6):
     points = np.asarray(points, dtype=float)
     k = np.frexp(np.abs(points - points[0]).max())[1]
     cam = np.ldexp(points @ R.T + t, -k)
-    eps = np.finfo(R.dtype).eps
+    eps = np.finfo(R.dtype).eps if eps is None else eps
     for X_i, c, b in zip(points, cam, unit(bearings)):
         cu = unit(c)
         assert cu @ b > 0
@@ -40,8 +42,9 @@ def assert_invariant(pose, bearings, points, tol=1e-9, angle=1e-6):
         assert np.arctan2(np.linalg.norm(np.cross(cu, b)), cu @ b) < angle + rounding
 
 
-# float32 poses: rounded once from double, so a rotation to ~4 ulps and directions to ~1e-5.
-FLOAT32_TOL = (4e-6, 1e-4)
+# float32 poses: rounded once from double, so a rotation to ~4 ulps and directions to ~1e-5,
+# and a direction to a point near the camera to float32's rounding of R and t over |R X + t|.
+FLOAT32_TOL = (4e-6, 1e-4, float(np.finfo(np.float32).eps))
 
 
 def same_rotations(a, b, tol=1e-9):
@@ -212,6 +215,7 @@ def test_a_rigid_motion_of_the_world_moves_the_poses(seed, q, shift):
 
 @settings(max_examples=150, deadline=None)
 @given(scene_seeds, st.integers(-250, 250), st.sampled_from([np.float64, np.float32]))
+@example(seed=1748, k=0, dtype=np.float32)  # the camera 9e-4 from A: float32's t rounding turns A's direction by 4.6e-4
 def test_scaling_keeps_rotations_and_scales_translations(seed, k, dtype):
     sc = random_scene(np.random.default_rng(seed))
     B, X = sc.bearings.astype(dtype), sc.points.astype(dtype)
@@ -311,6 +315,13 @@ def test_chunks_of_a_memory_mapped_batch_equal_the_whole_batch(tmp_path):
         for a, b in zip(whole, part):
             assert np.array_equal(a[start : start + len(part.counts)], b)
     assert starts == [0, 1000, 2000]
+    # Into the first chunk's arrays: the same rows, one set of arrays for the full chunks.
+    seen = []
+    for start, part in p3p.solve_batch_chunks(Bm, Xm, chunk_size=1000, reuse_outputs=True):
+        seen.append(id(part.R))
+        for a, b in zip(whole, part):
+            assert np.array_equal(a[start : start + len(part.counts)], b)
+    assert seen[0] == seen[1] != seen[2]  # the last, shorter chunk has its own
     with pytest.raises(ValueError, match="chunk_size"):
         next(p3p.solve_batch_chunks(Bm, Xm, chunk_size=0))
 
@@ -336,6 +347,19 @@ def test_the_certificate_findings_of_the_fuzzer():
     # A camera in the plane of the points: solve had returned a second, spurious pose.
     v = np.frombuffer((regressions / "more_poses_than_the_certificate").read_bytes()[:144], "<f8").reshape(2, 3, 3)
     assert p3p.certify(v[0], v[1]).count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == 1
+    # A flat scene with the camera within 1e-7 of the circumcircle: the lean path had
+    # returned a pose with a depth of 5e-9 of the largest that the exact instance lacks.
+    for name, count in (("spurious_pose_near_the_circumcircle", 0), ("spurious_pose_near_the_circumcircle_2", 1)):
+        v = np.frombuffer((regressions / name).read_bytes()[:144], "<f8").reshape(2, 3, 3)
+        assert p3p.certify(v[0], v[1]).count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == count
+    # A camera 1e12 away from points 6e8 apart: the complete solver had found one of the
+    # two proved poses twice (in double, and in float for the second input).
+    for name in ("repeated_pose_of_a_far_camera", "repeated_pose_of_a_far_camera_float"):
+        v = np.frombuffer((regressions / name).read_bytes()[:144], "<f8").reshape(2, 3, 3)
+        for dtype in (np.float64, np.float32):
+            b, x = v[0].astype(dtype), v[1].astype(dtype)
+            exact = p3p.exact_pose_count(b.astype(np.float64), x.astype(np.float64))
+            assert p3p.solve_batch(b[None], x[None]).counts[0] == p3p.certify(b, x).count == exact == 2
     v = np.frombuffer((regressions / "coincident_points_judged_alike").read_bytes()[:144], "<f8").reshape(2, 3, 3)
     out = p3p.certify_batch(v[0][None], v[1][None])
     assert out.status[0] == p3p.solve_batch(v[0][None], v[1][None]).status[0] == p3p.Status.COINCIDENT_POINTS

@@ -45,12 +45,12 @@
 //   * the vertex nearly on the conic (it would be a double intersection);
 //   * two intersections on a line closer than ~1e-3 relative (sign of the discriminant
 //     within reach of rounding: solve.hpp's pair fit decides those);
-//   * a candidate with a depth near 0 (its sign decided by rounding), or a solution whose
-//     refined residual is above the contract's tolerance, or a pose that overflows;
+//   * a candidate or refined solution with a depth below 1e-3 of the largest (the camera
+//     near a world point, where rounding and conditioning decide signs), or a solution
+//     whose refined residual is above the contract's tolerance, or a pose that overflows;
 //   * squared lengths or areas outside the comfortably normal range, world coordinates
 //     beyond 1e8 scene sizes, or a pose that the pose invariant (invariant.hpp) cannot be
-//     certified for: R a rotation by the residual bound, and the full check for the rare
-//     poses with a depth below 1e-3 of the largest.
+//     certified for (R a rotation by the residual bound).
 // Each solution is refined by at most two Newton steps on the three distance equations and
 // the pose follows in closed form from the two congruent triangles (pencil.hpp's
 // refined and pose_from_depths, shared with the complete solver). Every threshold below
@@ -165,16 +165,20 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // from separate_lines): 1e10 eps relative (~2e-6) keeps its sign certain with a wide
   // margin; nearer pairs (the danger cylinder) go to the complete solver's pair fit.
   constexpr T line_discriminant_margin = T(1e10) * eps;
-  // A depth below 1e-9 of the largest puts the solution within ~1e-9 of the physical
-  // boundary x = 0 or y = 0 (the camera nearly on a world point): its sign would rest on
-  // the rounding of the pencil's root, so the complete solver decides it.
-  constexpr T depth_near_zero = T(1e-9);
+  // A depth below 1e-3 of the largest puts the solution near the physical boundary x = 0
+  // or y = 0 (the camera near a world point). Its sign, and whether the solution exists at
+  // all, rest there on the conditioning of the instance, which nothing on this path bounds:
+  // a flat scene with the camera within 1e-7 of the points' circumcircle gave a pose with
+  // a depth of 5e-9 of the largest that the exact instance does not have (found by the
+  // fuzzer: tests/fuzz/regressions/spurious_pose_near_the_circumcircle*). Such candidates,
+  // of either sign, go to the complete solver, whose certificate (certify.hpp) decides.
+  constexpr T depth_near_zero = T(1e-3);
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   // The invariant wants every depth above the rounding of R X + t, 8 eps (|X_i| + |t|).
   // With |X_i| <= sqrt(3) max|X0| + sqrt(scale) and |t| <= |c0| + sqrt(3) max|X0|, in scaled
   // depths (units of sqrt(scale)) that is below 8 eps (4 max|X0| / sqrt(scale) + 1 + max u).
   // For world coordinates within 1e8 scene sizes, a depth of at least 1e-3 of the largest
-  // stands far above it (and smaller depths take the full check below); beyond 1e8, every
+  // stands far above it (smaller depths are refused); beyond 1e8, every
   // instance goes to the complete solver, which checks the whole invariant.
   constexpr T far_coordinates = T(1e8);
   if (!(max_abs3(points[0]) <= far_coordinates * sqrt(P.scale))) return -1;
@@ -190,21 +194,14 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
     const T ab[2][2] = {{q, qa}, {qc, q}};
     for (const auto& r : ab) {
       const Vec3<T> L = r[0] * w + r[1] * Pl;
-      if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) {
-        // Depths of mixed signs: not physical, unless a depth is so near 0 that its sign is
-        // uncertain.
-        const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
-        if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
-        continue;
-      }
+      const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
+      if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
+      if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs: not physical
       const Depths<T> d = refined<false>(P, scaled_to_distances(P, L), 2);
       if (!solves_distance_equations(d)) return -1;
-      // The depths after refinement (which may have moved one towards 0, or past it); a
-      // depth below 1e-3 of the largest (the camera near a world point) is rare and takes
-      // the careful checks.
+      // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      const bool near_camera = !(u_min >= T(1e-3) * u_max);
-      if (near_camera && !(u_min > depth_near_zero * u_max)) return -1;
+      if (!(u_min > depth_near_zero * u_max)) return -1;
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
       // (pose_from_depths), the depths' signs were checked before scaling, and the bearings
@@ -213,11 +210,6 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       // (d.err is computed: the true residual may be larger by its rounding, 4 eps size.)
       if (!(d.err + rounding_floor(d.size) <= rotation_residual)) return -1;
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
-      // "Matched by construction" holds for the camera point of A exactly and for B and C up
-      // to the depths' error, which the residual bounds relative to the largest depth: for
-      // a depth far below the largest (the camera near a world point) that relative error
-      // can exceed the bearing tolerance, so such rare poses take the invariant's full check.
-      if (near_camera && !satisfies_pose_invariant(cam_from_world[n], bearings, points)) return -1;
       ++n;
     }
     if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair

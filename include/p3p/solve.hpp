@@ -553,6 +553,46 @@ Mat3<T> orthonormalized(const Mat3<T>& R) {
   return from_columns(c0, c1, cross(c0, c1));
 }
 
+// One pose per physical box of the certificate `found` (certify_pencil<true>), chosen among
+// the complete solver's poses that pass the invariant (`passes`): each pose goes to the box
+// whose depth ratios are nearest its own (max-norm, depths over their largest), and each
+// box keeps its nearest pose. Returns the number of poses written to `out` when every box
+// has one, else -1. For a solver that found a solution twice, or a spurious one beside the
+// proved ones, where the boxes' own poses fail the invariant (a camera 1e12 away from
+// points 6e8 apart, found by the fuzzer: tests/fuzz/regressions/repeated_pose_of_a_far_camera*).
+template <class T>
+int poses_matched_to_boxes(const Verified<T>& found, const NormalizedInstance<T>& N, const std::array<Pose<T>, 4>& poses,
+                           const bool* passes, int m, std::array<Pose<T>, 4>& out) {
+  std::array<Vec3<T>, 4> box_ratios;
+  int boxes = 0;
+  for (int k = 0; k < found.n; ++k) {
+    if (found[k].sign != 1) continue;
+    const Vec3<T>& u = found[k].refined_u;
+    box_ratios[boxes++] = (T(1) / max_abs3(u)) * Vec3<T>{std::fabs(u.x), std::fabs(u.y), std::fabs(u.z)};
+  }
+  std::array<int, 4> best{-1, -1, -1, -1};
+  std::array<T, 4> best_distance{};
+  for (int k = 0; k < m; ++k) {
+    if (!passes[k]) continue;
+    Vec3<T> l;
+    for (int i = 0; i < 3; ++i) l[i] = norm(poses[k].cam_from_world(N.points[i]));
+    l = (T(1) / max_abs3(l)) * l;
+    int nearest = -1;
+    T nearest_distance = std::numeric_limits<T>::infinity();
+    for (int j = 0; j < boxes; ++j) {
+      const T d = max_abs3(l - box_ratios[j]);
+      if (d < nearest_distance) nearest = j, nearest_distance = d;
+    }
+    if (nearest >= 0 && (best[nearest] < 0 || nearest_distance < best_distance[nearest]))
+      best[nearest] = k, best_distance[nearest] = nearest_distance;
+  }
+  for (int j = 0; j < boxes; ++j) {
+    if (best[j] < 0) return -1;
+    out[j] = poses[best[j]];
+  }
+  return boxes;
+}
+
 // The complete solver on the exactly rescaled instance (input.hpp), every pose checked
 // against the pose invariant (invariant.hpp) before it is returned. If a pose fails it,
 // the instance is solved again in double-double; a pose that still fails is repaired once
@@ -639,6 +679,14 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
         status = certified > 0 ? Status::ok : Status::no_solution;
         return certified;
       }
+    }
+    if (beyond_it && !from_wide && poses_matched_to_boxes(found, N, poses, passes, m, boxed) == certified) {
+      for (int k = 0; k < certified; ++k) {
+        cam_from_world[k] = pose_of_given(N, boxed[k]);
+        if (tangent) (*tangent)[k] = false;
+      }
+      status = certified > 0 ? Status::ok : Status::no_solution;
+      return certified;
     }
   }
   int n = 0, tangents = 0;

@@ -4,6 +4,7 @@
 #include <p3p/p3p.hpp>
 
 #include "check.hpp"
+#include "random_rotation.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -43,17 +44,7 @@ int compare(const Scene<T>& s, double tol) {
   return 1;
 }
 
-p3p::Mat3<double> random_rotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  double q[4] = {g(rng), g(rng), g(rng), g(rng)};
-  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  const double w = q[0] / qn, x = q[1] / qn, y = q[2] / qn, z = q[3] / qn;
-  p3p::Mat3<double> R;
-  R.m = {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
-  return R;
-}
+using p3p_test::random_rotation;
 
 // Camera at `centre` looking at world points X (any orientation): bearings X - centre in a
 // randomly rotated camera frame, points moved by a random rigid motion.

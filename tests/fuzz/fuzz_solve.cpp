@@ -56,7 +56,7 @@ void check(const std::array<p3p::Vec3<T>, 3>& b, const std::array<p3p::Vec3<T>, 
   // (A pair closer than the solver's rounding is one tangent pose by solve's contract; the
   // double-double certificate may count it as two.)
   if (cert.certified() && solved.status != p3p::Status::unresolved && !any_tangent && cert.count != solved.count) {
-    std::fprintf(stderr, "certified %d poses, solve returned %d (status %d)\n", cert.count, solved.count, int(solved.status));
+    std::fprintf(stderr, "solve violates the certificate: certified %d poses, solve returned %d (status %d)\n", cert.count, solved.count, int(solved.status));
     std::abort();
   }
   if (cert.status != p3p::Status::ok && cert.status != p3p::Status::infinite_solutions && cert.status != solved.status)
