@@ -1,7 +1,12 @@
-// Speed of p3p::solve (or p3p::certify, p3p::solve_certified: the third argument) on random scenes (60 degree field of view, depths uniform in
-// [1, 10], random rotation, translation uniform in [-5, 5]^3), inputs generated before
-// timing. Prints one JSON object: ns_per_solve (median of repetitions), solutions_per_problem.
-// Built and run by bench/solve_bench.py (which adds callgrind instruction counts).
+// Speed of p3p::solve (or p3p::certify, p3p::solve_certified, p3p::solve_batch on one
+// thread, or p3p::solve_batch split over every hardware thread: the third argument
+// solve | certify | solve_certified | batch | batch_threads) on random scenes (60 degree
+// field of view, depths uniform in [1, 10], random rotation, translation uniform in
+// [-5, 5]^3), inputs generated before timing. Prints one JSON object: ns_per_solve (median
+// of repetitions; wall time over all problems for batch_threads), solutions_per_problem,
+// and for the batch its lanes and threads. Built and run by bench/solve_bench.py (which adds
+// callgrind instruction counts).
+#include <p3p/batch.hpp>
 #include <p3p/solve_certified.hpp>
 #include <p3p/solve.hpp>
 
@@ -13,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -61,6 +67,36 @@ __attribute__((noinline)) int solve_certified_one(const Instance& inst, std::arr
   return p3p::solve_certified(inst.bearings, inst.points, poses).count;
 }
 
+// All instances through p3p::solve_batch (rows and outputs laid out as the batch takes
+// them), on `threads` threads over contiguous chunks; returns the number of poses.
+struct BatchData {
+  std::vector<std::array<p3p::Vec3<double>, 3>> bearings, points;
+  std::vector<std::array<p3p::Pose<double>, 4>> poses;
+  std::vector<p3p::Solutions> solutions;
+};
+
+void batch_range(BatchData& d, std::size_t first, std::size_t m) {
+  p3p::solve_batch(m, d.bearings.data() + first, d.points.data() + first, d.poses.data() + first, d.solutions.data() + first);
+}
+
+long long batch_all(BatchData& d, unsigned threads) {
+  const std::size_t n = d.bearings.size();
+  if (threads <= 1) {
+    batch_range(d, 0, n);
+  } else {
+    std::vector<std::thread> pool;
+    const std::size_t chunk = (n + threads - 1) / threads;
+    for (unsigned k = 0; k < threads; ++k) {
+      const std::size_t first = std::min(n, k * chunk), m = std::min(n, first + chunk) - first;
+      pool.emplace_back([&d, first, m] { batch_range(d, first, m); });
+    }
+    for (auto& t : pool) t.join();
+  }
+  long long total = 0;
+  for (const auto& s : d.solutions) total += s.count;
+  return total;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,13 +104,33 @@ int main(int argc, char** argv) {
   const int reps = argc > 2 ? std::atoi(argv[2]) : 10;
   const char* mode = argc > 3 ? argv[3] : "solve";
   int (*run)(const Instance&, std::array<p3p::Pose<double>, 4>&) = solve_one;
+  const bool batch = std::strcmp(mode, "batch") == 0 || std::strcmp(mode, "batch_threads") == 0;
   if (std::strcmp(mode, "certify") == 0) run = certify_one;
   else if (std::strcmp(mode, "solve_certified") == 0) run = solve_certified_one;
-  else if (std::strcmp(mode, "solve") != 0) {
-    std::fprintf(stderr, "mode must be solve, certify or solve_certified, got %s\n", mode);
+  else if (std::strcmp(mode, "solve") != 0 && !batch) {
+    std::fprintf(stderr, "mode must be solve, certify, solve_certified, batch or batch_threads, got %s\n", mode);
     return 2;
   }
   const auto instances = make_instances(n, 12345);
+  if (batch) {
+    const unsigned threads = std::strcmp(mode, "batch") == 0 ? 1 : std::max(1u, std::thread::hardware_concurrency());
+    BatchData d;
+    for (const auto& inst : instances) d.bearings.push_back(inst.bearings), d.points.push_back(inst.points);
+    d.poses.resize(n);
+    d.solutions.resize(n);
+    std::vector<double> per_rep;
+    long long total_solutions = 0;
+    for (int r = 0; r < reps; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      total_solutions = batch_all(d, threads);
+      const auto t1 = std::chrono::steady_clock::now();
+      per_rep.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
+    }
+    std::sort(per_rep.begin(), per_rep.end());
+    std::printf("{\"ns_per_solve\": %.1f, \"solutions_per_problem\": %.4f, \"problems\": %d, \"repetitions\": %d, \"lanes\": %d, \"threads\": %u}\n",
+                per_rep[per_rep.size() / 2], double(total_solutions) / n, n, reps, p3p::batch_lanes_available(), threads);
+    return 0;
+  }
   std::array<p3p::Pose<double>, 4> poses;
   long long total_solutions = 0;
   double sink = 0;

@@ -8,8 +8,10 @@
    10^5 random problems (60 degree field of view, depths uniform in [1, 10], random
    rotation, translation uniform in [-5, 5]^3), median of 10 repetitions, and counts
    instructions per solve with callgrind when valgrind is installed; the same for
-   p3p::certify (count only) and p3p::solve_certified (poses and certificate).
-2. Python: solve_batch throughput on N = 10^6; per-call p3p.solve, poselib.p3p and
+   p3p::certify (count only), p3p::solve_certified (poses and certificate) and
+   p3p::solve_batch (SIMD lanes; one thread, and solves per second on all threads).
+2. Python: solve_batch throughput on N = 10^6 (fresh outputs, and into reused ones with
+   out=); per-call p3p.solve, poselib.p3p and
    cv2.solveP3P on the same scenes (the latter two only if installed: the test extra,
    or ".[compare]" alone, installs them; they are comparison targets, never dependencies).
 3. Accuracy against the exact oracle (ground truth = exact poses of the float data):
@@ -62,11 +64,11 @@ def cpp_speed(problems: int, reps: int) -> dict:
     def timed(mode: str) -> dict:
         return json.loads(subprocess.run([str(exe), str(problems), str(reps), mode], capture_output=True, text=True, check=True).stdout)
 
-    def instructions(mode: str) -> float:
-        n = 20_000
-        cg = exe.parent / f"callgrind.{mode}.out"
+    def callgrind_total(mode: str, n: int, reps: int, collect: str | None) -> int:
+        cg = exe.parent / f"callgrind.{mode}.{reps}.out"
+        toggle = [f"--toggle-collect={collect}"] if collect else []
         subprocess.run(
-            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", f"--toggle-collect=*{mode}_one*", str(exe), str(n), "1", mode],
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", *toggle, str(exe), str(n), str(reps), mode],
             capture_output=True,
             check=True,
         )
@@ -74,7 +76,16 @@ def cpp_speed(problems: int, reps: int) -> dict:
         for line in cg.read_text().splitlines():
             if line.startswith("summary:") or line.startswith("totals:"):
                 total = int(line.split()[1])
-        return total / n
+        return total
+
+    def instructions(mode: str) -> float:
+        n = 20_000
+        if mode == "batch":
+            # The whole program with one pass over the problems and with two: the difference
+            # is one pass of solve_batch (callgrind's toggle loses the SIMD kernel's calls).
+            # valgrind runs no AVX-512, so this counts the AVX2 lanes.
+            return (callgrind_total(mode, n, 2, None) - callgrind_total(mode, n, 1, None)) / n
+        return callgrind_total(mode, n, 1, f"*{mode}_one*") / n
 
     # Each mode in its own process run on the same scenes, solve timed before and after the
     # others (the machine's drift shows as their difference): solve, certify (the count
@@ -82,11 +93,20 @@ def cpp_speed(problems: int, reps: int) -> dict:
     out = timed("solve")
     out["certify_ns_per_solve"] = timed("certify")["ns_per_solve"]
     out["solve_certified_ns_per_solve"] = timed("solve_certified")["ns_per_solve"]
+    # The SIMD batch on one thread (its lanes: 8 AVX-512F, 4 AVX2, 1 none), and on every
+    # hardware thread (solves per second, wall time).
+    batch = timed("batch")
+    out["batch_ns_per_solve"] = batch["ns_per_solve"]
+    out["batch_lanes"] = batch["lanes"]
+    threaded = timed("batch_threads")
+    out["batch_solves_per_s"] = 1e9 / threaded["ns_per_solve"]
+    out["batch_threads"] = threaded["threads"]
     out["solve_again_ns_per_solve"] = timed("solve")["ns_per_solve"]
     if shutil.which("valgrind"):
         out["instructions_per_solve"] = instructions("solve")
         out["certify_instructions_per_solve"] = instructions("certify")
         out["solve_certified_instructions_per_solve"] = instructions("solve_certified")
+        out["batch_instructions_per_solve"] = instructions("batch")  # AVX2 lanes (valgrind)
     return out
 
 
@@ -120,9 +140,14 @@ def python_speed(n_batch: int, n_calls: int) -> dict:
     B, X, _, _ = vectorised_scenes(n_batch, 7)
     p3p.solve_batch(B[:1000], X[:1000])
     t0 = time.perf_counter()
-    p3p.solve_batch(B, X)
+    out = p3p.solve_batch(B, X)
     batch = time.perf_counter() - t0
-    row = {"solve_batch_n": n_batch, "solve_batch_per_s": n_batch / batch, "threads": os.cpu_count()}
+    # The same batch into the outputs of the first (out=): no fresh pages to fault in.
+    t0 = time.perf_counter()
+    p3p.solve_batch(B, X, out=out)
+    into = time.perf_counter() - t0
+    row = {"solve_batch_n": n_batch, "solve_batch_per_s": n_batch / batch, "solve_batch_out_per_s": n_batch / into,
+           "threads": os.cpu_count()}
     Bs, Xs = B[:n_calls], X[:n_calls]
 
     def per_call(fn):
@@ -238,9 +263,14 @@ def main() -> None:
                  f"{speed['certify_ns_per_solve']:.1f}, {speed.get('certify_instructions_per_solve', float('nan')):,.0f}", "—", "—"],
                 ["C++ solve_certified (poses + certificate): ns, instructions",
                  f"{speed['solve_certified_ns_per_solve']:.1f}, {speed.get('solve_certified_instructions_per_solve', float('nan')):,.0f}", "—", "—"],
+                [f"C++ solve_batch, one thread, {speed['batch_lanes']} lanes: ns; instructions (AVX2 lanes under callgrind)",
+                 f"{speed['batch_ns_per_solve']:.1f}, {speed.get('batch_instructions_per_solve', float('nan')):,.0f}", "—", "—"],
+                [f"C++ solve_batch, {speed['batch_threads']} threads",
+                 f"{speed['batch_solves_per_s'] / 1e6:.2f} M solves/s", "—", "—"],
                 ["Python, per call (same scenes, one run)", *per_call],
                 [f"Python batch, N = {py['solve_batch_n']:,}, {py['threads']} cores",
-                 f"{py['solve_batch_per_s'] / 1e6:.2f} M solves/s (`p3p.solve_batch`)", "—", "—"],
+                 f"{py['solve_batch_per_s'] / 1e6:.2f} M solves/s (`p3p.solve_batch`); "
+                 f"{py['solve_batch_out_per_s'] / 1e6:.2f} M solves/s into reused outputs (`out=`)", "—", "—"],
             ],
         ),
         "",

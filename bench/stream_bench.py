@@ -3,11 +3,12 @@
     python bench/stream_bench.py [--n 100000000] [--chunk 1000000] [--dir DIR] [--write-docs]
 
 Writes N random scenes (60° field of view, float32: 36 bytes per array per row) to two
-.npy files chunk by chunk, then streams them through ``p3p.solve_batch_chunks`` keeping
-only the running count of poses and of statuses. Reports wall time, throughput and
-memory: the process's peak anonymous memory (what the solve itself holds: a few chunks),
-sampled after every chunk from /proc/self/status, and its peak resident set (VmHWM),
-which also counts the file's pages the kernel keeps mapped as page cache.
+.npy files chunk by chunk, then streams them through ``p3p.solve_batch_chunks`` twice,
+with fresh outputs per chunk and with ``reuse_outputs=True``, keeping only the running
+count of poses and of statuses. Reports wall time, throughput and memory: the process's
+peak anonymous memory (what the solve itself holds: a few chunks), sampled after every
+chunk from /proc/self/status, and its peak resident set (VmHWM), which also counts the
+file's pages the kernel keeps mapped as page cache.
 """
 
 from __future__ import annotations
@@ -57,15 +58,21 @@ def main() -> None:
         written = time.perf_counter() - start
         Bm, Xm = np.load(paths[0], mmap_mode="r"), np.load(paths[1], mmap_mode="r")
         before = memory_kib()
-        peak_anon = before["RssAnon"]
-        poses, statuses = 0, np.zeros(p3p.Status.UNRESOLVED + 1, dtype=np.int64)
-        start = time.perf_counter()
-        for _, part in p3p.solve_batch_chunks(Bm, Xm, chunk_size=args.chunk):
-            poses += int(part.counts.sum())
-            statuses += np.bincount(part.status, minlength=len(statuses))
-            peak_anon = max(peak_anon, memory_kib()["RssAnon"])
-        solved = time.perf_counter() - start
+        runs = {}
+        for reuse in (False, True):
+            peak_anon = memory_kib()["RssAnon"]
+            poses, statuses = 0, np.zeros(p3p.Status.UNRESOLVED + 1, dtype=np.int64)
+            start = time.perf_counter()
+            for _, part in p3p.solve_batch_chunks(Bm, Xm, chunk_size=args.chunk, reuse_outputs=reuse):
+                poses += int(part.counts.sum())
+                statuses += np.bincount(part.status, minlength=len(statuses))
+                peak_anon = max(peak_anon, memory_kib()["RssAnon"])
+            runs[reuse] = (time.perf_counter() - start, peak_anon, poses, statuses)
         after = memory_kib()
+        if runs[False][2] != runs[True][2] or not np.array_equal(runs[False][3], runs[True][3]):
+            raise SystemExit("reuse_outputs changed the results")
+        solved, peak_anon, poses, statuses = runs[False]
+        solved_reuse, peak_reuse = runs[True][:2]
     gib = 1024 * 1024
     file_gib = 2 * args.n * 36 / 2**30
     body = (
@@ -76,9 +83,12 @@ def main() -> None:
             ["measure", "value"],
             [
                 ["wall time of the solve", f"{solved:.0f} s ({args.n / solved / 1e6:.2f} M solves/s)"],
+                ["the same with `reuse_outputs=True` (the same results)",
+                 f"{solved_reuse:.0f} s ({args.n / solved_reuse / 1e6:.2f} M solves/s)"],
                 ["poses found", f"{poses:,} ({poses / args.n:.4f} per scene)"],
                 ["rows by status", ", ".join(f"{p3p.Status(i).name} {c:,}" for i, c in enumerate(statuses) if c)],
-                ["anonymous memory before / peak", f"{before['RssAnon'] / gib:.2f} / {peak_anon / gib:.2f} GiB"],
+                ["anonymous memory before / peak (fresh outputs; reused)",
+                 f"{before['RssAnon'] / gib:.2f} / {peak_anon / gib:.2f}; {peak_reuse / gib:.2f} GiB"],
                 ["peak resident set (VmHWM, with the mapped file's pages)", f"{after['VmHWM'] / gib:.2f} GiB"],
             ],
         )

@@ -129,6 +129,75 @@ def test_solve_batch_dtypes_threads_and_validation():
         p3p.solve_batch(B, X, threads=2.7)
 
 
+def test_solve_batch_into_reused_outputs_is_bit_identical():
+    scenes = _scenes(700, 36)
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    B[3, 1] = np.nan  # a bad row: a status, as without out=
+    for dtype in (np.float64, np.float32):
+        b, x = B.astype(dtype), X.astype(dtype)
+        fresh = p3p.solve_batch(b, x)
+        out = p3p.empty_batch_solution(len(b), dtype)
+        for a in out:
+            a.fill(7)  # stale contents, as from an earlier batch
+        got = p3p.solve_batch(b, x, threads=2, out=out)
+        assert got is out and got.status[3] == p3p.Status.NON_FINITE_BEARING
+        for name, f, g in zip(fresh._fields, fresh, got):
+            assert f.dtype == g.dtype and np.array_equal(f, g), (dtype, name)
+    earlier = p3p.solve_batch(B, X)  # an earlier result as the outputs of the next batch
+    again = p3p.solve_batch(B[::-1], X[::-1], out=earlier)
+    assert again is earlier and np.array_equal(again.R, p3p.solve_batch(B[::-1], X[::-1]).R)
+    block = np.zeros(700 * 36)  # bearings stored inside the R the poses would overwrite
+    block[: B.size] = B.reshape(-1)
+    with pytest.raises(ValueError, match="out.R shares memory with the inputs"):
+        p3p.solve_batch(block[: B.size].reshape(B.shape), X, out=earlier._replace(R=block.reshape(700, 4, 3, 3)))
+
+
+def test_solve_batch_out_is_checked():
+    scenes = _scenes(10, 37)
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    with pytest.raises(TypeError, match="BatchSolution"):
+        p3p.solve_batch(B, X, out=tuple(p3p.empty_batch_solution(10)))
+    with pytest.raises(ValueError, match=r"out.counts must be a \(10,\) int32"):
+        p3p.solve_batch(B, X, out=p3p.empty_batch_solution(9))
+    with pytest.raises(ValueError, match="out.R must be a .* float64"):
+        p3p.solve_batch(B, X, out=p3p.empty_batch_solution(10, np.float32))
+    out = p3p.empty_batch_solution(10)
+    with pytest.raises(ValueError, match="out.t must be C-contiguous"):
+        p3p.solve_batch(B, X, out=out._replace(t=np.empty((10, 4, 6))[:, :, ::2]))
+    out.status.flags.writeable = False
+    with pytest.raises(ValueError, match="out.status must be C-contiguous and writeable"):
+        p3p.solve_batch(B, X, out=out)
+    with pytest.raises(ValueError, match="dtype"):
+        p3p.empty_batch_solution(3, np.int32)
+
+
+def test_solve_batch_lanes_equal_single_solves_bit_for_bit():
+    # Double rows run in SIMD lanes (include/p3p/batch.hpp) where the machine has them;
+    # random scenes interleaved with degenerate ones put refused lanes beside answered ones.
+    from p3p import _core
+
+    assert _core.batch_lanes_available() in (1, 4, 8)
+    rng = np.random.default_rng(41)
+    scenes = []
+    for i in range(1200):
+        layout = sorted(DEGENERATE_LAYOUTS)[i % len(DEGENERATE_LAYOUTS)]
+        scenes.append(random_scene(rng) if i % 2 else degenerate_scene(rng, layout, [0.0, 1e-9, 1e-3][i % 3]))
+    B = np.stack([s.bearings for s in scenes])
+    X = np.stack([s.points for s in scenes])
+    out = p3p.solve_batch(B[:1199], X[:1199], threads=1)  # a partial group at the end
+    for i in range(1199):
+        try:
+            poses = p3p.solve(B[i], X[i])
+        except ValueError:
+            poses = []
+        assert out.counts[i] == len(poses), i
+        for k, P in enumerate(poses):
+            assert np.array_equal(out.R[i, k], P.R) and np.array_equal(out.t[i, k], P.t), (i, k)
+            assert out.tangent[i, k] == (P.multiplicity > 1), (i, k)
+
+
 def test_one_bad_row_is_a_status_and_leaves_the_others_bit_identical():
     scenes = _scenes(600, 35)
     B = np.stack([s.bearings for s in scenes])

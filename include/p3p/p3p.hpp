@@ -1,6 +1,7 @@
 // p3p/p3p.hpp — umbrella header of the header-only p3p core (C++17, no dependencies).
 #pragma once
 
+#include "p3p/batch.hpp"
 #include "p3p/certify.hpp"
 #include "p3p/input.hpp"
 #include "p3p/invariant.hpp"

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "p3p/batch.hpp"
 #include "p3p/solve_certified.hpp"
 #include "threads.hpp"
 #include "p3p/input.hpp"
@@ -87,50 +88,83 @@ nb::ndarray<nb::numpy, double> params_batch(Batch33<double> bearings, Batch33<do
   return buffer.release_as_array({n, 6});
 }
 
+// Solves rows 0..n-1 into the outputs (each worker writes every slot of its own rows,
+// unused ones zero), outside the GIL.
 template <class T>
-nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
-  const size_t n = bearings.shape(0);
-  check_same_n(n, points.shape(0));
-  // Uninitialised here: each worker writes every slot of its own rows (unused ones zero),
-  // so the outputs are touched once, in parallel, outside the GIL.
-  Buffer<int32_t> counts_buffer(n);
-  Buffer<T> R_buffer(n * 4 * 9), t_buffer(n * 4 * 3);
-  Buffer<bool> tangent_buffer(n * 4);
-  Buffer<uint8_t> status_buffer(n);
-  uint8_t* status = status_buffer.get();
-  int32_t* counts = counts_buffer.get();
-  T* R = R_buffer.get();
-  T* t = t_buffer.get();
-  bool* tangent = tangent_buffer.get();
-  const T* bp = bearings.data();
-  const T* pp = points.data();
-  {
-    nb::gil_scoped_release release;
-    parallel_for(n, threads, [&](size_t begin, size_t end) {
-      std::array<p3p::Pose<T>, 4> poses;
-      std::array<bool, 4> tan{};
-      for (size_t i = begin; i < end; ++i) {
-        // Each row on its own: its status never depends on another row (a bad row is a
-        // status, not an exception, and leaves the others bit-identical).
-        const auto solved = p3p::solve_checked(rows_of(bp + 9 * i), rows_of(pp + 9 * i), poses, &tan);
-        const int k = solved.count;
+void solve_rows(size_t n, const T* bp, const T* pp, int threads, int32_t* counts, T* R, T* t, bool* tangent,
+                uint8_t* status) {
+  nb::gil_scoped_release release;
+  parallel_for(n, threads, [&](size_t begin, size_t end) {
+    // Each row on its own: its status never depends on another row (a bad row is a
+    // status, not an exception, and leaves the others bit-identical). Rows go through
+    // p3p::solve_batch (SIMD lanes, bit-identical to solve_checked) in blocks.
+    constexpr size_t block = 256;
+    std::vector<std::array<p3p::Pose<T>, 4>> poses(block);
+    std::vector<std::array<bool, 4>> tan(block);
+    std::vector<p3p::Solutions> solved(block);
+    for (size_t first = begin; first < end; first += block) {
+      const size_t m = std::min(block, end - first);
+      p3p::solve_batch(m, reinterpret_cast<const std::array<p3p::Vec3<T>, 3>*>(bp + 9 * first),
+                       reinterpret_cast<const std::array<p3p::Vec3<T>, 3>*>(pp + 9 * first), poses.data(), solved.data(),
+                       tan.data());
+      for (size_t j = 0; j < m; ++j) {
+        const size_t i = first + j;
+        const int k = solved[j].count;
         counts[i] = k;
-        status[i] = static_cast<uint8_t>(solved.status);
+        status[i] = static_cast<uint8_t>(solved[j].status);
         for (int s = 0; s < 4; ++s) {
           T* Ro = R + (i * 4 + s) * 9;
           T* to = t + (i * 4 + s) * 3;
           for (int r = 0; r < 3; ++r) {
-            for (int c = 0; c < 3; ++c) Ro[3 * r + c] = s < k ? poses[s].R.m[r][c] : T(0);
-            to[r] = s < k ? poses[s].t[r] : T(0);
+            for (int c = 0; c < 3; ++c) Ro[3 * r + c] = s < k ? poses[j][s].R.m[r][c] : T(0);
+            to[r] = s < k ? poses[j][s].t[r] : T(0);
           }
-          tangent[i * 4 + s] = s < k && tan[s];
+          tangent[i * 4 + s] = s < k && tan[j][s];
         }
       }
-    });
-  }
+    }
+  });
+}
+
+template <class T>
+nb::tuple solve_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
+  const size_t n = bearings.shape(0);
+  check_same_n(n, points.shape(0));
+  // Uninitialised here: solve_rows writes every slot, once, in parallel.
+  Buffer<int32_t> counts_buffer(n);
+  Buffer<T> R_buffer(n * 4 * 9), t_buffer(n * 4 * 3);
+  Buffer<bool> tangent_buffer(n * 4);
+  Buffer<uint8_t> status_buffer(n);
+  solve_rows(n, bearings.data(), points.data(), threads, counts_buffer.get(), R_buffer.get(), t_buffer.get(),
+             tangent_buffer.get(), status_buffer.get());
   return nb::make_tuple(counts_buffer.release_as_array({n}), R_buffer.release_as_array({n, 4, 3, 3}),
                         t_buffer.release_as_array({n, 4, 3}), tangent_buffer.release_as_array({n, 4}),
                         status_buffer.release_as_array({n}));
+}
+
+// solve_batch into caller-owned outputs of the right shapes (checked by the binding's
+// types and here against N): nothing is allocated, so a loop over batches of one size
+// touches no fresh pages.
+template <class T>
+using Out = nb::ndarray<T, nb::c_contig, nb::device::cpu>;
+
+template <class T>
+void solve_batch_into(Batch33<T> bearings, Batch33<T> points, int threads, Out<int32_t> counts, Out<T> R, Out<T> t,
+                      Out<bool> tangent, Out<uint8_t> status) {
+  const size_t n = bearings.shape(0);
+  check_same_n(n, points.shape(0));
+  auto shaped = [n](const auto& a, std::initializer_list<size_t> tail, const char* name) {
+    bool ok = a.ndim() == tail.size() + 1 && a.shape(0) == n;
+    size_t d = 1;
+    for (size_t v : tail) ok = ok && a.shape(d++) == v;
+    if (!ok) throw std::invalid_argument(std::string("out.") + name + " has the wrong shape for N = " + std::to_string(n));
+  };
+  shaped(counts, {}, "counts");
+  shaped(R, {4, 3, 3}, "R");
+  shaped(t, {4, 3}, "t");
+  shaped(tangent, {4}, "tangent");
+  shaped(status, {}, "status");
+  solve_rows(n, bearings.data(), points.data(), threads, counts.data(), R.data(), t.data(), tangent.data(), status.data());
 }
 
 using Mat33 = nb::ndarray<const double, nb::shape<3, 3>, nb::device::cpu>;
@@ -354,8 +388,17 @@ NB_MODULE(_core, m) {
   nb::list names;
   for (int k = 0; k < p3p::status_count; ++k) names.append(p3p::describe(static_cast<p3p::Status>(k)));
   m.attr("STATUS_DESCRIPTIONS") = names;
+  m.def("batch_lanes_available", &p3p::batch_lanes_available,
+        "The SIMD lanes solve_batch runs double rows in on this machine: 8 (AVX-512F), 4 (AVX2) or 1.");
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
   m.def("solve_batch", &solve_batch<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
+  const char* into_doc =
+      "solve_batch into preallocated C-contiguous outputs counts (N,) int32, R (N,4,3,3),\n"
+      "t (N,4,3) of the input's dtype, tangent (N,4) bool, status (N,) uint8.";
+  m.def("solve_batch_into", &solve_batch_into<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads"),
+        nb::arg("counts"), nb::arg("R"), nb::arg("t"), nb::arg("tangent"), nb::arg("status"), into_doc);
+  m.def("solve_batch_into", &solve_batch_into<float>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads"),
+        nb::arg("counts"), nb::arg("R"), nb::arg("t"), nb::arg("tangent"), nb::arg("status"), into_doc);
   m.def("certify_one", &certify_one, nb::arg("bearings"), nb::arg("points"),
         "p3p::certify of one instance: (count or -1, p3p::Critical code, p3p::Status code).");
   m.def("instance_problem", &instance_problem, nb::arg("bearings"), nb::arg("points"), nb::arg("status"),

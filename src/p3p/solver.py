@@ -116,7 +116,7 @@ def _batch_array(values: Any, name: str) -> np.ndarray:
     return arr
 
 
-def solve_batch(bearings: Any, points: Any, threads: int | None = None) -> BatchSolution:
+def solve_batch(bearings: Any, points: Any, threads: int | None = None, *, out: BatchSolution | None = None) -> BatchSolution:
     """All poses of N instances at once: arrays (N,3,3) of float32 or float64.
 
     Returns a :class:`BatchSolution` ``(counts, R, t, tangent, status)``. Each row is
@@ -124,10 +124,50 @@ def solve_batch(bearings: Any, points: Any, threads: int | None = None) -> Batch
     give that row a :class:`Status` and count 0, and never change another row's result.
     Both arrays float32 give float32 poses (solved in double, rounded once); any other
     mix is solved in float64 (never a silent downcast). The GIL is released and the batch
-    is split over ``threads`` threads (default: all cores).
+    is split over ``threads`` threads (default: all cores). Float64 rows run through the
+    C++ ``p3p::solve_batch`` (the lean path in SIMD lanes: 8 with AVX-512F, 4 with AVX2,
+    ``p3p._core.batch_lanes_available()``), whose rows are bit-identical to :func:`solve`'s.
+
+    ``out``: a :class:`BatchSolution` to overwrite and return, e.g. an earlier result for
+    the same N and dtype (:func:`empty_batch_solution` makes one). A loop over batches of
+    one size then allocates nothing: fresh output pages cost about as much as the solving
+    at large N (docs/benchmarks.md). Its arrays must be C-contiguous and writeable, of
+    the shapes and dtypes a result has; ValueError names the first that is not.
     """
-    out = _core.solve_batch(*batch_arguments(bearings, points, threads))
-    return BatchSolution(*out)
+    b, X, n_threads = batch_arguments(bearings, points, threads)
+    if out is None:
+        return BatchSolution(*_core.solve_batch(b, X, n_threads))
+    _check_out(out, b.shape[0], b.dtype, (b, X))
+    _core.solve_batch_into(b, X, n_threads, *out)
+    return out
+
+
+def empty_batch_solution(n: int, dtype: Any = np.float64) -> BatchSolution:
+    """Uninitialised outputs for ``solve_batch(..., out=...)`` of N instances of ``dtype``
+    (float64 or float32: the dtype the poses come in)."""
+    dtype = np.dtype(dtype)
+    if dtype not in (np.float32, np.float64):
+        raise ValueError(f"dtype must be float32 or float64, got {dtype}")
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 0:
+        raise ValueError(f"n must be a non-negative int, got {n!r}")
+    return BatchSolution(np.empty(n, np.int32), np.empty((n, 4, 3, 3), dtype), np.empty((n, 4, 3), dtype),
+                         np.empty((n, 4), np.bool_), np.empty(n, np.uint8))
+
+
+def _check_out(out: Any, n: int, dtype: np.dtype, inputs: tuple) -> None:
+    if not isinstance(out, BatchSolution):
+        raise TypeError(f"out must be a BatchSolution (from solve_batch or empty_batch_solution), got {type(out).__name__}")
+    want = {"counts": ((n,), np.int32), "R": ((n, 4, 3, 3), dtype), "t": ((n, 4, 3), dtype),
+            "tangent": ((n, 4), np.bool_), "status": ((n,), np.uint8)}
+    for name, (shape, kind) in want.items():
+        a = getattr(out, name)
+        if not isinstance(a, np.ndarray) or a.shape != shape or a.dtype != kind:
+            got = f"{a.shape} {a.dtype}" if isinstance(a, np.ndarray) else type(a).__name__
+            raise ValueError(f"out.{name} must be a {shape} {np.dtype(kind)} array for these inputs, got {got}")
+        if not (a.flags.c_contiguous and a.flags.writeable):
+            raise ValueError(f"out.{name} must be C-contiguous and writeable")
+        if any(np.may_share_memory(a, x) for x in inputs):
+            raise ValueError(f"out.{name} shares memory with the inputs")
 
 
 def batch_arguments(bearings: Any, points: Any, threads: int | None) -> tuple[np.ndarray, np.ndarray, int]:
@@ -147,7 +187,8 @@ def batch_arguments(bearings: Any, points: Any, threads: int | None) -> tuple[np
     return np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads)
 
 
-def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, threads: int | None = None):
+def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, threads: int | None = None,
+                       *, reuse_outputs: bool = False):
     """:func:`solve_batch` over consecutive chunks of (N,3,3) arrays, one chunk in memory at
     a time: yields ``(start, BatchSolution)`` for rows ``start ... start + len - 1``.
 
@@ -155,12 +196,24 @@ def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, 
     read, solved and released before the next, so memory stays at a few chunks whatever N
     is (bench/stream_bench.py measures it). Rows keep their results bit for bit: chunking
     changes nothing (every row is solved on its own).
+
+    ``reuse_outputs=True`` solves every full chunk into the arrays of the first
+    (``solve_batch(..., out=...)``): no fresh pages per chunk (10^6 float64 rows on 2
+    cores: 17.8 instead of 7.4 M rows/s, bench/solve_bench.py; less where reading a
+    memory-mapped input dominates, bench/stream_bench.py), but each yielded result is
+    overwritten by the next, so copy what is to be kept before advancing.
     """
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, numbers.Integral) or chunk_size < 1:
         raise ValueError(f"chunk_size must be a positive int, got {chunk_size!r}")
     n = len(bearings)
     if len(points) != n:
         raise ValueError(f"bearings has {n} instances but points has {len(points)}")
+    out = None
     for start in range(0, n, chunk_size):
         stop = min(n, start + chunk_size)
-        yield start, solve_batch(np.asarray(bearings[start:stop]), np.asarray(points[start:stop]), threads)
+        b, X = np.asarray(bearings[start:stop]), np.asarray(points[start:stop])
+        if reuse_outputs and out is not None and len(out.counts) == stop - start:
+            yield start, solve_batch(b, X, threads, out=out)
+        else:
+            out = solve_batch(b, X, threads)
+            yield start, out
