@@ -13,6 +13,7 @@ from p3p.exact.sequences import (
     card_zw_proposition_3_7,
     gdl,
     revised_sign_list,
+    sturm_tarski_query,
     tarski_query,
 )
 
@@ -63,6 +64,7 @@ def test_counts_match_root_isolation(pair):
     signs = _signs_at_real_roots(f, [g, h, X])
     assert card(f) == len(signs)
     assert tarski_query(f, g) == sum(s[0] for s in signs)
+    assert sturm_tarski_query(f, g) == sum(s[0] for s in signs) == sturm_tarski_query(f, g * (h * h + 1))
     assert card_positive(f, g) == sum(s[0] > 0 for s in signs)
     assert card_positive_both(f, g, h) == sum(s[0] > 0 and s[1] > 0 for s in signs)
     assert card_zw_lemma_3_6(f, g) == sum(s[0] > 0 for s in signs)

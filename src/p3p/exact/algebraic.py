@@ -2,12 +2,12 @@
 
 Everything here is exact. Isolation is python-flint's ``complex_roots()`` (FLINT's
 ``arb_fmpz_poly_complex_roots``): it returns certified, pairwise disjoint enclosures of
-all roots, and real roots with an imaginary part that is exactly zero, so counting and
-isolating real roots needs no hand-written Cardano, companion matrix or Sturm chain.
-Each real ball becomes a rational interval; the interval is then checked exactly
-(opposite non-zero signs of ``h`` at its ends, strictly separated from its neighbours),
-and isolation is repeated at twice the precision if a check fails, so nothing rests on
-the balls' rounding alone.
+all roots, and real roots with an imaginary part that is exactly zero. Each real ball
+becomes a rational interval; the interval is then checked exactly (opposite non-zero
+signs of ``h`` at its ends, strictly separated from its neighbours), and isolation is
+repeated at twice the precision if a check fails, so nothing rests on the balls'
+rounding alone. Polynomials of huge height (STURM_HEIGHT_BITS), where FLINT's iteration
+can take minutes on clustered roots, are isolated by an exact Sturm chain and bisection.
 
 A :class:`RealRoot` is the unique root of a squarefree ``h`` in a rational interval
 ``[lo, hi]``; its :meth:`RealRoot.sign_of` decides the sign of another polynomial at
@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from flint import arb, arb_poly, ctx, fmpq, fmpq_poly
 
-__all__ = ["RealRoot", "real_roots", "real_root_count", "sign"]
+__all__ = ["RealRoot", "real_roots", "real_root_count", "sign", "sign_changes"]
 
 #: Starting precision (bits) of the interval evaluations that decide signs; it grows
 #: with the number of bits of the isolating interval so narrow intervals still pay off.
@@ -39,8 +39,19 @@ EVAL_PREC_BITS = 64
 #: A hand-written route (float Cardano/Ferrari guesses certified by exact signs, Sturm
 #: bisection, ~150 lines) measured 1.1-1.2x faster for the whole oracle, side by side on
 #: one machine (bench/oracle_bench.py: 141 vs 156 us median; bench/cgs_bench.py's points:
-#: 190 vs 233 us): short of a gain worth its lines, so the library decides.
+#: 190 vs 233 us): short of a gain worth its lines, so the library decides (up to the
+#: height where it is the slow one: STURM_HEIGHT_BITS).
 ISOLATION_PREC_BITS = 40
+
+#: Above this coefficient height (bits of the largest numerator of the primitive integer
+#: polynomial) real roots are isolated by an exact Sturm chain and bisection instead.
+#: FLINT's iteration converges only linearly on clustered roots and makes up for it with
+#: precision: a quartic within 2^-1300 of a square (a = 10^400, b = p = q = r = 1) took
+#: 44 s in ``complex_roots()`` (131,072 bits at a = 10^300, 3.2 s) and takes milliseconds
+#: here. Below the threshold FLINT is the faster route: exact instances of double data
+#: have heights of 530-580 bits at every scale, and on them this route takes 1.9x longer
+#: (790 vs 420 us per random scene), while FLINT's worst case up to 1024 bits is ~50 ms.
+STURM_HEIGHT_BITS = 1024
 
 
 def sign(v: fmpq) -> int:
@@ -59,12 +70,91 @@ def _real_balls(h: fmpq_poly, bits: int) -> list[arb]:
         return [z.real for z, _ in h.complex_roots() if z.imag == 0]
 
 
+def height_bits(h: fmpq_poly) -> int:
+    """Bits of the largest coefficient of h's primitive integer multiple."""
+    return max(abs(c).bit_length() for c in h.numer().coeffs())
+
+
+def _sturm_chain(h: fmpq_poly) -> list[fmpq_poly]:
+    """The signed remainder sequence of (h, h′)."""
+    chain = [h, h.derivative()]
+    while True:
+        r = -(chain[-2] % chain[-1])
+        if r.is_zero():
+            return chain
+        chain.append(r)
+
+
+def sign_changes(s: list[int]) -> int:
+    """Sign variations of a sequence of signs, zeros skipped."""
+    nz = [v for v in s if v != 0]
+    return sum(1 for a, b in zip(nz, nz[1:]) if a != b)
+
+
+def _variations_at(chain: list[fmpq_poly], x: fmpq) -> int:
+    return sign_changes([sign(p(x)) for p in chain])
+
+
+def variations_between_infinities(seq: list[fmpq_poly]) -> int:
+    """Sign variations of a polynomial sequence at −∞ minus those at +∞ (from the leading
+    coefficients): for a Sturm chain of h, its number of distinct real roots."""
+    lead = [sign(fmpq(p.coeffs()[-1])) for p in seq]
+    at_minus = [v if p.degree() % 2 == 0 else -v for v, p in zip(lead, seq)]
+    return sign_changes(at_minus) - sign_changes(lead)
+
+
+def _sturm_isolate(h: fmpq_poly) -> list[tuple[fmpq, fmpq]]:
+    """Isolating intervals of the real roots of a squarefree ``h`` (degree >= 2), sorted
+    and strictly disjoint, as _isolate returns them: exact, by bisection of (−B, B] with
+    B a power of two above Cauchy's bound, counting roots in (lo, hi] as V(lo) − V(hi)."""
+    chain = _sturm_chain(h)
+    if variations_between_infinities(chain) == 0:
+        return []
+    c = h.coeffs()
+    bound = 1 + max(abs(fmpq(v) / fmpq(c[-1])) for v in c[:-1])
+    B = fmpq(2) ** max(1, int(bound.p.bit_length() - bound.q.bit_length() + 1))
+    found: list[tuple[fmpq, fmpq]] = []
+    todo = [(-B, B, _variations_at(chain, -B), _variations_at(chain, B))]
+    while todo:  # depth first, right half pushed first: intervals come out in order
+        lo, hi, v_lo, v_hi = todo.pop()
+        n = v_lo - v_hi
+        if n == 0:
+            continue
+        if n == 1:
+            if h(hi) == 0:
+                found.append((hi, hi))
+                continue
+            if h(lo) != 0:
+                found.append((lo, hi))
+                continue
+        mid = (lo + hi) / 2
+        v_mid = _variations_at(chain, mid)
+        todo.append((mid, hi, v_mid, v_hi))
+        todo.append((lo, mid, v_lo, v_mid))
+    # Neighbours (lo, m], (m, hi] share m (not a root): shrink the left one below m.
+    for k in range(len(found) - 1):
+        lo, hi = found[k]
+        while hi >= found[k + 1][0]:
+            mid = (lo + hi) / 2
+            s_mid = sign(h(mid))
+            if s_mid == 0:
+                lo = hi = mid
+            elif s_mid == sign(h(lo)):
+                lo = mid
+            else:
+                hi = mid
+        found[k] = (lo, hi)
+    return found
+
+
 def real_root_count(h: fmpq_poly) -> int:
     """Number of distinct real roots of a non-zero ``h`` over Q."""
     if h.is_zero():
         raise ValueError("the zero polynomial has infinitely many roots")
     if h.degree() <= 0:
         return 0
+    if height_bits(h) > STURM_HEIGHT_BITS:
+        return variations_between_infinities(_sturm_chain(h / h.gcd(h.derivative())))
     return len(_real_balls(h, ISOLATION_PREC_BITS))
 
 
@@ -95,6 +185,8 @@ def _isolate(h: fmpq_poly) -> list[tuple[fmpq, fmpq]]:
         c0, c1 = h.coeffs()
         root = -c0 / c1
         return [(root, root)]
+    if height_bits(h) > STURM_HEIGHT_BITS:
+        return _sturm_isolate(h)
     bits = ISOLATION_PREC_BITS
     while True:
         balls = sorted(_real_balls(h, bits), key=lambda b: b.mid())
@@ -106,6 +198,11 @@ def _isolate(h: fmpq_poly) -> list[tuple[fmpq, fmpq]]:
 
 def _ball(lo: fmpq, hi: fmpq) -> arb:
     return arb((lo + hi) / 2, (hi - lo) / 2) if lo != hi else arb(lo)
+
+
+def ball_of(root: "RealRoot") -> arb:
+    """A ball (at the working precision, rounded outward) holding the root."""
+    return _ball(root.lo, root.hi)
 
 
 class RealRoot:

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from flint import fmpq, fmpq_mat, fmpq_poly, fmpz_mat
 
-from p3p.exact.algebraic import sign
+from p3p.exact.algebraic import sign, sign_changes, variations_between_infinities
 
 __all__ = [
     "discrimination_matrix",
@@ -42,6 +42,7 @@ __all__ = [
     "rsgdl",
     "sign_changes",
     "tarski_query",
+    "sturm_tarski_query",
     "card",
     "card_positive",
     "card_positive_both",
@@ -138,11 +139,6 @@ def revised_sign_list(D: list) -> list[int]:
     return out
 
 
-def sign_changes(s: list[int]) -> int:
-    nz = [v for v in s if v != 0]
-    return sum(1 for a, b in zip(nz, nz[1:]) if a != b)
-
-
 def tarski_query(f: fmpq_poly, g: fmpq_poly) -> int:
     """``#{f = 0, g > 0} - #{f = 0, g < 0}`` over distinct real roots of f (Lemma 3.5)."""
     if f.degree() < 1:
@@ -150,6 +146,27 @@ def tarski_query(f: fmpq_poly, g: fmpq_poly) -> int:
     s = rsgdl(f, g)
     l = sum(1 for v in s if v != 0)
     return l - 2 * sign_changes(s) - 1
+
+
+def sturm_tarski_query(f: fmpq_poly, g: fmpq_poly) -> int:
+    """The same Tarski query as :func:`tarski_query`, from the signed remainder sequence of
+    ``(f, rem(f′g, f))`` (Sturm–Tarski: the sign variations at −∞ minus those at +∞; the
+    Sylvester–Habicht sequence of Gao et al. has the same variations, its members being
+    these up to positive factors). Exact for every f and g; a few flint remainders.
+
+    >>> x = fmpq_poly([0, 1])
+    >>> f = (x - 1) ** 2 * (x + 2) * (x * x + 1)
+    >>> sturm_tarski_query(f, x), tarski_query(f, x)
+    (0, 0)
+    """
+    if f.degree() < 1:
+        return 0
+    seq = [f]
+    r = (f.derivative() * g) % f
+    while not r.is_zero():
+        seq.append(r)
+        r = -(seq[-2] % seq[-1])
+    return variations_between_infinities(seq)
 
 
 def _squarefree(f: fmpq_poly) -> fmpq_poly:
