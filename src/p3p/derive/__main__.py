@@ -5,6 +5,8 @@ Commands:
   gao [--out DIR]               a zero decomposition into triangular sets (order p<q<r<b<a<x<y)
   family NAME                   the same engine on a sub-family: isosceles (a = b) or
                                 equilateral (a = b = 1), to show it is general
+  gao-map [--out DIR]           which of Gao et al.'s components holds each of our sets
+                                (data/p3p_gao_map.json and docs/gao_map.md; no Singular needed)
   zw-map [--out FILE]           which of our branches meet (equal) which of Zhou & Wang's 13
                                 (docs/zhou_wang_map.md is this command's output)
 Needs the ``derive`` extra (Singular); the library itself only reads the files written here.
@@ -31,6 +33,10 @@ def main(argv: list[str] | None = None) -> int:
     f = sub.add_parser("family", help="a CGS of a parameter sub-family")
     f.add_argument("name", choices=["isosceles", "equilateral"])
     f.add_argument("--tree", action="store_true")
+    gm = sub.add_parser("gao-map", help="which of Gao et al.'s components holds each of our triangular sets")
+    gm.add_argument("--out", type=Path, default=DATA, help=f"folder of the JSON table (default {DATA})")
+    gm.add_argument("--doc", type=Path, default=DATA.parents[2].parent / "docs" / "gao_map.md",
+                    help="where to write the Markdown table (default docs/gao_map.md)")
     z = sub.add_parser("zw-map", help="which of our branches meet (equal) which of Zhou & Wang's")
     z.add_argument("--out", type=Path, default=None, help="write the Markdown table here (default: print it)")
     args = parser.parse_args(argv)
@@ -65,6 +71,14 @@ def main(argv: list[str] | None = None) -> int:
                 f"{len(data['components'])} triangular sets; {stats['saturation_checks']} saturation checks; "
                 f"wall time {time.perf_counter() - start:.2f} s; wrote {path}"
             )
+        elif args.command == "gao-map":
+            from p3p.derive.gao_map import gao_map, map_markdown, write_map
+
+            start = time.perf_counter()
+            data = gao_map()
+            path = write_map(data, args.out)
+            args.doc.write_text(map_markdown(data))
+            print(f"{len(data['sets'])} sets mapped; wall time {time.perf_counter() - start:.2f} s; wrote {path} and {args.doc}")
         elif args.command == "zw-map":
             from p3p.derive.zhou_wang_map import map_markdown, zhou_wang_map
 

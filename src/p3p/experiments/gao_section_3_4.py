@@ -22,7 +22,7 @@ from fractions import Fraction as F
 from typing import Callable, Optional
 
 from p3p.exact import count_physical_solutions
-from p3p.experiments.claims import Claim
+from p3p.experiments.claims import Claim, verdict
 from p3p.experiments.fig2 import _ge_sqrt, _gt_neg_sqrt, _gt_sqrt, _lt_sqrt, paper_count
 
 SOURCE = "Gao et al. 2003, Section 3.4"
@@ -109,18 +109,6 @@ def _exact(p: F, q: F) -> int:
     return -1 if c is None else c
 
 
-def _verdict(holds, counts, stated: int, covered) -> tuple[str, Optional[tuple]]:
-    """holds[i]: the statement's hypothesis at point i; covered[i]: some statement of the
-    group holds there."""
-    for i, h in enumerate(holds):
-        if h and counts[i][1] != stated:
-            return "wrong", counts[i]
-    for i, h in enumerate(holds):
-        if not covered[i] and counts[i][1] == stated:
-            return "incomplete", counts[i]
-    return "correct", None
-
-
 def run(n: int = 2000, seed: int = 34) -> tuple[list[Claim], dict]:
     pts = _samples(n, seed)
     exact = [((p, q), _exact(p, q)) for p, q in pts]
@@ -129,12 +117,12 @@ def run(n: int = 2000, seed: int = 34) -> tuple[list[Claim], dict]:
     claims, detail = [], {}
 
     def add(cid, statement, stated, holds, counts, covered, paper_text):
-        verdict, ce = _verdict(holds, counts, stated, covered)
-        ours = {"verdict": verdict, "points_where_it_holds": sum(holds), "counts_seen": sorted({c for h, (_, c) in zip(holds, counts) if h})}
+        found, ce = verdict(holds, counts, stated, covered)
+        ours = {"verdict": found, "points_where_it_holds": sum(holds), "counts_seen": sorted({c for h, (_, c) in zip(holds, counts) if h})}
         if ce is not None:
             (p, q), c = ce
             ours["counterexample"] = {"p": str(p), "q": str(q), "count": c}
-        claims.append(Claim(cid, SOURCE, statement, paper_text, ours, verdict == "correct",
+        claims.append(Claim(cid, SOURCE, statement, paper_text, ours, found == "correct",
                             f"p3p reproduce --only {cid}" if ce is None else f"p3p classify 1 1 {ce[0][0]} {ce[0][1]} {ce[0][1]}"))
         detail[cid] = ours
 
@@ -143,11 +131,15 @@ def run(n: int = 2000, seed: int = 34) -> tuple[list[Claim], dict]:
     cov16 = [a or b for a, b in zip(h1, h2)]
     add("gao2003.eq16.one", "(16) has one positive solution iff q > 0 and (p = (4+q²)/4 or p < 1)", 1, h1, c16, cov16, "1")
     add("gao2003.eq16.two", "(16) has two positive solutions iff q > 0 and (4+q²)/4 > p > 1", 2, h2, c16, cov16, "2")
+    both = [detail["gao2003.eq16.one"], detail["gao2003.eq16.two"]]
+    worst = next((d for v in ("wrong", "incomplete") for d in both if d["verdict"] == v), both[0])
+    claims.append(Claim("gao2003.eq16", SOURCE, "(16): both statements together (one and two positive solutions)", "1 or 2",
+                        worst, worst["verdict"] == "correct", "p3p reproduce --only gao2003.eq16"))
     h17 = [eq17_two(p, q) for p, q in pts]
     add("gao2003.eq17", "(17) has two positive solutions iff q > 1 and p > 3 − 4/q², otherwise none", 2, h17, c17, h17, "2")
     none17 = [not h for h in h17]
-    verdict = "correct" if all(c == 0 for h, (_, c) in zip(none17, c17) if h) else "wrong"
-    if verdict == "wrong":
+    otherwise = "correct" if all(c == 0 for h, (_, c) in zip(none17, c17) if h) else "wrong"
+    if otherwise == "wrong":
         (p, q), c = next(x for h, x in zip(none17, c17) if h and x[1] != 0)
         claims[-1] = Claim("gao2003.eq17", SOURCE, claims[-1].statement, "2, otherwise 0",
                            {**claims[-1].ours, "verdict": "wrong", "otherwise_counterexample": {"p": str(p), "q": str(q), "count": c}},

@@ -1,4 +1,6 @@
-"""Gao et al. 2003, Section 5: Lemma 8 and Theorem 9 checked against exact counts.
+"""Gao et al. 2003, Section 5: Lemma 8 and Theorem 9 against exact counts, and the existence
+conditions of the points J, H₁, H₂, K₁, K₂, I₁, I₂ of Section 5.1 against the exact
+intersections of the arcs.
 
 Samples are exact rational parameter points: a triangle with rational vertices (so
 a = |BC|²/|AB|² and b = |AC|²/|AB|² are rational) and rational p, q, r with
@@ -79,6 +81,14 @@ def _count(pt) -> int:
 
 
 def run(n: int = 50_000, seed: int = 9) -> tuple[list[Claim], dict]:
+    """Lemma 8 and Theorem 9 on n exact samples, then Section 5.1 on n configurations."""
+    claims, detail = counts(n, seed)
+    more, more_detail = section_5_1(n, seed + 42)
+    return claims + more, {**detail, **more_detail}
+
+
+def counts(n: int = 50_000, seed: int = 9) -> tuple[list[Claim], dict]:
+    """Lemma 8 and Theorem 9 against the oracle's counts."""
     rng = random.Random(seed)
     rows = []
     for i in range(n):
@@ -92,7 +102,7 @@ def run(n: int = 50_000, seed: int = 9) -> tuple[list[Claim], dict]:
         # about a P3P problem, which has its true pose.
         held = [(pt, c) for pt, c in rows if hypothesis(pt) and (c != 0 or not existing)]
         bad = [(pt, c) for pt, c in held if c not in allowed]
-        ours = {"verdict": "correct" if not bad else "wrong", "points_where_it_holds": len(held),
+        ours = {"verdict": "correct" if not bad else "wrong", "points": len(rows), "points_where_it_holds": len(held),
                 "counts_seen": sorted({c for _, c in held})}
         if bad:
             pt, c = min(bad, key=lambda row: sum(len(str(v)) for v in row[0]))  # the shortest to print
@@ -109,4 +119,85 @@ def run(n: int = 50_000, seed: int = 9) -> tuple[list[Claim], dict]:
           lambda pt: bool(geometric.lemma_8_holds(pt)), {1, 3}, "1 or 3", existing=True)
     judge("gao2003.lemma8.A", "Lemma 8, as printed first (no rotation): β, γ obtuse and α > A give one or three solutions",
           lambda pt: "A" in geometric.lemma_8_holds(pt), {1, 3}, "1 or 3", existing=True)
+    judge("gao2003.lemma8.corrected", "Lemma 8 corrected (checked, not proven): under its hypothesis, one or two solutions",
+          lambda pt: bool(geometric.lemma_8_holds(pt)), {1, 2}, "1 or 2", existing=True)
+    return claims, detail
+
+
+def _angle_near(theta: float, rng: random.Random) -> geometric.Angle:
+    """An exact angle within about 1e-6 of ``theta`` ∈ (0, π) (either side), by its half tangent."""
+    t = F(math.tan(theta / 2)).limit_denominator(10**12) + F(rng.choice([-1, 1]) * rng.randint(1, 1000), 10**9)
+    return geometric.Angle.from_half_tangent(max(t, F(1, 10**9)))
+
+
+def _angle(rng: random.Random) -> geometric.Angle:
+    return geometric.Angle.from_half_tangent(F(math.tan(rng.uniform(0.02, math.pi - 0.02) / 2)).limit_denominator(2000))
+
+
+def _plane_sample(rng: random.Random, boundary: bool):
+    """(A, B, C, β, γ, angle A): a rational triangle (A at the origin, B = (1, 0), C at the
+    exact angle A, |AC| rational) and exact angles β = ∠APC, γ = ∠APB; with ``boundary``, one
+    angle is placed within about 1e-6 of one of the printed conditions' boundaries."""
+    angle_A = _angle(rng)
+    L = F(rng.randint(1, 400), 100)
+    A, B, C = (F(0), F(0)), (F(1), F(0)), (L * F(angle_A.c), L * F(angle_A.s))
+    beta, gamma = _angle(rng), _angle(rng)
+    if boundary:
+        fa, fb, fg = float(angle_A), float(beta), float(gamma)
+        fB = math.atan2(float(C[1]), 1 - float(C[0]))  # the triangle's angle at B
+        fC = math.pi - fa - fB
+        kind = rng.randrange(6)
+        target = {0: ("beta", fa - fg), 1: ("gamma", fb + fa), 2: ("beta", fg + fa), 3: ("beta", fB), 4: ("gamma", fC),
+                  5: ("gamma", 2 * math.pi - fa - fb)}[kind]
+        if 0 < target[1] < math.pi:
+            if target[0] == "beta":
+                beta = _angle_near(target[1], rng)
+            else:
+                gamma = _angle_near(target[1], rng)
+    return A, B, C, beta, gamma, angle_A
+
+
+# (id, the printed condition's key, the case it is stated for (None: always), the point)
+_SECTION_5_1 = [
+    ("gao2003.sec5.1.J", "J", None, "J", "J exists iff β + γ < A"),
+    ("gao2003.sec5.1.H1", "H1", "case_H1", "H", "if B < β: H (H₁) exists iff β + A < γ"),
+    ("gao2003.sec5.1.H2", "H2", "case_H2", "H", "if β < B: H (H₂) exists iff γ < β + A"),
+    ("gao2003.sec5.1.K1", "K1", "case_K1", "K", "if C < γ: K (K₁) exists iff γ + A < β"),
+    ("gao2003.sec5.1.K2", "K2", "case_K2", "K", "if γ < C: K (K₂) exists iff β < γ + A"),
+    ("gao2003.sec5.1.I1", "I1", "case_I1", "I", "if B < β and C < γ: I (I₁) exists iff β + γ + A < 2π"),
+    ("gao2003.sec5.1.I2", "I2", "case_I2", "I", "if β < B and γ < C: I (I₂) exists"),
+    ("gao2003.sec5.1.I.mixed", "I_mixed", "case_I_mixed", "I", "in the other cases (B < β, γ < C or β < B, C < γ) I does not exist"),
+]
+
+
+def _deg(a: geometric.Angle) -> str:
+    return f"{math.degrees(float(a)):.6f}°"
+
+
+def section_5_1(n: int = 50_000, seed: int = 51) -> tuple[list[Claim], dict]:
+    """Each existence condition of Section 5.1, as an iff within its case, on n exact configurations."""
+    rng = random.Random(seed)
+    rows = []
+    for i in range(n):
+        A, B, C, beta, gamma, angle_A = _plane_sample(rng, boundary=(i % 5 == 0))
+        rows.append(((A, B, C, beta, gamma, angle_A), geometric.arc_intersections(A, B, C, beta, gamma),
+                     geometric.section_5_1_printed(A, B, C, beta, gamma, angle_A)))
+    claims, detail = [], {}
+    for cid, key, case, point, statement in _SECTION_5_1:
+        inside = [(cfg, pts, pr) for cfg, pts, pr in rows if case is None or pr[case]]
+        wrong = [r for r in inside if r[2][key] and r[1][point] is None]
+        missed = [r for r in inside if not r[2][key] and r[1][point] is not None]
+        verdict = "wrong" if wrong else "incomplete" if missed else "correct"
+        ours = {"verdict": verdict, "points": len(inside), "points_where_it_holds": sum(r[2][key] for r in inside),
+                "exists": sum(r[1][point] is not None for r in inside), "printed_but_absent": len(wrong),
+                "present_but_not_printed": len(missed)}
+        bad = (wrong or missed)
+        if bad:
+            (A, B, C, beta, gamma, angle_A), pts, _ = bad[0]
+            ours["counterexample"] = {"A": _deg(angle_A), "beta": _deg(beta), "gamma": _deg(gamma), "C": [str(C[0]), str(C[1])],
+                                      "beta_cos_sin": [str(beta.c), str(beta.s)], "gamma_cos_sin": [str(gamma.c), str(gamma.s)],
+                                      "point": None if pts[point] is None else [str(v) for v in pts[point]]}
+        claims.append(Claim(cid, SOURCE + ".1", statement, "exists iff the condition holds", ours, verdict == "correct",
+                            f"python -m p3p.experiments geometric --only {cid}"))
+        detail[cid] = ours
     return claims, detail
