@@ -1,4 +1,4 @@
-"""p3p.classify: both methods fill the same Classification and agree."""
+"""p3p.classify: every method fills the same Classification, and they agree."""
 
 from fractions import Fraction as F
 
@@ -23,6 +23,10 @@ def test_methods_agree(params):
         b.cgs_branch,
     )
     assert a.method == "cgs" and b.method == "oracle" and a.sign_lists and not b.sign_lists
+    g = p3p.classify(params, method="gao")
+    assert (g.count, g.multiplicities, g.complex_count, g.branch, g.cgs_branch) == (
+        b.count, b.multiplicities, b.complex_count, b.branch, b.cgs_branch)
+    assert 1 <= g.component <= 10 and 1 <= g.triangular_set <= 11 and g.gao_steps
 
 
 def test_instance_with_rational_cosines():
@@ -57,11 +61,12 @@ BAD_PARAMETERS = [
 
 @pytest.mark.parametrize("values, message", BAD_PARAMETERS)
 def test_every_entry_point_raises_value_error_naming_the_argument(values, message):
-    from p3p.exact import cgs
+    from p3p.exact import cgs, gao
 
     entry_points = [
         p3p.classify,
         lambda v: p3p.classify(v, method="oracle"),
+        lambda v: p3p.classify(v, method="gao"),
         p3p.count_physical_solutions,
         p3p.Params.of,
         cgs.branch_of,
@@ -69,6 +74,8 @@ def test_every_entry_point_raises_value_error_naming_the_argument(values, messag
         cgs.cgs_count,
         cgs.complex_count,
         cgs.locate,
+        gao.count_by_gao,
+        gao.component_of,
     ]
     for entry in entry_points:
         with pytest.raises(ValueError, match=message):

@@ -2,32 +2,38 @@
 
 ``method="cgs"`` decides the instance by the comprehensive Gröbner system
 (:mod:`p3p.exact.cgs`: its branch, Theorem 4.1's complex count, and the revised sign lists
-of the discriminant sequences that gave the count); ``method="oracle"`` by exact conic
-intersection (:mod:`p3p.exact.oracle`), which also covers coplanar cameras. Both fill the
-same :class:`Classification`, so their answers can be compared field by field.
+of the discriminant sequences that gave the count); ``method="gao"`` by Gao et al.'s
+components and formula (7) (:mod:`p3p.exact.gao`: also the paper's component and
+triangular set); ``method="oracle"`` by exact conic intersection (:mod:`p3p.exact.oracle`),
+which also covers coplanar cameras. All fill the same :class:`Classification`, so their
+answers can be compared field by field.
 
 >>> c = classify({"a": 1, "b": 1, "p": "3/2", "q": "3/2", "r": "4/3"})
 >>> c.count, c.multiplicities, c.complex_count, c.branch
 (4, [1, 1, 1, 1], 4, 8)
 >>> classify((1, 1, "3/2", "3/2", "4/3"), method="oracle").count
 4
+>>> g = classify((1, 1, "3/2", "3/2", "4/3"), method="gao")
+>>> g.count, g.component, g.triangular_set
+(4, 1, 1)
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
 
-from p3p.exact import cgs
+from p3p.exact import cgs, gao
 from p3p.exact.oracle import count_physical_solutions
 from p3p.exact.system import Params
 from p3p.geometry import exact_params_from_correspondences
 
 __all__ = ["Classification", "classify", "METHODS"]
 
-METHODS = ("cgs", "oracle")
+METHODS = ("cgs", "gao", "oracle")
 
 
 @dataclass
@@ -51,6 +57,23 @@ class Classification:
     cgs_branch: int | None = None
     shape: str | None = None
     sign_lists: dict[str, list[int]] = field(default_factory=dict)
+    component: int | None = None
+    triangular_set: int | None = None
+    gao_steps: list[dict] = field(default_factory=list)
+
+    @cached_property
+    def margin(self):
+        """The certified stability margin (:func:`p3p.exact.margin.stability_margin`): a
+        rational ρ such that every point within max-norm distance ρ has this count, 0 on the
+        border (``margin.reason`` says which). Computed on first access (a few ms)."""
+        from p3p.exact.margin import stability_margin
+
+        return stability_margin(self.params)
+
+    @property
+    def critical(self) -> bool:
+        """Whether the count can change arbitrarily close: ``margin.rho == 0``."""
+        return self.margin.rho == 0
 
 
 def _params_of(obj: Any) -> Params:
@@ -68,15 +91,15 @@ def classify(params_or_instance: Any, method: str = "cgs") -> Classification:
     numbers (floats are taken at their exact binary value), or ``(bearings, points)``
     ((3, 3) arrays whose cosines are rational, e.g. exactly unit rational bearings).
     ``method``: ``"cgs"`` (Zhou & Wang's method; ValueError outside their set S, i.e. for
-    a coplanar camera) or ``"oracle"``.
+    a coplanar camera), ``"gao"`` (Gao et al.'s; the same domain) or ``"oracle"``.
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     prm = _params_of(params_or_instance)
-    branch = cgs.branch_of(prm)
+    located = cgs.locate(prm)
+    branch = located.zhou_wang if isinstance(located, cgs.Branch) else located
     if method == "oracle":
         res = count_physical_solutions(prm)
-        located = cgs.locate(prm)
         return Classification(
             params=prm,
             method=method,
@@ -93,6 +116,20 @@ def classify(params_or_instance: Any, method: str = "cgs") -> Classification:
         )
     if branch == cgs.NO_SOLUTION:
         return Classification(prm, method, 0, [], 0, branch)
+    if method == "gao":
+        res = gao.count_in_branch(prm.as_tuple(), located)
+        return Classification(
+            params=prm,
+            method=method,
+            count=res.count,
+            multiplicities=res.multiplicities,
+            complex_count=res.complex_count,
+            branch=branch,
+            cgs_branch=located.index,
+            component=res.component.component,
+            triangular_set=res.component.triangular_set,
+            gao_steps=res.steps,
+        )
     res = cgs.cgs_count(prm)
     return Classification(
         params=prm,
