@@ -12,13 +12,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import random
 import time
 
 import numpy as np
-from flint import fmpq
 
-from report import add_docs_argument, publish, table
+from report import add_docs_argument, main_branch_points, publish, table
 
 from p3p.exact import cgs
 from p3p.exact.oracle import count_physical_solutions
@@ -30,18 +28,7 @@ def main() -> None:
     ap.add_argument("--json", action="store_true")
     add_docs_argument(ap)
     args = ap.parse_args()
-    rng = random.Random(7)
-    pts = []
-    while len(pts) < args.n:
-        pt = (
-            fmpq(rng.randint(1, 300), 100),
-            fmpq(rng.randint(1, 300), 100),
-            fmpq(rng.randint(-200, 200), 100),
-            fmpq(rng.randint(-200, 200), 100),
-            fmpq(rng.randint(-200, 200), 100),
-        )
-        if cgs.branch_of(pt) == 8:  # (in range: |p|, |q|, |r| <= 2, a, b > 0)
-            pts.append(pt)
+    pts = main_branch_points(args.n)
     times_cgs, times_oracle, agree = [], [], 0
     for pt in pts:
         t0 = time.perf_counter()

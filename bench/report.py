@@ -37,6 +37,24 @@ def machine() -> str:
     return f"{os.cpu_count()} cores ({cpu}), {gxx}, Python {platform.python_version()}"
 
 
+def main_branch_points(n: int, seed: int = 7) -> list[tuple]:
+    """n random points of Zhou–Wang's main branch (8): a, b in (0, 3], p, q, r in [−2, 2],
+    denominators 100 — the exact benches' common sample, drawn before any timing."""
+    import random
+
+    from flint import fmpq
+
+    from p3p.exact import cgs
+
+    rng = random.Random(seed)
+    pts = []
+    while len(pts) < n:
+        pt = tuple(fmpq(rng.randint(1, 300), 100) for _ in range(2)) + tuple(fmpq(rng.randint(-200, 200), 100) for _ in range(3))
+        if cgs.branch_of(pt) == 8:  # (in range: |p|, |q|, |r| <= 2, a, b > 0)
+            pts.append(pt)
+    return pts
+
+
 def table(headers: list[str], rows: list[list]) -> str:
     """A Markdown table."""
     out = ["| " + " | ".join(headers) + " |", "| " + " | ".join("---" for _ in headers) + " |"]

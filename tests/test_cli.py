@@ -16,6 +16,10 @@ def test_classify_prints_count_and_solutions(capsys):
     out = capsys.readouterr().out
     assert "physical        4 distinct" in out
     assert out.count("solution ") == 4
+    assert "Gao component   C1 (TS1; our set 9): 4 by formula (7)" in out
+    assert "margin          stable: the count holds within max-norm distance" in out
+    assert main(["classify", "0.6", "0.5", "0", "0", "0"]) == 0  # Gao's S1: critical
+    assert "margin          critical: on the lower-dimensional Zhou–Wang branch 11" in capsys.readouterr().out
 
 
 def test_classify_reports_bad_input_on_stderr(capsys):
@@ -73,6 +77,16 @@ def test_huge_and_malformed_values_are_one_line_errors(capsys, tmp_path):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 3 and all(e.startswith("p3p: error:") for e in err)
     assert "missing column" in err[2]
+
+
+def test_parameters_beyond_float_range_classify_without_warnings(capsys):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no overflow warning from the float-side search
+        assert main(["classify", "1e400", "1", "1", "1", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "physical        0 distinct" in out and "margin          stable" in out
 
 
 def test_solve_reads_json_csv_and_npz_alike(tmp_path, capsys):

@@ -35,7 +35,17 @@ def test_readme_command(command, tmp_path, monkeypatch, capsys):
     if argv[0] == "p3p":
         assert main(argv[1:]) == 0, capsys.readouterr().err
         return
+    if argv[:3] == ["python", "-m", "p3p.experiments"]:
+        run = subprocess.run([sys.executable, *argv[1:], "--n", "100"], capture_output=True, text=True, cwd=tmp_path)
+        assert run.returncode == 0 and ("gao2003." in run.stdout or "p3p.margin." in run.stdout), run.stderr
+        return
     assert argv[:3] == ["python", "-m", "p3p.derive"], command
+    if argv[3] == "gao-map":  # flint only
+        run = subprocess.run([sys.executable, *argv[1:], "--out", str(tmp_path), "--doc", str(tmp_path / "gao_map.md")],
+                             capture_output=True, text=True, cwd=tmp_path)
+        assert run.returncode == 0, run.stderr
+        assert (tmp_path / "gao_map.md").read_text() == (ROOT / "docs" / "gao_map.md").read_text()
+        return
     from p3p.derive.singular import SingularError, find_singular
 
     try:

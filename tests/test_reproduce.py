@@ -53,3 +53,17 @@ def test_the_verdicts_are_the_exact_ones(claims):
     assert "(q, p) = (1," in claims["gao2003.fig2"]["ours"]
     assert [claims[f"gao2003.S{k}"]["ours"] for k in (1, 2, 3)] == [1, 4, 1]
     assert claims["gao2003.residual"]["agrees"] and claims["gao2003.fig3a"]["agrees"]
+
+
+def test_gao_criteria_cassc_and_the_margin_are_in(claims):
+    ids = set(claims)
+    assert {"gao2003.thm3.1.1", "gao2003.thm3.2.12", "gao2003.thm4.2.1", "gao2003.thm5.3.2", "gao2003.thm6.1",
+            "gao2003.eq13", "gao2003.eq13.corrected"} <= ids
+    assert {f"gao2003.sec5.1.{k}" for k in ("J", "H1", "H2", "K1", "K2", "I1", "I2")} <= ids
+    wrong = {i for i, c in claims.items() if not c["agrees"]}
+    assert {"gao2003.eq13", "gao2003.thm3.2.2", "gao2003.thm4.3.1", "gao2003.thm6.3.1"} <= wrong
+    assert not wrong & {"gao2003.eq13.corrected", "gao2003.thm5.1", "gao2003.thm4.1", "gao2003.sec5.1.J"}
+    for name, verdict in (("S1", "critical"), ("S2", "critical"), ("S3", "stable")):
+        assert claims[f"gao2003.{name}.{verdict}"]["agrees"]
+    assert {"gao2003.cassc.S1", "gao2003.cassc.S2"} <= wrong  # the float rules pick wrong components and counts
+    assert claims["p3p.margin.sound"]["agrees"] and claims["p3p.margin.border"]["agrees"]

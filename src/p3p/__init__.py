@@ -7,7 +7,7 @@ are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang
 
 from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
 from p3p.certify import BatchCertificate, Certificate, CertifiedSolve, Critical, certify, certify_batch, solve_certified
-from p3p.solver import BatchSolution, Status, solve, solve_batch, solve_batch_chunks, solve_pixels
+from p3p.solver import BatchSolution, Status, empty_batch_solution, solve, solve_batch, solve_batch_chunks, solve_pixels
 from p3p.classify import Classification, classify
 from p3p.absolute_pose import AbsolutePose, estimate_absolute_pose, refine_pose
 from p3p.geometry import (
@@ -22,6 +22,17 @@ from p3p.geometry import (
 )
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name):
+    """``p3p.cassc`` (CASSC and the stability margin) loads on first use: it reads the
+    decomposition's tables, which a solver-only user never needs."""
+    if name == "cassc":
+        import importlib
+
+        return importlib.import_module("p3p.cassc")
+    raise AttributeError(f"module 'p3p' has no attribute {name!r}")
+
 
 __all__ = [
     "AbsolutePose",
@@ -51,6 +62,7 @@ __all__ = [
     "poses_from_solutions",
     "refine_pose",
     "solve",
+    "empty_batch_solution",
     "solve_batch",
     "solve_batch_chunks",
     "solve_pixels",

@@ -57,6 +57,14 @@ def describe(params) -> str:
                 lines.append(f"  sign lists      {lists}")
         else:
             lines.append(f"  CGS branch      {c.branch}")
+        if isinstance(c.branch, int):
+            g = classify(res.params, method="gao")
+            ours = ", ".join(str(s["set"]) for s in g.gao_steps)
+            lines.append(f"  Gao component   C{g.component} (TS{g.triangular_set}; our set {ours}): {g.count} by formula (7)")
+            m = g.margin
+            verdict = f"stable: the count holds within max-norm distance {m.rho} (≈ {float(m.rho):.3g})" if m.rho > 0 \
+                else f"critical: {m.reason}"
+            lines.append(f"  margin          {verdict}")
     for k, sol in enumerate(res.solutions):
         x, y = sol.approx()
         mult = "" if sol.multiplicity == 1 else f"  multiplicity {sol.multiplicity}"

@@ -16,13 +16,23 @@ import time
 from pathlib import Path
 from typing import Optional
 
-from p3p.experiments import fig2, fig3, gao_section_3_4, geometric, residual_timing, zhou_wang_examples
+from p3p.experiments import (
+    cassc,
+    fig2,
+    fig3,
+    gao_criteria,
+    gao_section_3_4,
+    geometric,
+    residual_timing,
+    stability_margin,
+    zhou_wang_examples,
+)
 
 __all__ = ["reproduce", "main"]
 
 SIZES = {  # quick: under a minute on 2 cores; full: a few minutes
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000),
-    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000),
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=500),
+    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000),
 }
 
 
@@ -36,10 +46,15 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=sy
         (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", lambda: fig2.run(z["fig2_res"], out)),
         (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements",
          lambda: gao_section_3_4.run(z["sec34_n"])),
-        (("gao2003.thm9", "gao2003.lemma8"), "Gao Section 5 (Lemma 8, Theorem 9)", lambda: geometric.run(z["geometric_n"])),
+        (("gao2003.thm3", "gao2003.thm4", "gao2003.thm5", "gao2003.thm6", "gao2003.eq13"), "Gao Theorems 3-6 and (13)",
+         lambda: gao_criteria.run(z["criteria_n"])),
+        (("gao2003.thm9", "gao2003.lemma8", "gao2003.sec5"), "Gao Section 5 (Lemma 8, Theorem 9, 5.1)", lambda: geometric.run(z["geometric_n"])),
         (("gao2003.fig3", "gao2003.S"), "Gao Fig. 3a, 3b and S1-S3",
          lambda: fig3.run(z["fig3a_trials"], z["fig3a_sets"], z["fig3b_n"], out)),
         (("gao2003.residual", "gao2003.timing"), "Gao residual and timing", lambda: residual_timing.run(z["residual_n"])),
+        (("gao2003.cassc", "gao2003.S1.", "gao2003.S2.", "gao2003.S3."), "Gao CASSC (Section 4): float rules, stable or critical",
+         lambda: cassc.run(z["cassc_n"])),
+        (("p3p.margin",), "The certified stability margin", lambda: stability_margin.run(z["margin_n"])),
     ]
     claims, details = [], {}
     for prefixes, title, step in steps:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, Optional, Sequence
 
 
 @dataclass(frozen=True)
@@ -22,3 +22,20 @@ class Claim:
 
     def to_json(self) -> dict:
         return asdict(self)
+
+
+def verdict(holds: Sequence[bool], counts: Sequence, stated: int, covered: Sequence[bool]) -> tuple[str, Optional[Any]]:
+    """The verdict of a statement "``stated`` solutions iff it holds" on a sample.
+
+    ``counts[i]`` is ``(point, exact count)``; ``holds[i]``: the statement holds at point i;
+    ``covered[i]``: some statement of its group holds there. ``wrong``: it holds where the
+    count differs (that point is returned); ``incomplete``: a point with the stated count
+    that no statement of the group covers; else ``correct``.
+    """
+    for h, c in zip(holds, counts):
+        if h and c[1] != stated:
+            return "wrong", c
+    for h, cov, c in zip(holds, covered, counts):
+        if not cov and c[1] == stated:
+            return "incomplete", c
+    return "correct", None

@@ -40,24 +40,38 @@ def random_set(rng) -> np.ndarray:
 
 
 def fig3a(trials: int, per_trial: int, seed: int = 3) -> dict:
-    """Relative sets error |n_i − n| / n per noise level: median, mean, std over trials."""
+    """Relative sets error |n_i − n| / n per noise level: median, mean, std over trials;
+    beside it the share of noisy copies that the certified margin of their set
+    (``p3p.exact.margin``) guarantees unchanged (``certified``), and how many of those
+    changed all the same (``certified_but_changed``, 0 if the margin is sound)."""
+    from p3p.exact.margin import stability_margin
+
     rng = np.random.default_rng(seed)
     errors = {e: [] for e in FIG3A_NOISE}
+    certified = {e: 0 for e in FIG3A_NOISE}
+    broken = {e: 0 for e in FIG3A_NOISE}
     all_counts = []
     for _ in range(trials):
         sets = [random_set(rng) for _ in range(per_trial)]
         base = [_count(v) for v in sets]
+        rho = [float(stability_margin(tuple(float(x) for x in v)).rho) for v in sets]
         all_counts += base
         for e in FIG3A_NOISE:
             same = 0
-            for v, c in zip(sets, base):
+            for v, c, r in zip(sets, base, rho):
                 while True:
                     w = v * (1 + e * rng.uniform(-1, 1, 5))
                     if _valid(w):
                         break
-                same += _count(w) == c
+                unchanged = _count(w) == c
+                same += unchanged
+                if np.abs(w - v).max() < r:
+                    certified[e] += 1
+                    broken[e] += not unchanged
             errors[e].append(abs(same - per_trial) / per_trial)
-    stats = {e: {"median": float(np.median(x)), "mean": float(np.mean(x)), "std": float(np.std(x))} for e, x in errors.items()}
+    total = trials * per_trial
+    stats = {e: {"median": float(np.median(x)), "mean": float(np.mean(x)), "std": float(np.std(x)),
+                 "certified": certified[e] / total, "certified_but_changed": broken[e]} for e, x in errors.items()}
     return stats, all_counts
 
 
@@ -104,7 +118,8 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
         "gao2003.fig3a", f"{SOURCE}, Fig. 3a",
         "the relative sets error degrades gracefully with the noise (it grows with the noise level and stays small for small noise)",
         "graceful degradation",
-        {str(e): round(v["median"], 3) for e, v in a.items()},
+        {str(e): {"median": round(v["median"], 3), "certified_unchanged_share": round(v["certified"], 3),
+                  "certified_but_changed": v["certified_but_changed"]} for e, v in a.items()},
         all(x <= y + 1e-12 for x, y in zip([a[e]["mean"] for e in FIG3A_NOISE], [a[e]["mean"] for e in FIG3A_NOISE][1:]))
         and max(small) <= 0.05,
         "python -m p3p.reproduce --only gao2003.fig3a"))
@@ -129,6 +144,7 @@ def _plot(a: dict, b: dict, out_dir: Path) -> list[str]:
     es = list(a)
     for key, style in (("median", "o-"), ("mean", "s--"), ("std", "^:")):
         ax.plot(es, [a[e][key] for e in es], style, label=key)
+    ax.plot(es, [a[e]["certified"] for e in es], "d-.", color="grey", label="share the certified margin guarantees")
     ax.set_xscale("log")
     ax.set_xlabel("relative noise e")
     ax.set_ylabel("relative sets error")
