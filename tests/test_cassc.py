@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
+import itertools
 import random
 
 import numpy as np
 import pytest
 
-import p3p
 from p3p.scenes import random_scene
 from p3p import cassc
-from p3p.exact import cgs, count_physical_solutions
+from p3p.exact import count_physical_solutions
 from p3p.exact.system import Params
 from p3p.experiments import cassc as experiment
 from p3p.experiments import stability_margin
@@ -33,22 +33,13 @@ def test_the_paper_rules_lose_two_of_four_solutions_at_s2():
 
 def test_certified_solutions_enclose_the_oracle_s():
     rng = random.Random(5)
-    done = 0
-    while done < 60:
-        pt = stability_margin._random_point(rng)
-        try:
-            prm = Params.of(pt)
-        except ValueError:
-            continue
-        if cgs.locate(prm) == cgs.OUTSIDE_S:
-            continue
+    for _, prm in itertools.islice(stability_margin.random_points(rng), 60):
         r = cassc.solve(prm)
         truth = count_physical_solutions(prm)
         assert r.count == truth.count == len(r.solutions)
         for sol in truth.solutions:
             x, y = sol.approx()
             assert any(X.contains(x) or abs(float(X.mid()) - x) < 1e-14 * max(1, abs(x)) for X, _ in r.solutions)
-        done += 1
     for kind, pts in experiment._samples(30, 6).items():  # every lower-dimensional branch
         for pt in pts:
             r = cassc.solve(Params.unchecked(*pt))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import random
 
 import numpy as np
@@ -18,13 +19,7 @@ from p3p.experiments import stability_margin as experiment
 
 def test_perturbations_inside_the_margin_keep_the_count():
     rng = random.Random(1)
-    done = 0
-    while done < 120:
-        pt = experiment._random_point(rng)
-        try:
-            prm = Params.of(pt)
-        except ValueError:
-            continue
+    for pt, prm in itertools.islice(experiment.random_points(rng, in_s=False), 120):
         m = stability_margin(prm)
         if cgs.branch_of(prm) != 8:
             assert m.rho == 0 and m.reason
@@ -37,7 +32,6 @@ def test_perturbations_inside_the_margin_keep_the_count():
                 assert count_physical_solutions(Params.of(q)).count == m.count, (pt, q)
             except ValueError:
                 pass  # left the parameter domain
-        done += 1
 
 
 def test_huge_height_points_get_the_same_margin_by_both_routes():

@@ -79,6 +79,12 @@ _PARAMS = ("a", "b", "p", "q", "r")
 _X = fmpq_poly([0, 1])
 
 
+def on_difference(point, vanishing, nonvanishing) -> bool:
+    """Whether the parameter point lies in V(vanishing) \\ V(nonvanishing): every member of
+    the first set vanishes there and none of the second does (exactly)."""
+    return all(e(*point) == 0 for e in vanishing) and all(n(*point) != 0 for n in nonvanishing)
+
+
 @dataclass(frozen=True)
 class Branch:
     """One branch ``(V(E) \\ V(N), G)`` of the derived CGS."""
@@ -93,7 +99,7 @@ class Branch:
     samples: tuple = field(default=(), repr=False, compare=False)  # one recipe per component
 
     def contains(self, point: tuple[fmpq, ...]) -> bool:
-        return all(e(*point) == 0 for e in self.E) and all(n(*point) != 0 for n in self.N)
+        return on_difference(point, self.E, self.N)
 
     def __repr__(self) -> str:
         return f"Branch({self.index}, zhou_wang={self.zhou_wang}, complex_count={self.complex_count}, |E|={len(self.E)})"
@@ -109,10 +115,8 @@ class EmptyCell:
     samples: tuple = field(default=(), repr=False, compare=False)
 
     def contains(self, point) -> bool:
-        return (
-            all(e(*point) == 0 for e in self.E)
-            and all(n(*point) != 0 for n in self.N)
-            and (not self.nonzero_any or any(g(*point) != 0 for g in self.nonzero_any))
+        return on_difference(point, self.E, self.N) and (
+            not self.nonzero_any or any(g(*point) != 0 for g in self.nonzero_any)
         )
 
 
@@ -213,7 +217,7 @@ def specialize(branch: Branch, point: tuple[fmpq, ...]) -> list[dict[tuple[int, 
     return out
 
 
-def _in_x(terms: dict[tuple[int, int], fmpq], ydeg: int) -> fmpq_poly:
+def coefficient_of_y(terms: dict[tuple[int, int], fmpq], ydeg: int) -> fmpq_poly:
     """The coefficient of ``y^ydeg`` as a polynomial in x."""
     n = max((ex for (ey, ex) in terms if ey == ydeg), default=-1)
     cs = [fmpq(0)] * (n + 1)
@@ -299,22 +303,22 @@ def cgs_count(params: Any) -> CGSCount:
     withy = [g for g in G if any(ey > 0 for ey, _ in g)]
     if len(univariate) != 1:
         raise AssertionError(f"branch {b.index}: expected one member of G free of y, got {len(univariate)}")
-    f = _in_x(univariate[0], 0)
+    f = coefficient_of_y(univariate[0], 0)
     lists: dict[str, list[int]] = {}
     ydeg = {id(g): max(ey for ey, _ in g) for g in withy}
     linear = [g for g in withy if ydeg[id(g)] == 1]
     quadratic = [g for g in withy if ydeg[id(g)] == 2]
-    if linear and _in_x(linear[0], 1).degree() == 0:
+    if linear and coefficient_of_y(linear[0], 1).degree() == 0:
         g = linear[0]
-        count, mults = _shape_linear(f, _in_x(g, 1), _in_x(g, 0), lists)
+        count, mults = _shape_linear(f, coefficient_of_y(g, 1), coefficient_of_y(g, 0), lists)
         shape = "y linear"
     elif quadratic and not linear and len(withy) == 1:
         g = quadratic[0]
-        count, mults = _count_quadratic(f, _in_x(g, 2), _in_x(g, 1), _in_x(g, 0), lists)
+        count, mults = _count_quadratic(f, coefficient_of_y(g, 2), coefficient_of_y(g, 1), coefficient_of_y(g, 0), lists)
         shape = "y quadratic"
     elif quadratic and linear and len(withy) == 2:
         g, h = quadratic[0], linear[0]
-        c, h0 = _in_x(h, 1), _in_x(h, 0)
+        c, h0 = coefficient_of_y(h, 1), coefficient_of_y(h, 0)
         # Roots of f where c != 0: y = -h0/c, positive iff -h0 c > 0.
         f2 = without_roots_of(f, c)
         if f2.degree() >= 1:
@@ -332,7 +336,7 @@ def cgs_count(params: Any) -> CGSCount:
             x0 = -common.coeffs()[0] / common.coeffs()[1]
             if x0 > 0 and h0(x0) == 0:
                 k = next(k for fk, k in _multiplicity_split(f) if fk(x0) == 0)
-                q = [_in_x(g, d)(x0) for d in (2, 1, 0)]
+                q = [coefficient_of_y(g, d)(x0) for d in (2, 1, 0)]
                 one = fmpq_poly([1])
                 for n, m in _positive_quadratic_roots(_X - x0, *(qq * one for qq in q)):
                     count += n

@@ -88,7 +88,7 @@ class TriangularSet:
     how: str  # how the map was decided (docs/gao_map.md)
 
     def contains(self, pt: tuple[fmpq, ...]) -> bool:
-        return all(e(*pt) == 0 for e in self.chain) and all(n(*pt) != 0 for n in self.nonzero)
+        return cgs.on_difference(pt, self.chain, self.nonzero)
 
     def __repr__(self) -> str:
         return f"TriangularSet({self.index}, gao=TS{self.triangular_set}/C{self.component}, zhou_wang={self.zhou_wang})"
@@ -157,22 +157,13 @@ def _coefficients(index: int):
     return split(ts.f, False), split(ts.g, True), tuple(split(h, False) for h in ts.x_nonzero)
 
 
-def _in_x(terms: dict[tuple[int, int], fmpq], ydeg: int) -> fmpq_poly:
-    n = max((ex for (ey, ex) in terms if ey == ydeg), default=-1)
-    cs = [fmpq(0)] * (n + 1)
-    for (ey, ex), c in terms.items():
-        if ey == ydeg:
-            cs[ex] = c
-    return fmpq_poly(cs)
-
-
 def specialize(ts: TriangularSet, pt: tuple[fmpq, ...]) -> tuple[fmpq_poly, dict[int, fmpq_poly], list[fmpq_poly]]:
     """f(x), g as ``{deg_y: coefficient in x}`` and the x-conditions, at the point ``pt``."""
     fc, gc, hc = _coefficients(ts.index)
-    f = _in_x({k: c(*pt) for k, c in fc}, 0)
+    f = cgs.coefficient_of_y({k: c(*pt) for k, c in fc}, 0)
     gv = {k: c(*pt) for k, c in gc}
-    g = {d: _in_x(gv, d) for d in sorted({ey for ey, _ in gv})}
-    hs = [_in_x({k: c(*pt) for k, c in h}, 0) for h in hc]
+    g = {d: cgs.coefficient_of_y(gv, d) for d in sorted({ey for ey, _ in gv})}
+    hs = [cgs.coefficient_of_y({k: c(*pt) for k, c in h}, 0) for h in hc]
     return f, g, hs
 
 

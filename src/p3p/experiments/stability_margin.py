@@ -41,6 +41,27 @@ def _random_point(rng: random.Random):
     return tuple(fmpq(rng.randint(1, 300), 100) for _ in range(2)) + tuple(fmpq(rng.randint(-200, 200), 100) for _ in range(3))
 
 
+def drawn_point(rng: random.Random, *, in_s: bool = True):
+    """One random draw (a, b in (0, 3], p, q, r in [-2, 2], denominators 100): ``(pt, Params)``,
+    or None where it falls outside the parameter domain (or outside S, with ``in_s``)."""
+    pt = _random_point(rng)
+    try:
+        prm = Params.of(pt)
+    except ValueError:
+        return None
+    if in_s and cgs.locate(prm) == cgs.OUTSIDE_S:
+        return None
+    return pt, prm
+
+
+def random_points(rng: random.Random, *, in_s: bool = True):
+    """The draws of ``drawn_point`` that are kept, endlessly."""
+    while True:
+        drawn = drawn_point(rng, in_s=in_s)
+        if drawn is not None:
+            yield drawn
+
+
 def _direction(rng: random.Random) -> list[fmpq]:
     """A random direction of max-norm 1 (rational)."""
     v = [fmpq(rng.randint(-1000, 1000), 1000) for _ in range(5)]
@@ -116,13 +137,10 @@ def run(n: int = 10_000, seed: int = 13, tight: int | None = None) -> tuple[list
     ratios = []
     example = None
     for i in range(n):
-        pt = _random_point(rng)
-        try:
-            prm = Params.of(pt)
-        except ValueError:
+        drawn = drawn_point(rng)
+        if drawn is None:
             continue
-        if cgs.locate(prm) == cgs.OUTSIDE_S:
-            continue
+        pt, prm = drawn
         m = stability_margin(prm)
         if m.rho == 0:
             continue
