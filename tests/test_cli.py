@@ -22,6 +22,20 @@ def test_classify_prints_count_and_solutions(capsys):
     assert "margin          critical: on the lower-dimensional Zhou–Wang branch 11" in capsys.readouterr().out
 
 
+def test_classify_json_holds_what_the_text_says(capsys):
+    assert main(["classify", "1", "2", "7/5", "1/2", "1/2", "--json"]) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["params"] == {"a": "1", "b": "2", "p": "7/5", "q": "1/2", "r": "1/2"}
+    assert rec["count"] == len(rec["solutions"]) == 2 and rec["zhou_wang_branch"] == 8
+    assert rec["sign_lists"]["GDL(f,1)"] == "+++++" and rec["gao_component"] == 1
+    assert rec["margin"] == {"rho": "3/1024", "rho_float": 3 / 1024, "stable": True, "reason": None}
+    assert main(["classify", "--json", "1", "1", "5/6", "-3/2", "1"]) == 0  # a negative value after --json
+    assert json.loads(capsys.readouterr().out)["count"] == p3p.count_physical_solutions((1, 1, "5/6", "-3/2", 1)).count
+    assert main(["classify", "1", "1", "1", "1", "1", "--json"]) == 0  # Gao's C10: on the border
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["count"] == 1 and rec["margin"]["stable"] is False and rec["margin"]["reason"]
+
+
 def test_classify_reports_bad_input_on_stderr(capsys):
     assert main(["classify", "1", "1", "0", "0", "3"]) == 2
     assert "r must lie in [-2, 2]" in capsys.readouterr().err

@@ -37,6 +37,10 @@ DEMO_EXAMPLES = [
 ]
 
 
+def _signs(values) -> str:
+    return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
+
+
 def describe(params) -> str:
     res = count_physical_solutions(params)
     lines = [f"  parameters      {res.params}"]
@@ -51,7 +55,7 @@ def describe(params) -> str:
     else:
         c = classify(res.params, method="cgs")
         if isinstance(c.branch, int):
-            lists = "  ".join(f"{k}={''.join('+' if v > 0 else '-' if v < 0 else '0' for v in s)}" for k, s in c.sign_lists.items())
+            lists = "  ".join(f"{k}={_signs(s)}" for k, s in c.sign_lists.items())
             lines.append(f"  CGS branch      Zhou-Wang {c.branch} (ours {c.cgs_branch}, {c.shape}): {c.count} by sign lists")
             if lists:
                 lines.append(f"  sign lists      {lists}")
@@ -70,6 +74,35 @@ def describe(params) -> str:
         mult = "" if sol.multiplicity == 1 else f"  multiplicity {sol.multiplicity}"
         lines.append(f"  solution {k + 1}      x = {x:.15g}, y = {y:.15g}{mult}")
     return "\n".join(lines)
+
+
+def classification_record(params) -> dict:
+    """What ``describe`` prints, as one JSON-ready object (rationals as strings, with floats)."""
+    res = count_physical_solutions(params)
+    rec: dict = {
+        "params": {k: str(getattr(res.params, k)) for k in "abpqr"},
+        "count": res.count,
+        "complex_count": res.complex_count,
+        "real_count": res.real_count,
+        "coplanar": bool(res.coplanar),
+    }
+    if res.count is None:
+        rec["common_line"] = str(res.common_line.to_mpoly())
+    if not res.coplanar:
+        c = classify(res.params, method="cgs")
+        rec["zhou_wang_branch"] = c.branch
+        if isinstance(c.branch, int):
+            rec["cgs_branch"], rec["shape"] = c.cgs_branch, c.shape
+            rec["sign_lists"] = {k: _signs(v) for k, v in c.sign_lists.items()}
+            g = classify(res.params, method="gao")
+            rec["gao_component"], rec["gao_triangular_set"] = g.component, g.triangular_set
+            m = g.margin
+            rec["margin"] = {"rho": str(m.rho), "rho_float": float(m.rho), "stable": m.rho > 0, "reason": m.reason}
+    rec["solutions"] = []
+    for sol in res.solutions:
+        x, y = sol.approx()
+        rec["solutions"].append({"x": x, "y": y, "multiplicity": sol.multiplicity})
+    return rec
 
 
 def demo(plot: Path | None = None) -> None:
@@ -353,6 +386,7 @@ def _map(args) -> int:
 
 EXAMPLES = {
     "classify": "examples:\n  p3p classify 1 1 3/2 3/2 4/3\n  p3p classify 1 1 5/6 -3/2 1     # negative values are fine\n"
+    "  p3p classify 1 2 7/5 1/2 1/2 --json\n"
     "  p3p classify --file scene.json   # instances: the float certificate and the exact count",
     "solve": "examples:\n  p3p solve problems.json\n  p3p solve scenes.csv --K 500 500 320 240 --csv > poses.csv\n"
     "  p3p solve problems.json --certify --exact-fallback\n"
@@ -391,6 +425,7 @@ def _parser() -> argparse.ArgumentParser:
     cls.add_argument("params", nargs="*", metavar="a b p q r", help="the five parameters (int, decimal or fraction like 3/2)")
     cls.add_argument("--file", help="classify instances instead: a problem file as for 'p3p solve' (bearings + points)")
     cls.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input (--file)")
+    cls.add_argument("--json", action="store_true", help="JSON output (a b p q r): count, branch, component, margin, solutions")
     sol = sub.add_parser("solve", help="every pose of the problems in a file", epilog=EXAMPLES["solve"], formatter_class=fmt)
     sol.add_argument("file", help="a .json, .csv, .npy or .npz file of problems")
     sol.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input")
@@ -446,7 +481,9 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if (argv[:1] == ["classify"] and "--" not in argv and not any(a in ("-h", "--help") for a in argv[1:])
             and not any(a.startswith("--file") or a == "--K" for a in argv[1:])):
-        argv.insert(1, "--")  # so that negative values like -7/4 are not read as options
+        # "--" so that negative values like -7/4 are not read as options; --json before it.
+        flags = [a for a in argv[1:] if a == "--json"]
+        argv = ["classify", *flags, "--", *(a for a in argv[1:] if a != "--json")]
     parser = _parser()
     args = parser.parse_args(argv)
     if args.command == "classify" and (args.file is None) == (len(args.params) != 5):
@@ -459,7 +496,10 @@ def main(argv: list[str] | None = None) -> int:
                     fx, fy, cx, cy = args.K
                     K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
                 return _classify_instances(args.file, K)
-            print(describe(tuple(args.params)))
+            if args.json:
+                print(json.dumps(classification_record(tuple(args.params)), indent=2))
+            else:
+                print(describe(tuple(args.params)))
         elif args.command == "solve":
             return _solve(args)
         elif args.command == "map":
