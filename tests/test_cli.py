@@ -176,6 +176,10 @@ def test_classify_instances_prints_the_certificate(tmp_path, capsys):
     out = capsys.readouterr().out.splitlines()
     assert "certified in floating point" in out[0] and "2 physical solutions" in out[0]
     assert "critical: near double" in out[1]
+    assert main(["classify", "--file", str(_certify_problems(tmp_path)), "--json"]) == 0
+    first, second = json.loads(capsys.readouterr().out)[:2]
+    assert first == {"instance": 0, "certified_count": 2, "critical": False, "reason": "certified", "exact_count": 2}
+    assert second["critical"] and second["reason"] == "near_double" and second["certified_count"] is None
     with pytest.raises(SystemExit) as usage:
         main(["classify", "1", "2"])
     assert usage.value.code == 2

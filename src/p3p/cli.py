@@ -257,24 +257,32 @@ def _solve(args) -> int:
     return 0
 
 
-def _classify_instances(path: str, K) -> int:
+def _classify_instances(path: str, K, as_json: bool = False) -> int:
     """The certificate and the exact count of each instance (bearings + points) in a file."""
     from p3p.certify import certify
     from p3p.geometry import exact_pose_count
     from p3p.problem_files import read_problems
 
     B, X = read_problems(path, K)
+    records = []
     for i, (b, x) in enumerate(zip(B, X)):
         c = certify(b, x)
         try:
-            exact = f"{exact_pose_count(b, x)} physical solutions"
+            count = exact_pose_count(b, x)
+            exact = f"{count} physical solutions"
         except ValueError:
-            exact = "infinitely many physical solutions"
+            count, exact = None, "infinitely many physical solutions"
+        if as_json:  # exact_count None: infinitely many
+            records.append({"instance": i, "certified_count": c.count, "critical": c.critical, "reason": c.reason,
+                            "exact_count": count})
+            continue
         if c.critical:
             cert = f"critical: {c.reason.replace('_', ' ')} (the float fast path cannot certify the count)"
         else:
             cert = f"{c.count} physical solutions, certified in floating point"
         print(f"instance {i}: certificate: {cert}; exact value of the float data: {exact}")
+    if as_json:
+        print(json.dumps(records, indent=2))
     return 0
 
 
@@ -425,7 +433,7 @@ def _parser() -> argparse.ArgumentParser:
     cls.add_argument("params", nargs="*", metavar="a b p q r", help="the five parameters (int, decimal or fraction like 3/2)")
     cls.add_argument("--file", help="classify instances instead: a problem file as for 'p3p solve' (bearings + points)")
     cls.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input (--file)")
-    cls.add_argument("--json", action="store_true", help="JSON output (a b p q r): count, branch, component, margin, solutions")
+    cls.add_argument("--json", action="store_true", help="JSON output: count, branch, component, margin, solutions (with --file: each instance's certificate and exact count)")
     sol = sub.add_parser("solve", help="every pose of the problems in a file", epilog=EXAMPLES["solve"], formatter_class=fmt)
     sol.add_argument("file", help="a .json, .csv, .npy or .npz file of problems")
     sol.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input")
@@ -495,7 +503,7 @@ def main(argv: list[str] | None = None) -> int:
                 if args.K is not None:
                     fx, fy, cx, cy = args.K
                     K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
-                return _classify_instances(args.file, K)
+                return _classify_instances(args.file, K, args.json)
             if args.json:
                 print(json.dumps(classification_record(tuple(args.params)), indent=2))
             else:
