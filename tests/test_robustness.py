@@ -352,6 +352,13 @@ def test_the_certificate_findings_of_the_fuzzer():
     for name, count in (("spurious_pose_near_the_circumcircle", 0), ("spurious_pose_near_the_circumcircle_2", 1)):
         v = np.frombuffer((regressions / name).read_bytes()[:144], "<f8").reshape(2, 3, 3)
         assert p3p.certify(v[0], v[1]).count == len(p3p.solve(v[0], v[1])) == p3p.exact_pose_count(v[0], v[1]) == count
+    # A camera 2e-42 from B, world coordinates 3e-28: B's camera point was above the
+    # rounding of R X + t in size but nearly across its ray, its depth's sign rounding noise.
+    # The one exact pose is not representable: no pose, and the status says so.
+    v = np.frombuffer((regressions / "depth_across_the_ray_of_a_near_point").read_bytes()[:144], "<f8").reshape(2, 3, 3)
+    out = p3p.solve_batch(v[0][None], v[1][None])
+    assert out.status[0] == p3p.Status.UNRESOLVED and out.counts[0] == 0
+    assert p3p.certify(v[0], v[1], exact_fallback=True).count == p3p.exact_pose_count(v[0], v[1]) == 1
     # A camera 1e12 away from points 6e8 apart: the complete solver had found one of the
     # two proved poses twice (in double, and in float for the second input).
     for name in ("repeated_pose_of_a_far_camera", "repeated_pose_of_a_far_camera_float"):

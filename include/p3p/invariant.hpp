@@ -5,8 +5,8 @@
 //   * R is a rotation: |R^T R - I| <= rotation_tolerance entrywise and det R > 0;
 //   * t is finite;
 //   * every depth is positive and every bearing is matched: the camera-frame point
-//     R X_i + t lies in front of the camera (by more than its own rounding, and by more
-//     than depth_tolerance of the largest depth), within bearing_tolerance (radians) of the
+//     R X_i + t lies in front of the camera (its component along the ray above its own
+//     rounding, and its size above depth_tolerance of the largest), within bearing_tolerance (radians) of the
 //     ray along x_i, plus the rounding of R X_i + t itself (8 (eps (|X_i| + |t|) + the
 //     smallest subnormal) / |R X_i + t|: world coordinates far larger than the depths, or
 //     subnormal ones, cannot carry finer directions).
@@ -65,17 +65,21 @@ bool satisfies_pose_invariant(const Pose<T>& pose, const std::array<Vec3<T>, 3>&
     deepest = std::fmax(deepest, max_abs3(c[i]));
   }
   for (int i = 0; i < 3; ++i) {
-    // c = R X + t itself is rounded by ~eps (|X| + |t|), and a depth below depth_tolerance
-    // of the largest is zero to the solver's precision (the camera on a world point, which
-    // the exact count excludes): neither is a positive depth. A direction cannot be checked
-    // (nor represented) more finely than the rounding relative to |c|.
+    // c = R X + t itself is rounded by ~eps (|X| + |t|) in each coordinate, and a depth
+    // below depth_tolerance of the largest is zero to the solver's precision (the camera on
+    // a world point, which the exact count excludes): neither is a positive depth. The depth
+    // is c's component along the ray, at least along * csize, and that is what must stand
+    // above the rounding: a c of size above the rounding but nearly across the ray (allowed
+    // by the direction's rounding term below) has a depth whose sign is rounding noise
+    // (tests/fuzz/regressions/depth_across_the_ray_of_a_near_point). A direction cannot be
+    // checked (nor represented) more finely than the rounding relative to |c|.
     const T rounding = T(8) * (std::numeric_limits<T>::epsilon() * (max_abs3(points[i]) + tsize) +
                                std::numeric_limits<T>::denorm_min());
     const T csize = max_abs3(c[i]);
     const Vec3<T> uc = detail::unit_direction(c[i]), ub = detail::unit_direction(bearings[i]);
     // The angle between c and x_i, accurate also when it is tiny: atan2(|c x x|, c . x).
     const T along = dot(uc, ub);
-    if (!(along > T(0) && csize > rounding && csize > depth_tolerance<T>() * deepest)) return false;
+    if (!(along > T(0) && along * csize > rounding && csize > depth_tolerance<T>() * deepest)) return false;
     if (!(atan2(norm(cross(uc, ub)), along) <= bearing_tolerance<T>() + T(2) * rounding / csize)) return false;
   }
   return true;
