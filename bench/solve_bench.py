@@ -64,11 +64,10 @@ def cpp_speed(problems: int, reps: int) -> dict:
     def timed(mode: str) -> dict:
         return json.loads(subprocess.run([str(exe), str(problems), str(reps), mode], capture_output=True, text=True, check=True).stdout)
 
-    def callgrind_total(mode: str, n: int, reps: int, collect: str | None) -> int:
+    def callgrind_total(mode: str, n: int, reps: int) -> int:
         cg = exe.parent / f"callgrind.{mode}.{reps}.out"
-        toggle = [f"--toggle-collect={collect}"] if collect else []
         subprocess.run(
-            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", *toggle, str(exe), str(n), str(reps), mode],
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", str(exe), str(n), str(reps), mode],
             capture_output=True,
             check=True,
         )
@@ -79,13 +78,14 @@ def cpp_speed(problems: int, reps: int) -> dict:
         return total
 
     def instructions(mode: str) -> float:
+        # The whole program with one pass over the problems and with two: the difference is
+        # one pass, everything it runs included. (A --toggle-collect on the solving function
+        # misses what GCC moves into its `.cold` clone, here the complete solver on the
+        # instances the lean path refuses, and the SIMD kernel's calls; on 2·10^4 random
+        # scenes the toggle counted 1,443 instructions per solve where the difference
+        # counts 1,514.) valgrind runs no AVX-512, so the batch counts the AVX2 lanes.
         n = 20_000
-        if mode == "batch":
-            # The whole program with one pass over the problems and with two: the difference
-            # is one pass of solve_batch (callgrind's toggle loses the SIMD kernel's calls).
-            # valgrind runs no AVX-512, so this counts the AVX2 lanes.
-            return (callgrind_total(mode, n, 2, None) - callgrind_total(mode, n, 1, None)) / n
-        return callgrind_total(mode, n, 1, f"*{mode}_one*") / n
+        return (callgrind_total(mode, n, 2) - callgrind_total(mode, n, 1)) / n
 
     # Each mode in its own process run on the same scenes, solve timed before and after the
     # others (the machine's drift shows as their difference): solve, certify (the count

@@ -21,6 +21,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <type_traits>
 
 #include "p3p/ddouble.hpp"
 #include "p3p/pose.hpp"
@@ -38,6 +40,44 @@ inline ddouble cosine_between(const Vec3<ddouble>& u, const Vec3<ddouble>& v) {
   return dot(u, v) / sqrt(dot(u, u) * dot(v, v));
 }
 
+// A necessary condition for the test below, in double: for some choice of the middle
+// bearing, all three of its cosine equalities hold within 1e-9. Each cosine computed here
+// from the values as given (float or double, exact in double; their differences rounded
+// once) is within ~10 eps of the exact one, and the
+// double-double test asks for equality within 2^-90, so an instance this rules out the
+// test would rule out too; it only saves the double-double arithmetic (~5,000
+// instructions) on the instances that are plainly off the circle. Squared lengths outside
+// [1e-200, 1e200] (or not finite) leave it to the exact-enough test.
+template <class T>
+bool may_be_on_circumcircle(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+  if constexpr (!std::is_same<T, double>::value && !std::is_same<T, float>::value) {
+    return true;  // (long double and double-double values would be rounded here)
+  } else {
+    const auto cosine = [](const Vec3<double>& u, const Vec3<double>& v, double& c) {
+      const double uu = dot(u, u), vv = dot(v, v);
+      if (!(uu >= 1e-200 && uu <= 1e200 && vv >= 1e-200 && vv <= 1e200)) return false;
+      c = dot(u, v) / std::sqrt(uu * vv);
+      return true;
+    };
+    const auto wide = [](const Vec3<T>& v) { return Vec3<double>{double(v.x), double(v.y), double(v.z)}; };
+    double cos_bearing[3], cos_vertex[3];
+    for (int k = 0; k < 3; ++k) {
+      const int i = (k + 1) % 3, j = (k + 2) % 3;
+      if (!cosine(wide(bearings[i]), wide(bearings[j]), cos_bearing[k]) ||
+          !cosine(wide(points[i]) - wide(points[k]), wide(points[j]) - wide(points[k]), cos_vertex[k]))
+        return true;
+    }
+    constexpr double slack = 1e-9;
+    for (int m = 0; m < 3; ++m) {
+      const int i = (m + 1) % 3, j = (m + 2) % 3;
+      if (std::fabs(cos_bearing[j] - cos_vertex[j]) <= slack && std::fabs(cos_bearing[i] - cos_vertex[i]) <= slack &&
+          std::fabs(cos_bearing[m] + cos_vertex[m]) <= slack)
+        return true;
+    }
+    return false;
+  }
+}
+
 }  // namespace detail
 
 // True when the camera lies on the circumcircle of the world points in their plane, to the
@@ -47,6 +87,7 @@ inline ddouble cosine_between(const Vec3<ddouble>& u, const Vec3<ddouble>& v) {
 template <class T>
 bool camera_on_circumcircle(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
   using detail::as_ddouble;
+  if (!detail::may_be_on_circumcircle(bearings, points)) return false;
   std::array<Vec3<ddouble>, 3> b, X;
   for (int i = 0; i < 3; ++i) {
     b[i] = {as_ddouble(bearings[i].x), as_ddouble(bearings[i].y), as_ddouble(bearings[i].z)};

@@ -92,10 +92,15 @@ Vec3<T> ldexp3(const Vec3<T>& v, int k) {
   return {std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)};
 }
 
-// The unit vector along a non-zero finite v, without overflow or underflow in |v|^2.
+// The unit vector along a non-zero finite v, without overflow or underflow in |v|^2: v
+// itself where its largest square is comfortably normal (the scaling by a power of two
+// would change no rounding there), else v scaled exactly towards 1 first.
 template <class T>
 Vec3<T> unit_direction(const Vec3<T>& v) {
-  return normalized(ldexp3(v, -binary_exponent(max_abs3(v))));
+  const T m = max_abs3(v);
+  const T low = std::sqrt(std::numeric_limits<T>::min()) * T(16), high = std::sqrt(std::numeric_limits<T>::max()) / T(16);
+  if (m >= low && m <= high) return normalized(v);
+  return normalized(ldexp3(v, -binary_exponent(m)));
 }
 
 template <class T>

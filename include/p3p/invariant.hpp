@@ -80,7 +80,11 @@ bool satisfies_pose_invariant(const Pose<T>& pose, const std::array<Vec3<T>, 3>&
     // The angle between c and x_i, accurate also when it is tiny: atan2(|c x x|, c . x).
     const T along = dot(uc, ub);
     if (!(along > T(0) && along * csize > rounding && csize > depth_tolerance<T>() * deepest)) return false;
-    if (!(atan2(norm(cross(uc, ub)), along) <= bearing_tolerance<T>() + T(2) * rounding / csize)) return false;
+    // (atan(y / x) <= y / x: a cross product below the allowance times `along` passes
+    // without the arctangent.)
+    const T allowed = bearing_tolerance<T>() + T(2) * rounding / csize;
+    const T across = norm(cross(uc, ub));
+    if (!(across <= T(0.999) * allowed * along) && !(atan2(across, along) <= allowed)) return false;
   }
   return true;
 }
