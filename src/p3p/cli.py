@@ -41,43 +41,9 @@ def _signs(values) -> str:
     return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
 
 
-def describe(params) -> str:
-    res = count_physical_solutions(params)
-    lines = [f"  parameters      {res.params}"]
-    if res.count is None:
-        lines.append("  physical        infinitely many (p1 and p2 share the line %s = 0)" % res.common_line.to_mpoly())
-    else:
-        lines.append(f"  physical        {res.count} distinct (x > 0, y > 0)")
-    lines.append(f"  complex         {res.complex_count if res.complex_count is not None else 'infinite'} with multiplicity")
-    lines.append(f"  real            {res.real_count} distinct")
-    if res.coplanar:
-        lines.append("  coplanar        yes: the camera lies in the plane ABC")
-    else:
-        c = classify(res.params, method="cgs")
-        if isinstance(c.branch, int):
-            lists = "  ".join(f"{k}={_signs(s)}" for k, s in c.sign_lists.items())
-            lines.append(f"  CGS branch      Zhou-Wang {c.branch} (ours {c.cgs_branch}, {c.shape}): {c.count} by sign lists")
-            if lists:
-                lines.append(f"  sign lists      {lists}")
-        else:
-            lines.append(f"  CGS branch      {c.branch}")
-        if isinstance(c.branch, int):
-            g = classify(res.params, method="gao")
-            ours = ", ".join(str(s["set"]) for s in g.gao_steps)
-            lines.append(f"  Gao component   C{g.component} (TS{g.triangular_set}; our set {ours}): {g.count} by formula (7)")
-            m = g.margin
-            verdict = f"stable: the count holds within max-norm distance {m.rho} (≈ {float(m.rho):.3g})" if m.rho > 0 \
-                else f"critical: {m.reason}"
-            lines.append(f"  margin          {verdict}")
-    for k, sol in enumerate(res.solutions):
-        x, y = sol.approx()
-        mult = "" if sol.multiplicity == 1 else f"  multiplicity {sol.multiplicity}"
-        lines.append(f"  solution {k + 1}      x = {x:.15g}, y = {y:.15g}{mult}")
-    return "\n".join(lines)
-
-
 def classification_record(params) -> dict:
-    """What ``describe`` prints, as one JSON-ready object (rationals as strings, with floats)."""
+    """Everything ``p3p classify`` knows of (a, b, p, q, r), computed once, as one JSON-ready
+    object (rationals as strings, beside floats where a number is wanted)."""
     res = count_physical_solutions(params)
     rec: dict = {
         "params": {k: str(getattr(res.params, k)) for k in "abpqr"},
@@ -92,10 +58,11 @@ def classification_record(params) -> dict:
         c = classify(res.params, method="cgs")
         rec["zhou_wang_branch"] = c.branch
         if isinstance(c.branch, int):
-            rec["cgs_branch"], rec["shape"] = c.cgs_branch, c.shape
+            rec["cgs_branch"], rec["shape"], rec["cgs_count"] = c.cgs_branch, c.shape, c.count
             rec["sign_lists"] = {k: _signs(v) for k, v in c.sign_lists.items()}
             g = classify(res.params, method="gao")
             rec["gao_component"], rec["gao_triangular_set"] = g.component, g.triangular_set
+            rec["gao_sets"], rec["gao_count"] = [str(st["set"]) for st in g.gao_steps], g.count
             m = g.margin
             rec["margin"] = {"rho": str(m.rho), "rho_float": float(m.rho), "stable": m.rho > 0, "reason": m.reason}
     rec["solutions"] = []
@@ -103,6 +70,38 @@ def classification_record(params) -> dict:
         x, y = sol.approx()
         rec["solutions"].append({"x": x, "y": y, "multiplicity": sol.multiplicity})
     return rec
+
+
+def describe(params) -> str:
+    """``classification_record`` as the lines ``p3p classify`` and ``p3p demo`` print."""
+    rec = classification_record(params)
+    lines = ["  parameters      " + ", ".join(f"{k}={v}" for k, v in rec["params"].items())]
+    if rec["count"] is None:
+        lines.append(f"  physical        infinitely many (p1 and p2 share the line {rec['common_line']} = 0)")
+    else:
+        lines.append(f"  physical        {rec['count']} distinct (x > 0, y > 0)")
+    complex_count = rec["complex_count"] if rec["complex_count"] is not None else "infinite"
+    lines.append(f"  complex         {complex_count} with multiplicity")
+    lines.append(f"  real            {rec['real_count']} distinct")
+    if rec["coplanar"]:
+        lines.append("  coplanar        yes: the camera lies in the plane ABC")
+    elif "cgs_branch" not in rec:
+        lines.append(f"  CGS branch      {rec['zhou_wang_branch']}")
+    else:
+        lines.append(f"  CGS branch      Zhou-Wang {rec['zhou_wang_branch']} (ours {rec['cgs_branch']}, {rec['shape']}): "
+                     f"{rec['cgs_count']} by sign lists")
+        if rec["sign_lists"]:
+            lines.append("  sign lists      " + "  ".join(f"{k}={v}" for k, v in rec["sign_lists"].items()))
+        lines.append(f"  Gao component   C{rec['gao_component']} (TS{rec['gao_triangular_set']}; our set "
+                     f"{', '.join(rec['gao_sets'])}): {rec['gao_count']} by formula (7)")
+        m = rec["margin"]
+        verdict = (f"stable: the count holds within max-norm distance {m['rho']} (≈ {m['rho_float']:.3g})"
+                   if m["stable"] else f"critical: {m['reason']}")
+        lines.append(f"  margin          {verdict}")
+    for k, sol in enumerate(rec["solutions"]):
+        mult = "" if sol["multiplicity"] == 1 else f"  multiplicity {sol['multiplicity']}"
+        lines.append(f"  solution {k + 1}      x = {sol['x']:.15g}, y = {sol['y']:.15g}{mult}")
+    return "\n".join(lines)
 
 
 def demo(plot: Path | None = None) -> None:
