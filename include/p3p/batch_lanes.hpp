@@ -68,33 +68,22 @@ P3P_LANE_INLINE V3 cross(const V3& u, const V3& v) {
 P3P_LANE_INLINE D max_abs3(const V3& v) { return vmax(vabs(v.x), vmax(vabs(v.y), vabs(v.z))); }
 P3P_LANE_INLINE V3 sel(M m, const V3& a, const V3& b) { return {sel(m, a.x, b.x), sel(m, a.y, b.y), sel(m, a.z, b.z)}; }
 
-// roots.hpp's cube_root<double> per lane: the bit-level guess lane by lane (a 64-bit
-// division by 3 has no vector form), libm's cbrt for the lanes outside its range that
-// `needed` marks (the others' values are never used).
-P3P_LANE_INLINE D cube_root(D x, M needed) {
-  constexpr double cube_root_range = 1e290;
-  const D a = vabs(x);
-  const M special = needed & (~(x != 0.0) | ~(a <= splat(1.7976931348623157e308)) | (a < 1.0 / cube_root_range) |
-                              (a > cube_root_range));
-  D y;
+// roots.hpp's cube_root_pair per lane, for a > 0: the bit-level guess lane by lane (a
+// 64-bit division by 3 has no vector form), the same four Newton steps; `r` is
+// a^(-1/3). Lanes outside its range give values that the caller replaces.
+P3P_LANE_INLINE D inverse_cube_root(D a) {
+  D r;
   for (int l = 0; l < W; ++l) {
     double al = a[l];
     std::uint64_t bits;
     std::memcpy(&bits, &al, sizeof bits);
-    bits = bits / 3 + 0x2A9F7893782DA1CEull;
-    double yl;
-    std::memcpy(&yl, &bits, sizeof yl);
-    y[l] = yl;
+    bits = 0x553EF10000000000ull - bits / 3;
+    double rl;
+    std::memcpy(&rl, &bits, sizeof rl);
+    r[l] = rl;
   }
-  D r = 1.0 / y;
   for (int k = 0; k < 4; ++k) r = r * (4.0 - a * r * r * r) * (1.0 / 3.0);
-  const D root = a * r * r;
-  D out = sel(x < 0.0, -root, root);
-  if (!none(special)) {
-    for (int l = 0; l < W; ++l)
-      if (special[l]) out[l] = std::cbrt(x[l]);
-  }
-  return out;
+  return r;
 }
 
 // The pencil's values per lane that the candidates' refinement and poses read.
@@ -236,8 +225,8 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D coef_error = c_error * vabs(il);
   // separated_root_monic_cubic(A, B, C, coef_error, 1e3 eps)
   const D A = sel(in_g, c2 * il, c1 * il), B = sel(in_g, c1 * il, c2 * il), C = sel(in_g, c0 * il, c3 * il);
-  const D a3 = A / 3.0;
-  const D Q = a3 * a3 - B / 3.0;
+  const D a3 = A * (1.0 / 3.0);
+  const D Q = a3 * a3 - B * (1.0 / 3.0);
   const D Rc = (a3 * a3 - B / 2.0) * a3 + C / 2.0;
   const D Dc = Rc * Rc - Q * Q * Q;
   const D q_size = a3 * a3 + vabs(B) / 3.0;
@@ -251,9 +240,20 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const M one_root = Dc > 0.0;
   D u_one = splat(0.0), u_three = splat(0.0);
   if (!none(one_root & ~refuse)) {
-    D S = cube_root(vabs(Rc) + vsqrt(Dc), one_root & ~refuse);
-    S = sel(Rc > 0.0, -S, S);
-    u_one = S + Q / S;
+    // u = -sign(R) r (a r + Q) with r = a^(-1/3); libm's cbrt and u = S + Q / S for the
+    // lanes outside cube_root_pair's range (roots.hpp).
+    const D a = vabs(Rc) + vsqrt(Dc);
+    const D r = inverse_cube_root(a);
+    D u = r * (a * r + Q);
+    const M special = one_root & ~refuse & ~((a >= 1.0 / cube_root_range) & (a <= cube_root_range));
+    if (!none(special)) {
+      for (int l = 0; l < W; ++l) {
+        if (!special[l]) continue;
+        const double S = std::cbrt(a[l]);
+        u[l] = S + Q[l] / S;
+      }
+    }
+    u_one = sel(Rc > 0.0, -u, u);
   }
   if (!none(~one_root & ~refuse)) {
     const D sq = vsqrt(Q);

@@ -95,7 +95,11 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
 
   const Cubic<T> c = pencil_cubic(P);
   const bool in_g = fabs(c.c3) >= fabs(c.c0);
-  const T lead = in_g ? c.c3 : c.c0;
+  // The monic cubic's A, B, C are c2, c1, c0 over c3 in g and c1, c2, c3 over c0 in 1/g;
+  // taken by index, so that the orientation (decided by data) costs no branch.
+  const T coefficients[4] = {c.c0, c.c1, c.c2, c.c3};
+  const int o = in_g ? 0 : 3, a_index = in_g ? 2 : 1;
+  const T lead = coefficients[3 - o];
   // Error bound of the c_k. Every entry of D1, D2 lies in [-1, 1] (distances are scaled
   // to at most 1 and |b_ij| <= 1) and is off by at most ~8 eps absolute (the rounding of
   // the squared distances, their scaling and one subtraction); a c_k is a sum of products
@@ -113,8 +117,8 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   const T coef_error = c_error * fabs(il);
   // The discriminant's own rounding: a few products of terms of size `size`, ~1e3 eps.
   constexpr T discriminant_rounding = T(1e3) * eps;
-  const CubicRoots roots = in_g ? separated_root_monic_cubic(c.c2 * il, c.c1 * il, c.c0 * il, coef_error, discriminant_rounding, root)
-                                : separated_root_monic_cubic(c.c1 * il, c.c2 * il, c.c3 * il, coef_error, discriminant_rounding, root);
+  const CubicRoots roots = separated_root_monic_cubic(coefficients[a_index] * il, coefficients[3 - a_index] * il,
+                                                      coefficients[o] * il, coef_error, discriminant_rounding, root);
   if (roots == CubicRoots::unseparated) return -1;
   // The member M = g1 D1 + g2 D2 (g = g2 / g1), scaled so that max(|g1|, |g2|) = 1: its
   // entries are then O(1) (the largest distance is 1 and, by the triangle inequality, the

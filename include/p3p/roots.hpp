@@ -16,31 +16,38 @@
 
 namespace p3p {
 
-// Real cube root. For double a bit-level first guess (exponent / 3, within ~5%), one
-// division and four division-free Newton steps (each squares the relative error:
-// 5e-2, 3e-3, 6e-6, 4e-11, 2e-21, so four reach double precision and three do not): about 100 instructions fewer per solve than libm's
-// cbrt (at about the same speed) and within a few ulps of it; the
-// callers polish the cubic's roots by Newton steps on the cubic itself in any case.
+// cbrt(a) and 1 / cbrt(a) of a positive double in [1e-290, 1e290] (callers check the
+// range), without a division: a bit-level first guess of r = a^(-1/3) (the biased exponent
+// divided by 3 and subtracted from a constant, within 3.5% on every binade), then four
+// division-free Newton steps r <- r (4 - a r^3) / 3 (each takes a relative error e to
+// about -2 e^2: 3.5e-2, 2.4e-3, 1.2e-5, 2.8e-10, 1.6e-19, so four reach double precision
+// and three do not). cbrt(a) = a r^2, within a few ulps. In that range a r^3 ~ 1 and every
+// intermediate stays far inside double's range.
+struct CubeRootPair {
+  double root, inverse;
+};
+constexpr double cube_root_range = 1e290;
+inline CubeRootPair cube_root_pair(double a) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  bits = 0x553EF10000000000ull - bits / 3;
+  double r;
+  std::memcpy(&r, &bits, sizeof r);
+  for (int k = 0; k < 4; ++k) r = r * (4.0 - a * r * r * r) * (1.0 / 3.0);
+  return {a * r * r, r};
+}
+
+// Real cube root: cube_root_pair for double in its range (about 100 instructions fewer
+// per solve than libm's cbrt, at about the same speed, and within a few ulps of it; the
+// callers polish the cubic's roots by Newton steps on the cubic itself in any case), libm's
+// cbrt elsewhere and for other types.
 template <class T>
 inline T cube_root(T x) {
   using std::cbrt;
   if constexpr (std::is_same<T, double>::value) {
-    // The bit-level guess divides the biased exponent by 3, and a*r^3 below must neither
-    // overflow nor lose bits to subnormals: |x| within 1e+-290 keeps a r^3 ~ 1 and every
-    // intermediate (a * r^3, r ~ a^(-1/3)) far inside double's range; libm takes the rest.
-    constexpr double cube_root_range = 1e290;
-    if (!(x != 0.0) || !std::isfinite(x) || std::fabs(x) < 1.0 / cube_root_range || std::fabs(x) > cube_root_range)
-      return std::cbrt(x);
     const double a = std::fabs(x);
-    std::uint64_t bits;
-    std::memcpy(&bits, &a, sizeof bits);
-    bits = bits / 3 + 0x2A9F7893782DA1CEull;  // exponent / 3: within a few percent
-    double y;
-    std::memcpy(&y, &bits, sizeof y);
-    // Division-free Newton on r = a^(-1/3): r <- r (4 - a r^3) / 3; then cbrt(a) = a r^2.
-    double r = 1.0 / y;
-    for (int k = 0; k < 4; ++k) r = r * (4.0 - a * r * r * r) * (1.0 / 3.0);
-    const double root = a * r * r;
+    if (!(a >= 1.0 / cube_root_range && a <= cube_root_range)) return std::cbrt(x);  // also 0, Inf, NaN
+    const double root = cube_root_pair(a).root;
     return x < 0 ? -root : root;
   } else {
     return cbrt(x);
@@ -142,8 +149,10 @@ template <class T>
 P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation, T& root) {
   using std::fabs;
   using std::sqrt;
-  const T a3 = A / T(3);
-  const T Q = a3 * a3 - B / T(3);
+  // (Thirds as products: a division would lengthen the chain every later step waits on.)
+  const T third = T(1) / T(3);
+  const T a3 = A * third;
+  const T Q = a3 * a3 - B * third;
   const T R = (a3 * a3 - B / T(2)) * a3 + C / T(2);
   const T D = R * R - Q * Q * Q;
   const T q_size = a3 * a3 + fabs(B) / T(3);
@@ -156,9 +165,23 @@ P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T 
   if (!(fabs(D) > noise)) return CubicRoots::unseparated;
   T u;
   if (D > T(0)) {
-    T S = cube_root(fabs(R) + sqrt(D));
-    if (R > T(0)) S = -S;
-    u = S + Q / S;  // S != 0: |R| + sqrt(D) > 0 when D > 0
+    // u = S + Q / S with S = -sign(R) cbrt(|R| + sqrt(D)) (Cardano, the cancellation-free
+    // sign; S != 0: |R| + sqrt(D) > 0 when D > 0). For double in cube_root_pair's range
+    // 1 / |S| is its second output: u = -sign(R) r (a r + Q), no division.
+    const T a = fabs(R) + sqrt(D);
+    if constexpr (std::is_same<T, double>::value) {
+      if (a >= 1.0 / cube_root_range && a <= cube_root_range) {
+        const CubeRootPair c = cube_root_pair(a);
+        u = c.inverse * (a * c.inverse + Q);
+      } else {
+        const T S = std::cbrt(a);
+        u = S + Q / S;
+      }
+    } else {
+      const T S = cube_root(a);
+      u = S + Q / S;
+    }
+    if (R > T(0)) u = -u;
   } else {
     const T sq = sqrt(Q);  // Q > 0: Q^3 > R^2 >= 0
     T z = -R / (Q * sq);

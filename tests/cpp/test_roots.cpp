@@ -1,5 +1,6 @@
 // roots.hpp's separated_root_monic_cubic: the root it returns is a root (the largest one
-// when all three are real), the count is right, and (nearly) multiple roots are refused.
+// when all three are real), the count is right, and (nearly) multiple roots are refused;
+// cube_root_pair and cube_root within a few ulps of libm over their whole range.
 #include <p3p/roots.hpp>
 
 #include <cmath>
@@ -63,9 +64,34 @@ void multiple_roots_are_refused() {
         "t^3 - t^2 + t - 1 not certified to have one real root");
 }
 
+// Relative error in units of eps.
+double ulps(double value, double exact) { return std::fabs(value - exact) / (eps * std::fabs(exact)); }
+
+void cube_roots_are_accurate() {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::uniform_int_distribution<int> exponent(-960, 960);  // 2^+-960 ~ 1e+-289: cube_root_pair's range
+  double worst_root = 0, worst_inverse = 0;  // measured: 3.5 and 2.0 ulps (2e6 samples)
+  for (int k = 0; k < 200000; ++k) {
+    const double a = std::ldexp(mantissa(rng), exponent(rng));
+    const p3p::CubeRootPair c = p3p::cube_root_pair(a);
+    const long double exact = std::cbrt(static_cast<long double>(a));
+    worst_root = std::fmax(worst_root, ulps(c.root, static_cast<double>(exact)));
+    worst_inverse = std::fmax(worst_inverse, ulps(c.inverse, static_cast<double>(1.0L / exact)));
+    CHECK(p3p::cube_root(-a) == -c.root, "cube_root(-%.17g) is not -cube_root_pair(%.17g).root", a, a);
+  }
+  CHECK(worst_root <= 8, "cube_root_pair's root %.2f ulps off", worst_root);
+  CHECK(worst_inverse <= 8, "cube_root_pair's inverse %.2f ulps off", worst_inverse);
+  // Outside the range, libm's cbrt.
+  for (double x : {0.0, -0.0, 1e-300, -1e300, 5e-324, 1.7e308})
+    CHECK(p3p::cube_root(x) == std::cbrt(x), "cube_root(%g) is not cbrt's", x);
+  CHECK(std::isnan(p3p::cube_root(std::nan(""))), "cube_root(NaN) is not NaN");
+}
+
 }  // namespace
 
 int main() {
+  cube_roots_are_accurate();
   three_real_roots();
   one_real_root();
   multiple_roots_are_refused();
