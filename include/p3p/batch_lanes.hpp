@@ -21,7 +21,11 @@
 // poses of a lane are compacted in the order the scalar path writes them. Newton steps run
 // in step on every lane and are kept where the scalar loop would have taken them.
 // The thresholds are generic.hpp's (named there with their reasons); solve_generic is the
-// specification, and tests/cpp/test_batch.cpp checks the two agree bit for bit.
+// specification, and tests/cpp/test_batch.cpp checks the two agree bit for bit. Two rare
+// cases that solve_generic resolves the lanes refuse instead (a depth near zero beside two
+// of opposite signs; a rotation the residual bound cannot certify, which solve_generic
+// checks pose by pose): batch.hpp runs refused lanes through solve_checked, whose lean
+// path is solve_generic itself, so the batch's answers are the same bits.
 
 namespace p3p {
 namespace detail {

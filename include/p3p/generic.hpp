@@ -46,11 +46,12 @@
 //   * two intersections on a line closer than ~1e-3 relative (sign of the discriminant
 //     within reach of rounding: solve.hpp's pair fit decides those);
 //   * a candidate or refined solution with a depth below 1e-3 of the largest (the camera
-//     near a world point, where rounding and conditioning decide signs), or a solution
-//     whose refined residual is above the contract's tolerance, or a pose that overflows;
+//     near a world point, where rounding and conditioning decide signs) unless two other
+//     depths of opposite signs make it unphysical anyway, or a solution whose refined
+//     residual is above the contract's tolerance, or a pose that overflows;
 //   * squared lengths or areas outside the comfortably normal range, world coordinates
-//     beyond 1e8 scene sizes, or a pose that the pose invariant (invariant.hpp) cannot be
-//     certified for (R a rotation by the residual bound).
+//     beyond 1e8 scene sizes, or a pose that fails the pose invariant (invariant.hpp: R a
+//     rotation by the residual bound, or else by checking the pose itself).
 // Each solution is refined by at most two Newton steps on the three distance equations and
 // the pose follows in closed form from the two congruent triangles (pencil.hpp's
 // refined and pose_from_depths, shared with the complete solver). Every threshold below
@@ -199,7 +200,16 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
     for (const auto& r : ab) {
       const Vec3<T> L = r[0] * w + r[1] * Pl;
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
-      if (!(std::min(a0, std::min(a1, a2)) > depth_near_zero * std::max(a0, std::max(a1, a2)))) return -1;
+      const T large = std::max(a0, std::max(a1, a2)), near_zero = depth_near_zero * large;
+      if (!(std::min(a0, std::min(a1, a2)) > near_zero)) {
+        // A depth near zero decides nothing when two others, clear of it, have opposite
+        // signs: the candidate is not physical whatever its sign (the same reliance on
+        // depths above 1e-3 of the largest as the sign test below). Otherwise it decides.
+        const T top = a0 == large ? L.x : (a1 == large ? L.y : L.z);
+        if ((a0 > near_zero && L.x * top < T(0)) || (a1 > near_zero && L.y * top < T(0)) || (a2 > near_zero && L.z * top < T(0)))
+          continue;
+        return -1;
+      }
       if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs: not physical
       const Depths<T> d = refined<false>(P, scaled_to_distances(P, L), 2);
       if (!solves_distance_equations(d)) return -1;
@@ -212,8 +222,13 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       // are matched by construction (R maps X0 - Xk onto c0 - ck up to rounding, and t
       // puts A on its ray). A pose failing any of it goes to the complete solver.
       // (d.err is computed: the true residual may be larger by its rounding, 4 eps size.)
-      if (!(d.err + rounding_floor(d.size) <= rotation_residual)) return -1;
+      // Where that a-priori bound is too coarse (thin world triangles: it grows like
+      // 1 / |n|^2), the pose itself is checked against the whole invariant, as the complete
+      // path checks its poses; the count does not depend on it.
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
+      if (!(d.err + rounding_floor(d.size) <= rotation_residual) &&
+          !satisfies_pose_invariant(cam_from_world[n], bearings, points))
+        return -1;
       ++n;
     }
     if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair
