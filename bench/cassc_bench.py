@@ -11,13 +11,12 @@ paper's Maple figures (S2 0.011 s, S4 0.013 s on a 2 GHz PC in 2003).
 
 from __future__ import annotations
 
-import argparse
 import json
 import time
 
 import numpy as np
 
-from report import add_docs_argument, main_branch_points, publish, table
+from report import main_branch_bench_arguments, publish, table
 
 from p3p import cassc
 from p3p.exact.margin import stability_margin
@@ -25,12 +24,7 @@ from p3p.exact.oracle import count_physical_solutions
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--n", type=int, default=500)
-    ap.add_argument("--json", action="store_true")
-    add_docs_argument(ap)
-    args = ap.parse_args()
-    pts = main_branch_points(args.n)
+    args, pts = main_branch_bench_arguments(__doc__.split("\n")[0], 500)
     runs = {
         "oracle": lambda pt: count_physical_solutions(pt),
         "stability_margin": stability_margin,

@@ -10,25 +10,19 @@ by the exact oracle.
 
 from __future__ import annotations
 
-import argparse
 import json
 import time
 
 import numpy as np
 
-from report import add_docs_argument, main_branch_points, publish, table
+from report import main_branch_bench_arguments, publish, table
 
 from p3p.exact import cgs
 from p3p.exact.oracle import count_physical_solutions
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--n", type=int, default=2000)
-    ap.add_argument("--json", action="store_true")
-    add_docs_argument(ap)
-    args = ap.parse_args()
-    pts = main_branch_points(args.n)
+    args, pts = main_branch_bench_arguments(__doc__.split("\n")[0], 2000)
     times_cgs, times_oracle, agree = [], [], 0
     for pt in pts:
         t0 = time.perf_counter()

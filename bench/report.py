@@ -55,6 +55,19 @@ def main_branch_points(n: int, seed: int = 7) -> list[tuple]:
     return pts
 
 
+def main_branch_bench_arguments(description: str, default_n: int):
+    """The command line of a bench over ``main_branch_points`` (--n, --json, --write-docs),
+    parsed, and its points: (args, points)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--n", type=int, default=default_n, help="number of main-branch points")
+    ap.add_argument("--json", action="store_true", help="print one JSON object")
+    add_docs_argument(ap)
+    args = ap.parse_args()
+    return args, main_branch_points(args.n)
+
+
 def table(headers: list[str], rows: list[list]) -> str:
     """A Markdown table."""
     out = ["| " + " | ".join(headers) + " |", "| " + " | ".join("---" for _ in headers) + " |"]
