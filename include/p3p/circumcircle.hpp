@@ -43,11 +43,11 @@ inline ddouble cosine_between(const Vec3<ddouble>& u, const Vec3<ddouble>& v) {
 // A necessary condition for the test below, in double: for some choice of the middle
 // bearing, all three of its cosine equalities hold within 1e-9. Each cosine computed here
 // from the values as given (float or double, exact in double; their differences rounded
-// once) is within ~10 eps of the exact one, and the
-// double-double test asks for equality within 2^-90, so an instance this rules out the
-// test would rule out too; it only saves the double-double arithmetic (~5,000
-// instructions) on the instances that are plainly off the circle. Squared lengths outside
-// [1e-200, 1e200] (or not finite) leave it to the exact-enough test.
+// once) is within ~10 eps of the exact one, and the double-double test asks for equality
+// within 2^-90, so an instance this rules out the test would rule out too; it only saves
+// the double-double arithmetic (~5,000 instructions) on the instances that are plainly
+// off the circle. Squared lengths outside [1e-200, 1e200] (or not finite) leave it to the
+// exact-enough test.
 template <class T>
 bool may_be_on_circumcircle(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
   if constexpr (!std::is_same<T, double>::value && !std::is_same<T, float>::value) {

@@ -6,13 +6,15 @@
 //   * t is finite;
 //   * every depth is positive and every bearing is matched: the camera-frame point
 //     R X_i + t lies in front of the camera (its component along the ray above its own
-//     rounding, and its size above depth_tolerance of the largest), within bearing_tolerance (radians) of the
-//     ray along x_i, plus the rounding of R X_i + t itself (8 (eps (|X_i| + |t|) + the
-//     smallest subnormal) / |R X_i + t|: world coordinates far larger than the depths, or
-//     subnormal ones, cannot carry finer directions).
+//     rounding, and its size above depth_tolerance of the largest), within
+//     bearing_tolerance (radians) of the ray along x_i, plus the rounding of R X_i + t
+//     itself (8 (eps (|X_i| + |t|) + the smallest subnormal) / |R X_i + t|: world
+//     coordinates far larger than the depths, or subnormal ones, cannot carry finer
+//     directions).
 // `satisfies_pose_invariant` checks all of it; the solver runs it on every pose of the
-// complete path (the lean path checks R's orthonormality in pencil.hpp's pose_from_depths,
-// the rest following from its construction; generic.hpp) before anything is returned.
+// complete path before anything is returned. The lean path (generic.hpp) certifies R a
+// rotation by the residual bound of pencil.hpp's residual_for_rotation, the rest following
+// from its construction, and runs this check on the poses that bound cannot certify.
 #pragma once
 
 #include <array>
