@@ -173,9 +173,12 @@ def test_solve_batch_out_is_checked():
         p3p.empty_batch_solution(3, np.int32)
 
 
-def test_solve_batch_lanes_equal_single_solves_bit_for_bit():
+def test_solve_batch_lanes_equal_single_solves():
     # Double rows run in SIMD lanes (include/p3p/batch.hpp) where the machine has them;
     # random scenes interleaved with degenerate ones put refused lanes beside answered ones.
+    # The same counts and tangent flags; the poses bit for bit without lanes, and within
+    # rounding (1e-9) of solve's, possibly in another order, where the lanes contract
+    # their own products into fused multiply-adds (include/p3p/dispatch.hpp).
     from p3p import _core
 
     assert _core.batch_lanes_available() in (1, 4, 8)
@@ -193,9 +196,22 @@ def test_solve_batch_lanes_equal_single_solves_bit_for_bit():
         except ValueError:
             poses = []
         assert out.counts[i] == len(poses), i
-        for k, P in enumerate(poses):
-            assert np.array_equal(out.R[i, k], P.R) and np.array_equal(out.t[i, k], P.t), (i, k)
-            assert out.tangent[i, k] == (P.multiplicity > 1), (i, k)
+        if _core.batch_lanes_available() == 1:
+            for k, P in enumerate(poses):
+                assert np.array_equal(out.R[i, k], P.R) and np.array_equal(out.t[i, k], P.t), (i, k)
+                assert out.tangent[i, k] == (P.multiplicity > 1), (i, k)
+            continue
+        # Rounding may take another member of the pencil: the same poses in another order.
+        unmatched = list(range(len(poses)))
+        for k in range(len(poses)):
+            match = [
+                j for j in unmatched
+                if np.abs(out.R[i, k] - poses[j].R).max() <= 1e-9
+                and np.abs(out.t[i, k] - poses[j].t).max() <= 1e-9 * np.abs(poses[j].t).max()
+                and out.tangent[i, k] == (poses[j].multiplicity > 1)
+            ]
+            assert match, (i, k)
+            unmatched.remove(match[0])
 
 
 def test_one_bad_row_is_a_status_and_leaves_the_others_bit_identical():

@@ -6,21 +6,24 @@
 // solves instances 0..n (rows A, B, C of bearings in the camera frame and points in the
 // world frame, double or float) and writes for each what p3p::solve_checked writes: its poses
 // cam_from_world[i][0..count) (lambda x = R X + t, lambda > 0), its Solutions (count,
-// status) and, if given, its tangent flags — bit for bit the same (tests/cpp/test_batch.cpp).
-// So the batch is exactly as complete as solve(): every instance the lean path refuses is
-// solved by the scalar complete solver.
+// status) and, if given, its tangent flags: the same counts, statuses and flags, and the
+// same poses to rounding (bit for bit in a build without fused multiply-adds,
+// P3P_NO_FMA_DISPATCH; within 1e-9 otherwise, where the lanes and the scalar path each
+// contract their own products, and then possibly in another order, where rounding takes
+// the member of the pencil through another root: dispatch.hpp; tests/cpp/test_batch.cpp
+// checks both). So the
+// batch is exactly as complete as solve(): every instance the lean path refuses is solved
+// by the scalar complete solver. A row's answer depends on that row alone (and the lane
+// width), not on its place in the batch.
 //
 // Method: groups of `lanes` consecutive instances run through the lean path of generic.hpp
 // with one instance per lane of a SIMD register (batch_lanes.hpp: structure of arrays, the
-// scalar path's operations in its order, branches as masks); the lanes it refuses, and the
-// last n mod lanes instances, go to solve_checked. The instruction set is chosen at run
-// time: 8 lanes with AVX-512F, 4 with AVX2, else (or with another compiler than GCC, or
-// off x86-64) every instance through solve_checked. `lanes` = 1, 4 or 8 asks for that width
-// (no wider than batch_lanes_available(); 0 takes the widest), for tests and benchmarks.
-// The lanes are bit-identical to the scalar path as built without fused multiply-adds (the
-// default x86-64 target); a scalar build with -mfma (e.g. -march=native) may contract its
-// products and then differ from the lanes by rounding, with the same refusals in all but
-// rounding-decided cases.
+// scalar path's operations in its order, branches as masks); the lanes it refuses go to
+// solve_checked, and the last n mod lanes instances run as one more group, padded. The
+// instruction set is chosen at run time: 8 lanes with AVX-512F, 4 with AVX2 (and FMA where
+// the build dispatches to it), else (or with another compiler than GCC, or off x86-64)
+// every instance through solve_checked. `lanes` = 1, 4 or 8 asks for that width (no wider
+// than batch_lanes_available(); 0 takes the widest), for tests and benchmarks.
 #pragma once
 
 #include <array>
@@ -31,6 +34,7 @@
 
 #include <type_traits>
 
+#include "p3p/dispatch.hpp"
 #include "p3p/input.hpp"
 #include "p3p/invariant.hpp"
 #include "p3p/pose.hpp"
@@ -41,7 +45,11 @@
 #include <immintrin.h>
 
 #pragma GCC push_options
+#ifdef P3P_FMA_DISPATCH
+#pragma GCC target("avx2,fma")
+#else
 #pragma GCC target("avx2")
+#endif
 #define P3P_LANES 4
 #define P3P_LANES_NS lanes4
 #include "p3p/batch_lanes.hpp"
@@ -51,8 +59,10 @@
 
 #pragma GCC push_options
 #pragma GCC target("avx512f")
+#ifndef P3P_FMA_DISPATCH
 // AVX-512F has fused multiply-adds of its own: no contraction, as in the scalar build.
 #pragma GCC optimize("fp-contract=off")
+#endif
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"  // _mm512_sqrt_pd's undefined pass-through operand
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -67,10 +77,15 @@
 
 namespace p3p {
 
-// The widest lane count this machine and build can run: 8 (AVX-512F), 4 (AVX2) or 1.
+// The widest lane count this machine and build can run: 8 (AVX-512F), 4 (AVX2, with FMA
+// where the build dispatches to it: dispatch.hpp) or 1.
 inline int batch_lanes_available() {
 #ifdef P3P_BATCH_X86
+#ifdef P3P_FMA_DISPATCH
+  static const int lanes = __builtin_cpu_supports("avx512f") ? 8 : (detail::cpu_has_avx2_fma() ? 4 : 1);
+#else
   static const int lanes = __builtin_cpu_supports("avx512f") ? 8 : (__builtin_cpu_supports("avx2") ? 4 : 1);
+#endif
   return lanes;
 #else
   return 1;
@@ -157,6 +172,31 @@ inline void solve_group(std::size_t first, const std::array<Vec3<float>, 3>* bea
     if (tangent) tangent[i].fill(false);
   }
 }
+
+// The last n - first (< lanes) instances as a full group, the missing lanes filled with
+// copies of the last instance: every row goes through the lanes wherever it stands in the
+// batch, so that its answer does not depend on how the rows were split into batches
+// (where the lanes round differently from solve(): dispatch.hpp).
+template <int lanes, class T>
+inline void solve_last_group(std::size_t first, std::size_t n, const std::array<Vec3<T>, 3>* bearings,
+                             const std::array<Vec3<T>, 3>* points, std::array<Pose<T>, 4>* cam_from_world,
+                             Solutions* solutions, std::array<bool, 4>* tangent) {
+  std::array<Vec3<T>, 3> b[lanes], X[lanes];
+  std::array<Pose<T>, 4> poses[lanes];
+  Solutions solved[lanes];
+  std::array<bool, 4> tangents[lanes];
+  for (int l = 0; l < lanes; ++l) {
+    const std::size_t i = first + l < n ? first + l : n - 1;
+    b[l] = bearings[i];
+    X[l] = points[i];
+  }
+  solve_group<lanes>(0, b, X, poses, solved, tangent ? tangents : nullptr);
+  for (std::size_t i = first; i < n; ++i) {
+    cam_from_world[i] = poses[i - first];
+    solutions[i] = solved[i - first];
+    if (tangent) tangent[i] = tangents[i - first];
+  }
+}
 #endif
 
 }  // namespace detail
@@ -173,8 +213,13 @@ inline void solve_batch(std::size_t n, const std::array<Vec3<T>, 3>* bearings_in
 #ifdef P3P_BATCH_X86
   if (width == 8) {
     for (; i + 8 <= n; i += 8) detail::solve_group<8>(i, bearings_in_cam, points_in_world, cam_from_world, solutions, tangent);
-  } else if (width == 4) {
+    if (i < n) detail::solve_last_group<8>(i, n, bearings_in_cam, points_in_world, cam_from_world, solutions, tangent);
+    return;
+  }
+  if (width == 4) {
     for (; i + 4 <= n; i += 4) detail::solve_group<4>(i, bearings_in_cam, points_in_world, cam_from_world, solutions, tangent);
+    if (i < n) detail::solve_last_group<4>(i, n, bearings_in_cam, points_in_world, cam_from_world, solutions, tangent);
+    return;
   }
 #else
   (void)width;

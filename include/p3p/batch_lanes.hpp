@@ -12,8 +12,9 @@
 // (the caller runs the scalar solver on it).
 //
 // Method: generic.hpp's steps, each evaluated for every lane with the same operations in
-// the same order (IEEE double, no contraction into fused multiply-adds: the region's
-// target enables no FMA), so every value a lane computes is the scalar path's value.
+// the same order (IEEE double), so every value a lane computes is the scalar path's value
+// where neither contracts products into fused multiply-adds (P3P_NO_FMA_DISPATCH: the
+// region's target enables no FMA), and the same to rounding where both do (dispatch.hpp).
 // Branches become masks: a refusal is a sticky lane mask, a choice (the orientation of the
 // cubic, the member's scaling, the adjugate's axis, the member used for the lines) a
 // select between both sides, and the four candidates (two lines, two points each) are
@@ -21,11 +22,12 @@
 // poses of a lane are compacted in the order the scalar path writes them. Newton steps run
 // in step on every lane and are kept where the scalar loop would have taken them.
 // The thresholds are generic.hpp's (named there with their reasons); solve_generic is the
-// specification, and tests/cpp/test_batch.cpp checks the two agree bit for bit. Two rare
-// cases that solve_generic resolves the lanes refuse instead (a depth near zero beside two
-// of opposite signs; a rotation the residual bound cannot certify, which solve_generic
-// checks pose by pose): batch.hpp runs refused lanes through solve_checked, whose lean
-// path is solve_generic itself, so the batch's answers are the same bits.
+// specification, and tests/cpp/test_batch.cpp checks the two agree. Rare cases that
+// solve_generic resolves the lanes refuse instead (a near-double pair of the cubic's
+// roots; a depth near zero, which solve_generic proves by its Newton-Kantorovich bound;
+// a rotation the residual bound cannot certify, which solve_generic checks pose by pose):
+// batch.hpp runs refused lanes through solve_checked, whose lean path is solve_generic
+// itself, so those rows are solve's answers.
 
 namespace p3p {
 namespace detail {
@@ -86,7 +88,7 @@ P3P_LANE_INLINE D inverse_cube_root(D a) {
     std::memcpy(&rl, &bits, sizeof rl);
     r[l] = rl;
   }
-  for (int k = 0; k < 4; ++k) r = r * (4.0 - a * r * r * r) * (1.0 / 3.0);
+  for (int k = 0; k < 4; ++k) r = r * (4.0 / 3.0) - (r * (1.0 / 3.0)) * ((a * r) * (r * r));
   return r;
 }
 
@@ -239,7 +241,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D moved = coef_error * (2.0 * vabs(Rc) * vabs(a3 * a3 - B / 6.0) + 2.0 * Q * Q * vabs(a3) + vabs(a3 * Rc) + Q * Q + vabs(Rc));
   const D noise = (1e3 * eps) * size + 64.0 * moved;
   refuse |= ~(vabs(Dc) > noise);
-  // Each branch (one real root: Cardano; three: Newton from above) only where some lane
+  // Each branch (one real root: Cardano; three: a fit and a Halley step) only where some lane
   // still needs it (vector divisions and square roots are dear).
   const M one_root = Dc > 0.0;
   D u_one = splat(0.0), u_three = splat(0.0);
@@ -263,9 +265,12 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
     const D sq = vsqrt(Q);
     D z = -Rc / (Q * sq);
     z = sel(z > 1.0, splat(1.0), sel(z < -1.0, splat(-1.0), z));
-    D v = 1.0 + vsqrt(2.0 / 3.0 * (1.0 + z)) - 0.07 * (1.0 + z);
-    for (int k = 0; k < 3; ++k) v -= ((v * v - 3.0) * v - 2.0 * z) / (3.0 * (v * v - 1.0));
-    u_three = sq * v;
+    const D za = vabs(z), s = vsqrt(1.0 - za), s2 = s * s;
+    D v = (1.000000121 + 0.8164895606 * s) +
+          s2 * ((-0.1110113867 + 0.0372045297 * s) + s2 * ((-0.014623873 + 0.004873994769 * s) + s2 * -0.0008822343995));
+    const D f = (v * v - 3.0) * v + 2.0 * za, df = 3.0 * (v * v - 1.0);
+    v -= f * df / (df * df - 3.0 * v * f);
+    u_three = sel(z < 0.0, sq * v, -(sq * v));
   }
   const D root = sel(one_root, u_one, u_three) - a3;
   refuse |= ~(root == root);

@@ -3,6 +3,8 @@
 //
 // Contract.
 //   int p3p::detail::solve_generic(bearings_in_cam, points_in_world, cam_from_world)
+// (for double on x86-64, a copy compiled for AVX2 and FMA where the processor has them:
+// dispatch.hpp)
 // returns n in 0..4 and writes the poses (R, t) with lambda_i x_i = R X_i + t, lambda_i > 0
 // (cam_from_world; rows i = A, B, C), or returns -1 and claims nothing. It returns n >= 0
 // only when the checks below certify that the instance is far (relative to the working
@@ -36,19 +38,23 @@
 //   * a bearing or the world triangle degenerate or not finite;
 //   * the larger of det D1, det D2 not clear of the coefficients' error bound (both near
 //     zero: the conics (nearly) share a line and the cubic is rounding noise);
-//   * the cubic's roots not separated beyond what that error bound can move
-//     (roots.hpp separated_root_monic_cubic: the danger cylinder and every multiple
-//     solution land here); "one real root" is trusted for skipping a line only with a
-//     further margin;
+//   * the cubic's roots clustered within what that error bound can move (roots.hpp
+//     separated_root_monic_cubic): a near-triple root is refused; beside a near-double
+//     pair (the danger cylinder and every multiple solution land there, as do four
+//     solutions near one line) the simple root is used and both of its lines are read,
+//     the checks below deciding them; "one real root" is trusted for skipping a line only
+//     with a further margin;
 //   * the member not degenerate to within the error bound (the root checked against the
 //     conics themselves), or not a real pair of separate lines;
 //   * the vertex nearly on the conic (it would be a double intersection);
 //   * two intersections on a line closer than ~1e-3 relative (sign of the discriminant
 //     within reach of rounding: solve.hpp's pair fit decides those);
-//   * a candidate or refined solution with a depth below 1e-3 of the largest (the camera
-//     near a world point, where rounding and conditioning decide signs) unless two other
-//     depths of opposite signs make it unphysical anyway, or a solution whose refined
-//     residual is above the contract's tolerance, or a pose that overflows;
+//   * a solution with a depth below 1e-3 of the largest (the camera near a world point,
+//     where the conditioning decides signs) whose sign the Newton-Kantorovich bound of
+//     pencil.hpp's certified_depth_error does not prove for the exact instance (a
+//     candidate with two other depths of opposite signs is skipped before: unphysical
+//     whatever that sign), or a solution whose refined residual is above the contract's
+//     tolerance, or a pose that overflows;
 //   * squared lengths or areas outside the comfortably normal range, world coordinates
 //     beyond 1e8 scene sizes, or a pose that fails the pose invariant (invariant.hpp: R a
 //     rotation by the residual bound, or else by checking the pose itself).
@@ -62,7 +68,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
+#include "p3p/dispatch.hpp"
 #include "p3p/invariant.hpp"
 #include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
@@ -72,7 +80,13 @@ namespace p3p {
 namespace detail {
 
 template <class T>
-int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+int solve_generic_near_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                              std::array<Pose<T>, 4>& cam_from_world);
+
+// near_double_pair: the instantiation that runs where the cubic has a near-double pair of
+// roots (rare, so kept out of the lean path's code: solve_generic_near_double).
+template <class T, bool near_double_pair = false>
+P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                   std::array<Pose<T>, 4>& cam_from_world) {
   using std::fabs;
   using std::sqrt;
@@ -121,6 +135,9 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   const CubicRoots roots = separated_root_monic_cubic(coefficients[a_index] * il, coefficients[3 - a_index] * il,
                                                       coefficients[o] * il, coef_error, discriminant_rounding, root);
   if (roots == CubicRoots::unseparated) return -1;
+  if constexpr (!near_double_pair) {
+    if (roots == CubicRoots::near_double) return solve_generic_near_double(bearings, points, cam_from_world);
+  }
   // The member M = g1 D1 + g2 D2 (g = g2 / g1), scaled so that max(|g1|, |g2|) = 1: its
   // entries are then O(1) (the largest distance is 1 and, by the triangle inequality, the
   // largest entry of D1 and of D2 is at least 1/4), so rounding in M is O(eps) absolute.
@@ -172,11 +189,12 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   constexpr T line_discriminant_margin = T(1e10) * eps;
   // A depth below 1e-3 of the largest puts the solution near the physical boundary x = 0
   // or y = 0 (the camera near a world point). Its sign, and whether the solution exists at
-  // all, rest there on the conditioning of the instance, which nothing on this path bounds:
-  // a flat scene with the camera within 1e-7 of the points' circumcircle gave a pose with
-  // a depth of 5e-9 of the largest that the exact instance does not have (found by the
-  // fuzzer: tests/fuzz/regressions/spurious_pose_near_the_circumcircle*). Such candidates,
-  // of either sign, go to the complete solver, whose certificate (certify.hpp) decides.
+  // all, rest there on the conditioning of the instance, which the checks above do not
+  // bound: a flat scene with the camera within 1e-7 of the points' circumcircle gave a pose
+  // with a depth of 5e-9 of the largest that the exact instance does not have (found by the
+  // fuzzer: tests/fuzz/regressions/spurious_pose_near_the_circumcircle*). Such a candidate
+  // is refined and its signs proved (certified_depth_error), or the instance goes to the
+  // complete solver, whose certificate (certify.hpp) decides.
   constexpr T depth_near_zero = T(1e-3);
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   // The invariant wants every depth above the rounding of R X + t, 8 eps (|X_i| + |t|).
@@ -187,6 +205,11 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
   // instance goes to the complete solver, which checks the whole invariant.
   constexpr T far_coordinates = T(1e8);
   if (!(max_abs3(points[0]) <= far_coordinates * sqrt(P.scale))) return -1;
+  // Beside a near-double pair of roots two solutions may be (nearly) one: every solution is
+  // then proved simple in a ball of its own (certified_depth_error), the balls apart.
+  constexpr bool prove_apart = near_double_pair;
+  Vec3<T> proved_u[prove_apart ? 4 : 1];
+  T proved_error[prove_apart ? 4 : 1];
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
@@ -201,21 +224,50 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
       const Vec3<T> L = r[0] * w + r[1] * Pl;
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
       const T large = std::max(a0, std::max(a1, a2)), near_zero = depth_near_zero * large;
+      T reference = L.x;  // a depth clear of 0, whose sign the scaled depths get
       if (!(std::min(a0, std::min(a1, a2)) > near_zero)) {
+        const T top = a0 == large ? L.x : (a1 == large ? L.y : L.z);
         // A depth near zero decides nothing when two others, clear of it, have opposite
         // signs: the candidate is not physical whatever its sign (the same reliance on
-        // depths above 1e-3 of the largest as the sign test below). Otherwise it decides.
-        const T top = a0 == large ? L.x : (a1 == large ? L.y : L.z);
+        // depths above 1e-3 of the largest as the sign test below). Otherwise the exact
+        // solution's sign is proved after refinement, or the instance refused (below).
         if ((a0 > near_zero && L.x * top < T(0)) || (a1 > near_zero && L.y * top < T(0)) || (a2 > near_zero && L.z * top < T(0)))
           continue;
-        return -1;
+        reference = top;
+      } else if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) {
+        continue;  // depths of mixed signs: not physical
       }
-      if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) continue;  // depths of mixed signs: not physical
-      const Depths<T> d = refined<false>(P, scaled_to_distances(P, L), 2);
+      const Depths<T> d = refined<false>(P, scaled_to_distances(P, L, reference), 2);
       if (!solves_distance_equations(d)) return -1;
       // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      if (!(u_min > depth_near_zero * u_max)) return -1;
+      const bool near_boundary = !(u_min > depth_near_zero * u_max);
+      if (prove_apart || near_boundary) {
+        const T error = certified_depth_error(P, d);
+        if (!(u_max > error)) return -1;  // also Inf: not proved
+        if (u_min < -error) continue;
+        if (!(u_min > error)) return -1;
+        if constexpr (prove_apart) {
+          for (int k = 0; k < n; ++k)
+            if (!(max_abs3(d.u - proved_u[k]) > error + proved_error[k])) return -1;
+          proved_u[n] = d.u;
+          proved_error[n] = error;
+        }
+      }
+      if (near_boundary) {
+        // A depth near zero (the camera near a world point, where the instance's conditioning
+        // decides signs): the exact solution's signs are those of d.u where d.u is proved
+        // within its distance of one (certified_depth_error, Newton-Kantorovich on the exact
+        // instance); a negative depth so proved is no physical solution, and anything
+        // nearer zero goes to the complete solver (above). A pose with a depth this small is
+        // checked against the whole pose invariant (it wants depths above the rounding of
+        // R X + t).
+        if (!pose_from_depths(P, d.u, points[0], cam_from_world[n]) ||
+            !satisfies_pose_invariant(cam_from_world[n], bearings, points))
+          return -1;
+        ++n;
+        continue;
+      }
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
       // (pose_from_depths), the depths' signs were checked before scaling, and the bearings
@@ -234,6 +286,39 @@ int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<
     if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair
   }
   return n;
+}
+
+template <class T>
+P3P_COLD int solve_generic_near_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                       std::array<Pose<T>, 4>& cam_from_world) {
+  return solve_generic_body<T, true>(bearings, points, cam_from_world);
+}
+
+#ifdef P3P_FMA_DISPATCH
+// The lean path compiled for AVX2 and FMA (dispatch.hpp), for processors that have them.
+P3P_TARGET_AVX2_FMA inline int solve_generic_avx2_fma(const std::array<Vec3<double>, 3>& bearings,
+                                                      const std::array<Vec3<double>, 3>& points,
+                                                      std::array<Pose<double>, 4>& cam_from_world) {
+  return solve_generic_body(bearings, points, cam_from_world);
+}
+#endif
+
+template <class T>
+int solve_generic_default(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                          std::array<Pose<T>, 4>& cam_from_world) {
+  return solve_generic_body(bearings, points, cam_from_world);
+}
+
+// (A small dispatcher, inlined into solve(); the two bodies are functions of their own.)
+template <class T>
+P3P_INLINE int solve_generic(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                             std::array<Pose<T>, 4>& cam_from_world) {
+#ifdef P3P_FMA_DISPATCH
+  if constexpr (std::is_same<T, double>::value) {
+    if (cpu_has_avx2_fma()) return solve_generic_avx2_fma(bearings, points, cam_from_world);
+  }
+#endif
+  return solve_generic_default(bearings, points, cam_from_world);
 }
 
 }  // namespace detail

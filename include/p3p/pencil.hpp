@@ -213,18 +213,25 @@ struct Depths {
   T err;  // max |r| (set by `refined`)
 };
 
-// A projective solution L (depths of one sign, any scale) scaled so that the three distance
-// equations hold in sum, u = f L with f > 0 relative to L's sign: the residuals follow from
-// L's own squared distances without recomputing them.
+// A projective solution L (any scale) scaled so that the three distance equations hold in
+// sum, u = f L with f of the sign of `reference` (a coordinate of L clear of 0: the depth
+// that is to come out positive): the residuals follow from L's own squared distances
+// without recomputing them.
 template <class T>
-P3P_INLINE Depths<T> scaled_to_distances(const Pencil<T>& P, const Vec3<T>& L) {
+P3P_INLINE Depths<T> scaled_to_distances(const Pencil<T>& P, const Vec3<T>& L, T reference) {
   using std::sqrt;
   const Vec3<T> h = squared_distances(P, L);
   const T f2 = (P.d12 + P.d13 + P.d23) / (h.x + h.y + h.z);
   T f = sqrt(f2);
-  if (L.x < T(0)) f = -f;
+  if (reference < T(0)) f = -f;
   const Vec3<T> r = {f2 * h.x - P.d12, f2 * h.y - P.d13, f2 * h.z - P.d23};
   return {f * L, r, T(1) + f2 * dot(L, L), max_abs3(r)};
+}
+
+// The same for depths of one sign, u = f L with f > 0 relative to L's sign.
+template <class T>
+P3P_INLINE Depths<T> scaled_to_distances(const Pencil<T>& P, const Vec3<T>& L) {
+  return scaled_to_distances(P, L, L.x);
 }
 
 // Residuals at this level are rounding: further Newton steps cannot improve a solution.
@@ -282,6 +289,41 @@ P3P_INLINE Depths<T> refined(const Pencil<T>& P, Depths<T> best, int max_steps) 
     }
   }
   return best;
+}
+
+// How far depths d.u (with their computed residuals) can be from a solution of the exact
+// instance, the rational value of the float input: a bound in the max-norm, in units of
+// sqrt(scale), or +Inf where the Newton-Kantorovich theorem cannot place a solution near
+// d.u. The exact system is F*(v) = 0 with the exact cosines b* and squared distances d*
+// (|b - b*| <= 6 eps, |d - d*| <= 3.5 eps: certify.hpp's rounding analysis of fill_pencil),
+// its Jacobian J* = 2 H* (H: half_jacobian with b*).
+//   * |F*(u)| <= d.err + 32 eps size: the computed residual's own rounding (rounding_floor,
+//     4 eps size, and as much again where d.u = f L was rounded after its residuals were
+//     taken, scaled_to_distances), plus 2 |b - b*| |u_i u_j| + |d - d*| <= 9.5 eps size.
+//   * |H^-1| <= nu = |adj H| / |det H| for the computed entries of H (|adj H| as computed
+//     within 4 eps relative; det H = al de ep + be ga ze within 4 eps of |al de ep| + |be ga ze|,
+//     subtracted from |det H| before the division), which are
+//     within 16 eps max|u| of H*'s per row (their rounding and b's); with
+//     nu 16 eps max|u| <= 1/2 that gives |H*^-1| <= 2 nu, so beta = |J*^-1| <= nu.
+//   * J* is affine in v: |J*(v) - J*(w)| <= K |v - w| with K = 8 (each row of H has two
+//     entries v_i - b v_j, and |b*| <= 1).
+// Kantorovich: with eta = beta |F*(u)| and h = beta K eta < 1/2 (here 16 nu^2 |F*(u)| < 1)
+// a solution lies within (1 - sqrt(1 - 2h)) / (beta K) <= 2 eta <= 2 nu |F*(u)| of u.
+template <class T>
+P3P_INLINE T certified_depth_error(const Pencil<T>& P, const Depths<T>& d) {
+  using std::fabs;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const HalfJacobian<T> J = half_jacobian(P, d.u);
+  const T al = fabs(J.al), be = fabs(J.be), ga = fabs(J.ga), de = fabs(J.de), ep = fabs(J.ep), ze = fabs(J.ze);
+  // adj H by rows, H = [al be 0; ga 0 de; 0 ep ze]: (-de ep, -be ze, be de), (-ga ze, al ze,
+  // -al de), (ga ep, -al ep, -be ga); det H = -minus_det.
+  const T adj_norm = std::max(de * ep + be * ze + be * de, std::max(ga * ze + al * ze + al * de, ga * ep + al * ep + be * ga));
+  const T det_low = fabs(J.minus_det()) - T(4) * eps * (al * de * ep + be * ga * ze);
+  const T nu = adj_norm * (T(1) + T(8) * eps) / det_low;
+  const T residual = (d.err + T(32) * eps * d.size) * (T(1) + T(8) * eps);
+  if (!(det_low > T(0) && nu * T(16) * eps * max_abs3(d.u) <= T(0.5) && T(16) * nu * nu * residual < T(1)))
+    return std::numeric_limits<T>::infinity();
+  return T(2) * nu * residual * (T(1) + T(8) * eps);
 }
 
 // A solution satisfies the distance equations to working precision, or it is not one.

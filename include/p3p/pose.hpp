@@ -6,12 +6,16 @@
 // The camera centre in the world frame is c = -R^T t.
 //
 // Header-only, C++17, standard library only, templated on the scalar so that
-// float, double and long double builds share one code path.
+// float, double and long double builds share one code path. The small operations are
+// force-inlined (P3P_INLINE): the solver's paths compiled for another instruction set
+// (dispatch.hpp) would otherwise call them out of line.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+
+#include "p3p/inline.hpp"
 
 namespace p3p {
 
@@ -23,21 +27,21 @@ struct Vec3 {
   constexpr const T& operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
-template <class T> constexpr Vec3<T> operator+(const Vec3<T>& u, const Vec3<T>& v) { return {u.x + v.x, u.y + v.y, u.z + v.z}; }
-template <class T> constexpr Vec3<T> operator-(const Vec3<T>& u, const Vec3<T>& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
-template <class T> constexpr Vec3<T> operator*(T s, const Vec3<T>& v) { return {s * v.x, s * v.y, s * v.z}; }
-template <class T> constexpr T dot(const Vec3<T>& u, const Vec3<T>& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-template <class T> constexpr Vec3<T> cross(const Vec3<T>& u, const Vec3<T>& v) {
+template <class T> P3P_INLINE constexpr Vec3<T> operator+(const Vec3<T>& u, const Vec3<T>& v) { return {u.x + v.x, u.y + v.y, u.z + v.z}; }
+template <class T> P3P_INLINE constexpr Vec3<T> operator-(const Vec3<T>& u, const Vec3<T>& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
+template <class T> P3P_INLINE constexpr Vec3<T> operator*(T s, const Vec3<T>& v) { return {s * v.x, s * v.y, s * v.z}; }
+template <class T> P3P_INLINE constexpr T dot(const Vec3<T>& u, const Vec3<T>& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
+template <class T> P3P_INLINE constexpr Vec3<T> cross(const Vec3<T>& u, const Vec3<T>& v) {
   return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
 }
-template <class T> inline T norm(const Vec3<T>& v) { using std::sqrt; return sqrt(dot(v, v)); }
+template <class T> P3P_INLINE T norm(const Vec3<T>& v) { using std::sqrt; return sqrt(dot(v, v)); }
 // Largest |component| (the max-norm) of v.
-template <class T> inline T max_abs3(const Vec3<T>& v) {
+template <class T> P3P_INLINE T max_abs3(const Vec3<T>& v) {
   using std::fabs;
   return std::max(fabs(v.x), std::max(fabs(v.y), fabs(v.z)));
 }
 // Unit vector along v; v must be non-zero (callers validate at the boundary).
-template <class T> inline Vec3<T> normalized(const Vec3<T>& v) { return (T(1) / norm(v)) * v; }
+template <class T> P3P_INLINE Vec3<T> normalized(const Vec3<T>& v) { return (T(1) / norm(v)) * v; }
 
 // Row-major 3x3 matrix: m[row][col].
 template <class T>
@@ -53,23 +57,23 @@ struct Mat3 {
   constexpr Vec3<T> col(int j) const { return {m[0][j], m[1][j], m[2][j]}; }
 };
 
-template <class T> constexpr Vec3<T> operator*(const Mat3<T>& A, const Vec3<T>& v) {
+template <class T> P3P_INLINE constexpr Vec3<T> operator*(const Mat3<T>& A, const Vec3<T>& v) {
   return {dot(A.row(0), v), dot(A.row(1), v), dot(A.row(2), v)};
 }
-template <class T> constexpr Mat3<T> operator*(const Mat3<T>& A, const Mat3<T>& B) {
+template <class T> P3P_INLINE constexpr Mat3<T> operator*(const Mat3<T>& A, const Mat3<T>& B) {
   Mat3<T> C;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) C.m[i][j] = dot(A.row(i), B.col(j));
   return C;
 }
-template <class T> constexpr Mat3<T> transpose(const Mat3<T>& A) {
+template <class T> P3P_INLINE constexpr Mat3<T> transpose(const Mat3<T>& A) {
   Mat3<T> B;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) B.m[i][j] = A.m[j][i];
   return B;
 }
 // The matrix whose columns are u, v, w.
-template <class T> constexpr Mat3<T> from_columns(const Vec3<T>& u, const Vec3<T>& v, const Vec3<T>& w) {
+template <class T> P3P_INLINE constexpr Mat3<T> from_columns(const Vec3<T>& u, const Vec3<T>& v, const Vec3<T>& w) {
   Mat3<T> A;
   for (int i = 0; i < 3; ++i) {
     A.m[i][0] = u[i];

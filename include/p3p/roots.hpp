@@ -27,13 +27,13 @@ struct CubeRootPair {
   double root, inverse;
 };
 constexpr double cube_root_range = 1e290;
-inline CubeRootPair cube_root_pair(double a) {
+P3P_INLINE CubeRootPair cube_root_pair(double a) {
   std::uint64_t bits;
   std::memcpy(&bits, &a, sizeof bits);
   bits = 0x553EF10000000000ull - bits / 3;
   double r;
   std::memcpy(&r, &bits, sizeof r);
-  for (int k = 0; k < 4; ++k) r = r * (4.0 - a * r * r * r) * (1.0 / 3.0);
+  for (int k = 0; k < 4; ++k) r = r * (4.0 / 3.0) - (r * (1.0 / 3.0)) * ((a * r) * (r * r));
   return {a * r * r, r};
 }
 
@@ -126,9 +126,11 @@ inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
 
 // What separated_root_monic_cubic certified about the cubic's real roots.
 enum class CubicRoots {
-  unseparated,       // two roots closer than the coefficients can tell apart: no root given
+  unseparated,       // a (near) triple root, or no root given
   one_real,          // exactly one real root, by a margin (D > 1e3 times its noise)
   maybe_three_real,  // three real roots, or one not by that margin: treat as three
+  near_double,       // two roots closer than the coefficients can tell apart (real or a
+                     // conjugate pair: rounding decides), the third, simple one given
 };
 
 // One real root of the monic cubic t^3 + A t^2 + B t + C, for the generic-position path
@@ -136,15 +138,25 @@ enum class CubicRoots {
 //
 // With t = u - A/3 the cubic is u^3 - 3 Q u + 2 R, Q = (A/3)^2 - B/3,
 // R = (A/3)^3 - (A/3) B / 2 + C / 2, and D = R^2 - Q^3 decides the real roots: D > 0 one
-// (Cardano, cancellation-free sign), D < 0 three (then the largest is returned: with
-// v = u / sqrt(Q) it solves v^3 - 3 v - 2 z = 0, z = -R / Q^(3/2) in [-1, 1], and
-// v0 = 1 + sqrt(2 (1 + z) / 3) - 0.07 (1 + z) lies above it by at most 0.016 on all of
-// [-1, 1] (checked on a 2e6-point grid), so three Newton steps converge from above
-// without trigonometry). The root is not polished: the solver refines what it leads to.
-// Refused (unseparated): |D| within 64 times what errors of `coef_error` (absolute, in each of A, B,
-// C) can move it, or within `separation` times the size of its own terms: two roots
-// closer than the coefficients can tell apart, or a triple root. There the rounding
-// decides how many roots are real, and the caller must not guess.
+// (Cardano, cancellation-free sign), D < 0 three, and then the largest or the smallest,
+// whichever is nearer the middle one (the pair that merges as D -> 0: with two solutions
+// of P3P close together, it is the member whose two lines each carry one of them, not the
+// one line carrying both, where their candidates would be a near pair). With
+// v = u / sqrt(Q) the roots solve v^3 - 3 v - 2 z = 0, z = -R / Q^(3/2) in [-1, 1]; the
+// root taken is -sign(z) times the largest root of v^3 - 3 v + 2 |z|, which lies in
+// [1, sqrt 3] and is analytic in s = sqrt(1 - |z|) on [0, 1]: a degree-6 fit in s (least
+// squares on Chebyshev points, within 1.3e-7) and one Halley step
+// v -= f f' / (f'^2 - f f'' / 2) give it to within 6 ulps for 1 - |z| > 1e-3 and within
+// 16 times its own sensitivity to z's rounding nearer the double root (checked against
+// 2 cos(acos(-|z|) / 3) in 40-digit arithmetic on 2e4 points), without trigonometry and
+// with one division. The root is not polished: the solver refines what it leads to.
+// Near a multiple root (|D| within 64 times what errors of `coef_error`, absolute in each
+// of A, B, C, can move it, or within `separation` times the size of its own terms) the
+// rounding decides how many roots are real, and the caller must not guess: then the root
+// given is the simple one (near_double; D = 0 makes the cubic (u + 2 s)(u - s)^2 with
+// s = sign(R) sqrt(Q), so the simple root is -2 s, 3 sqrt(Q) from the pair, where two
+// Newton steps on the cubic polish it), unless Q too is within reach of its errors: a
+// (near) triple root, refused (unseparated).
 template <class T>
 P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation, T& root) {
   using std::fabs;
@@ -162,8 +174,18 @@ P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T 
   const T size = q_size * q_size * q_size + r_size * r_size;
   const T moved = coef_error * (T(2) * fabs(R) * fabs(a3 * a3 - B / T(6)) + T(2) * Q * Q * fabs(a3) + fabs(a3 * R) + Q * Q + fabs(R));
   const T noise = separation * size + T(64) * moved;
-  if (!(fabs(D) > noise)) return CubicRoots::unseparated;
   T u;
+  if (!(fabs(D) > noise)) {
+    // Q's error: |dQ/dA| + |dQ/dB| = 2 |a3| / 3 + 1 / 3 times coef_error, and its rounding.
+    const T q_noise = coef_error * (fabs(a3) + T(1)) + T(4) * std::numeric_limits<T>::epsilon() * q_size;
+    constexpr T pair_apart = T(1e4);
+    if (!(Q > pair_apart * q_noise)) return CubicRoots::unseparated;
+    const T sq = sqrt(Q);
+    u = R > T(0) ? T(-2) * sq : T(2) * sq;
+    for (int k = 0; k < 2; ++k) u -= ((u * u - T(3) * Q) * u + T(2) * R) / (T(3) * (u * u - Q));
+    root = u - a3;
+    return root == root ? CubicRoots::near_double : CubicRoots::unseparated;
+  }
   if (D > T(0)) {
     // u = S + Q / S with S = -sign(R) cbrt(|R| + sqrt(D)) (Cardano, the cancellation-free
     // sign; S != 0: |R| + sqrt(D) > 0 when D > 0). For double in cube_root_pair's range
@@ -186,9 +208,12 @@ P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T 
     const T sq = sqrt(Q);  // Q > 0: Q^3 > R^2 >= 0
     T z = -R / (Q * sq);
     z = z > T(1) ? T(1) : (z < T(-1) ? T(-1) : z);
-    T v = T(1) + sqrt(T(2) / T(3) * (T(1) + z)) - T(0.07) * (T(1) + z);
-    for (int k = 0; k < 3; ++k) v -= ((v * v - T(3)) * v - T(2) * z) / (T(3) * (v * v - T(1)));
-    u = sq * v;
+    const T za = fabs(z), s = sqrt(T(1) - za), s2 = s * s;
+    T v = (T(1.000000121) + T(0.8164895606) * s) +
+          s2 * ((T(-0.1110113867) + T(0.0372045297) * s) + s2 * ((T(-0.014623873) + T(0.004873994769) * s) + s2 * T(-0.0008822343995)));
+    const T f = (v * v - T(3)) * v + T(2) * za, df = T(3) * (v * v - T(1));
+    v -= f * df / (df * df - T(3) * v * f);
+    u = z < T(0) ? sq * v : -(sq * v);
   }
   root = u - a3;
   if (!(root == root)) return CubicRoots::unseparated;

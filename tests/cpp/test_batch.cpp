@@ -1,9 +1,13 @@
 // p3p::solve_batch (batch.hpp) against p3p::solve_checked, instance by instance: the same
-// counts, statuses, tangent flags and poses, bit for bit, at every lane width this machine
-// runs, on random scenes (60 and 120 degree fields of view), on the symmetric layouts the
-// lean path refuses (so that refused lanes sit beside answered ones), on input that is no
-// scene at all (random numbers, zeros, NaN, huge and tiny scales), for batch sizes that
-// leave a partial group, and for the float rounding of every batch.
+// counts, statuses and tangent flags, and the same poses — bit for bit where the lanes
+// round as the scalar path does (a build without fused multiply-adds: P3P_NO_FMA_DISPATCH,
+// dispatch.hpp), else within 1e-9 (R entrywise, t relative to its largest component) and
+// possibly in another order —
+// at every lane width this machine runs, on random scenes (60 and 120 degree fields of
+// view), on the symmetric layouts the lean path refuses (so that refused lanes sit beside
+// answered ones), on input that is no scene at all (random numbers, zeros, NaN, huge and
+// tiny scales), for batch sizes that leave a partial group, and for the float rounding of
+// every batch. A row's answer does not depend on where it stands in the batch.
 #include <p3p/batch.hpp>
 
 #include "check.hpp"
@@ -99,6 +103,48 @@ void garbage(Batch& batch, std::mt19937_64& rng, int count) {
   }
 }
 
+// Whether the lanes round as the scalar path does (no contraction into fused multiply-adds
+// in either), so that the batch must give solve_checked's bits.
+#if defined(P3P_FMA_DISPATCH) || defined(__FMA__)
+constexpr bool same_rounding = false;
+#else
+constexpr bool same_rounding = true;
+#endif
+// The bound on the difference of two roundings of one pose (far below the accuracy that
+// the pose invariant asks for, 1e-9, on every instance of these sets: measured 1e-11).
+constexpr double pose_agreement = 1e-9;
+
+template <class T>
+bool same_pose(const p3p::Pose<T>& a, const p3p::Pose<T>& b, bool bits) {
+  if (bits) return std::memcmp(&a, &b, sizeof a) == 0;
+  double size = 0, dt = 0, dR = 0;
+  for (int r = 0; r < 3; ++r) {
+    size = std::max(size, double(std::fabs(a.t[r])));
+    dt = std::max(dt, double(std::fabs(a.t[r] - b.t[r])));
+    for (int c = 0; c < 3; ++c) dR = std::max(dR, double(std::fabs(a.R.m[r][c] - b.R.m[r][c])));
+  }
+  const double tolerance = std::max(pose_agreement, double(p3p::rotation_tolerance<T>()));
+  return dR <= tolerance && dt <= tolerance * size;
+}
+
+// The same poses: in the same order bit for bit, or else each within the bound of one of
+// the other's (rounding may then also take the member of the pencil through another
+// root, and the poses come in another order), with the same tangent flags.
+template <class T>
+bool same_poses(const std::array<p3p::Pose<T>, 4>& a, const std::array<p3p::Pose<T>, 4>& b, const std::array<bool, 4>* ta,
+                const std::array<bool, 4>* tb, int n, bool bits) {
+  bool used[4] = {false, false, false, false};
+  for (int k = 0; k < n; ++k) {
+    bool found = false;
+    for (int j = 0; j < n && !found; ++j) {
+      if (used[j] || (bits && j != k) || (ta && (*ta)[k] != (*tb)[j])) continue;
+      found = used[j] = same_pose(a[k], b[j], bits);
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
 // Every instance of the batch as solve_checked gives it, at lane width `lanes`, for the
 // first n instances.
 void compare(const Batch& batch, std::size_t n, int lanes, const char* what) {
@@ -110,10 +156,8 @@ void compare(const Batch& batch, std::size_t n, int lanes, const char* what) {
   p3p::solve_batch(n, batch.bearings.data(), batch.points.data(), got.data(), got_s.data(), got_t.data(), lanes);
   int differ = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    bool same = expected_s[i].count == got_s[i].count && expected_s[i].status == got_s[i].status;
-    for (int k = 0; same && k < expected_s[i].count; ++k) {
-      same = std::memcmp(&expected[i][k], &got[i][k], sizeof(p3p::Pose<double>)) == 0 && expected_t[i][k] == got_t[i][k];
-    }
+    const bool same = expected_s[i].count == got_s[i].count && expected_s[i].status == got_s[i].status &&
+                      same_poses(expected[i], got[i], &expected_t[i], &got_t[i], got_s[i].count, same_rounding || lanes == 1);
     if (!same && differ++ < 3)
       std::printf("%s, %d lanes: instance %zu: %d poses (status %d) instead of %d (status %d), or other poses\n", what, lanes,
                   i, got_s[i].count, int(got_s[i].status), expected_s[i].count, int(expected_s[i].status));
@@ -135,12 +179,33 @@ void compare_float(const Batch& batch, int lanes, const char* what) {
   p3p::solve_batch(n, b.data(), X.data(), got.data(), got_s.data(), nullptr, lanes);
   int differ = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    bool same = expected_s[i].count == got_s[i].count && expected_s[i].status == got_s[i].status;
-    for (int k = 0; same && k < expected_s[i].count; ++k)
-      same = std::memcmp(&expected[i][k], &got[i][k], sizeof(p3p::Pose<float>)) == 0;
+    const bool same = expected_s[i].count == got_s[i].count && expected_s[i].status == got_s[i].status &&
+                      same_poses(expected[i], got[i], nullptr, nullptr, got_s[i].count, same_rounding || lanes == 1);
     differ += !same;
   }
   CHECK(differ == 0, "%s as float, %d lanes: %d of %zu instances differ from solve_checked", what, lanes, differ, n);
+}
+
+// Each row of a batch answered as in a batch of every other size and offset: the first
+// rows of the batch (a partial last group) bit for bit as the same rows within the whole.
+void rows_independent_of_position(const Batch& batch, int lanes) {
+  const std::size_t n = 64;
+  std::vector<std::array<p3p::Pose<double>, 4>> whole(n), part(n);
+  std::vector<p3p::Solutions> whole_s(n), part_s(n);
+  p3p::solve_batch(n, batch.bearings.data(), batch.points.data(), whole.data(), whole_s.data(), nullptr, lanes);
+  int differ = 0;
+  for (std::size_t offset : {1, 2, 3, 5, 7}) {
+    for (std::size_t m : {1, 3, 6, 11}) {
+      p3p::solve_batch(m, batch.bearings.data() + offset, batch.points.data() + offset, part.data(), part_s.data(), nullptr, lanes);
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t i = offset + j;
+        const bool same = part_s[j].count == whole_s[i].count && part_s[j].status == whole_s[i].status &&
+                          same_poses(part[j], whole[i], nullptr, nullptr, part_s[j].count, true);
+        differ += !same;
+      }
+    }
+  }
+  CHECK(differ == 0, "%d lanes: %d rows answered otherwise at another place in a batch", lanes, differ);
 }
 
 }  // namespace
@@ -162,6 +227,7 @@ int main() {
     compare_float(scenes, lanes, "random scenes");
     compare_float(layouts, lanes, "symmetric layouts");
     compare_float(noise, lanes, "no scenes");
+    rows_independent_of_position(scenes, lanes);
   }
   if (p3p_test::failures == 0) std::printf("all passed\n");
   return p3p_test::failures == 0 ? 0 : 1;
