@@ -275,22 +275,21 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D root = sel(one_root, u_one, u_three) - a3;
   refuse |= ~(root == root);
   const M one_real = Dc > 1e3 * noise;
-  // The member g1 D1 + g2 D2, max(|g1|, |g2|) = 1.
-  const M big = vabs(root) > 1.0;
-  const D ir = 1.0 / root;
-  const D g1 = sel(big, sel(in_g, ir, splat(1.0)), sel(in_g, splat(1.0), root));
-  const D g2 = sel(big, sel(in_g, splat(1.0), ir), sel(in_g, root, splat(1.0)));
+  // The member g1 D1 + g2 D2, (g1, g2) = (1, root) or (root, 1); the bounds of the checks
+  // scaled by s^3 and s^2, s = max(1, |root|).
+  const D g1 = sel(in_g, splat(1.0), root), g2 = sel(in_g, root, splat(1.0));
+  const D scale = vmax(splat(1.0), vabs(root)), scale2 = scale * scale;
   const D m00 = g1 * p0 + g2 * q0, m11 = g1 * p3 + g2 * q3, m22 = g1 * p4 + g2 * q4, m01 = g1 * p1, m02 = g1 * p2 + g2 * q2,
           m12 = g2 * q5;
   const M use_d1 = vabs(g2) >= vabs(g1);
   const D A00 = m11 * m22 - m12 * m12, A11 = m00 * m22 - m02 * m02, A22 = m00 * m11 - m01 * m01, A01 = m02 * m12 - m01 * m22,
           A02 = m01 * m12 - m02 * m11, A12 = m01 * m02 - m00 * m12;
-  refuse |= ~(vabs(m00 * A00 + m01 * A01 + m02 * A02) <= 100.0 * c_error);
+  refuse |= ~(vabs(m00 * A00 + m01 * A01 + m02 * A02) <= 100.0 * c_error * scale2 * scale);
   const M ax1 = A11 < A00;
   const M ax2 = A22 < sel(ax1, A11, A00);
   const M is2 = ax2, is1 = ax1 & ~ax2, is0 = ~ax1 & ~ax2;
   const D diag = sel(is2, A22, sel(is1, A11, A00));
-  refuse |= ~(diag < -(1e8 * eps));
+  refuse |= ~(diag < -(1e8 * eps) * scale2);
   // split_line_pair
   const V3 w = {sel(is0, A00, sel(is1, A01, A02)), sel(is0, A01, sel(is1, A11, A12)), sel(is0, A02, sel(is1, A12, A22))};
   const D mjj = sel(is0, m11, m00), mkk = sel(is2, m11, m22), mjk = sel(is0, m12, sel(is1, m02, m01));

@@ -138,15 +138,15 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   if constexpr (!near_double_pair) {
     if (roots == CubicRoots::near_double) return solve_generic_near_double(bearings, points, cam_from_world);
   }
-  // The member M = g1 D1 + g2 D2 (g = g2 / g1), scaled so that max(|g1|, |g2|) = 1: its
-  // entries are then O(1) (the largest distance is 1 and, by the triangle inequality, the
-  // largest entry of D1 and of D2 is at least 1/4), so rounding in M is O(eps) absolute.
-  T g1 = in_g ? T(1) : root, g2 = in_g ? root : T(1);
-  if (fabs(root) > T(1)) {
-    const T ir = T(1) / root;
-    g1 = in_g ? ir : T(1);
-    g2 = in_g ? T(1) : ir;
-  }
+  // The member M = g1 D1 + g2 D2 (g = g2 / g1), (g1, g2) = (1, root) or (root, 1). The
+  // checks below are written for M / s, s = max(1, |root|), the member scaled so that
+  // max(|g1|, |g2|) = 1: its entries are then O(1) (the largest distance is 1 and, by the
+  // triangle inequality, the largest entry of D1 and of D2 is at least 1/4), so rounding
+  // in it is O(eps) absolute. Instead of that division (on the path every later step waits
+  // for), their bounds are multiplied by s^3 (det M) and s^2 (adj M); the rest is
+  // homogeneous in M.
+  const T g1 = in_g ? T(1) : root, g2 = in_g ? root : T(1);
+  const T scale = std::max(T(1), fabs(root)), scale2 = scale * scale;
   const Sym3<T> M = pencil_member(P, g1, g2);
   // On M's lines D1 and D2 restrict to proportional quadratics; K is the larger one.
   const bool use_d1 = fabs(g2) >= fabs(g1);
@@ -158,13 +158,13 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   // wide enough for the root's own error.
   const Sym3<T> A = M.adj();
   constexpr T member_det_margin = T(100);
-  if (!(fabs(M.det_with(A)) <= member_det_margin * c_error)) return -1;  // not degenerate
+  if (!(fabs(M.det_with(A)) <= member_det_margin * c_error * scale2 * scale)) return -1;  // not degenerate
   const int axis = most_negative_diagonal(A);
   // A separate real pair: -adj(M)_ii = |w_i|^2 / 4 is the squared sine of the lines' angle
   // (times O(1) norms); below 1e8 eps (angle < ~1.5e-4) the two lines, and the points on
   // them, are decided by rounding, and the complete solver's careful split takes over.
   constexpr T separate_lines = T(1e8) * eps;
-  if (!(A.diagonal(axis) < -separate_lines)) return -1;
+  if (!(A.diagonal(axis) < -separate_lines * scale2)) return -1;
   const LinePair<T> lines = split_line_pair(M, A, axis);
   const Vec3<T>& w = lines.vertex;
 
