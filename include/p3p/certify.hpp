@@ -431,8 +431,6 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
     T root = T(0);
     roots = in_g ? separated_root_monic_cubic(c.c2 * il, c.c1 * il, c.c0 * il, delta_c * fabs(il), T(0), root)
                  : separated_root_monic_cubic(c.c1 * il, c.c2 * il, c.c3 * il, delta_c * fabs(il), T(0), root);
-    // (The simple root beside a near-double pair is not used here: best_member chooses.)
-    if (roots == CubicRoots::near_double) roots = CubicRoots::unseparated;
     member_of_root(root, in_g, g1, g2);
   }
   if (roots == CubicRoots::unseparated && !best_member(P, c, in_g, lead_tiny, g1, g2)) {

@@ -38,12 +38,10 @@
 //   * a bearing or the world triangle degenerate or not finite;
 //   * the larger of det D1, det D2 not clear of the coefficients' error bound (both near
 //     zero: the conics (nearly) share a line and the cubic is rounding noise);
-//   * the cubic's roots clustered within what that error bound can move (roots.hpp
-//     separated_root_monic_cubic): a near-triple root is refused; beside a near-double
-//     pair (the danger cylinder and every multiple solution land there, as do four
-//     solutions near one line) the simple root is used and both of its lines are read,
-//     the checks below deciding them; "one real root" is trusted for skipping a line only
-//     with a further margin;
+//   * the cubic's roots not separated beyond what that error bound can move
+//     (roots.hpp separated_root_monic_cubic: the danger cylinder and every multiple
+//     solution land here, as do four solutions near one line); "one real root" is trusted
+//     for skipping a line only with a further margin;
 //   * the member not degenerate to within the error bound (the root checked against the
 //     conics themselves), or not a real pair of separate lines;
 //   * the vertex nearly on the conic (it would be a double intersection);
@@ -80,12 +78,6 @@ namespace p3p {
 namespace detail {
 
 template <class T>
-int solve_generic_near_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                              std::array<Pose<T>, 4>& cam_from_world);
-
-// near_double_pair: the instantiation that runs where the cubic has a near-double pair of
-// roots (rare, so kept out of the lean path's code: solve_generic_near_double).
-template <class T, bool near_double_pair = false>
 P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                   std::array<Pose<T>, 4>& cam_from_world) {
   using std::fabs;
@@ -135,9 +127,6 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   const CubicRoots roots = separated_root_monic_cubic(coefficients[a_index] * il, coefficients[3 - a_index] * il,
                                                       coefficients[o] * il, coef_error, discriminant_rounding, root);
   if (roots == CubicRoots::unseparated) return -1;
-  if constexpr (!near_double_pair) {
-    if (roots == CubicRoots::near_double) return solve_generic_near_double(bearings, points, cam_from_world);
-  }
   // The member M = g1 D1 + g2 D2 (g = g2 / g1), (g1, g2) = (1, root) or (root, 1). The
   // checks below are written for M / s, s = max(1, |root|), the member scaled so that
   // max(|g1|, |g2|) = 1: its entries are then O(1) (the largest distance is 1 and, by the
@@ -205,11 +194,6 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   // instance goes to the complete solver, which checks the whole invariant.
   constexpr T far_coordinates = T(1e8);
   if (!(max_abs3(points[0]) <= far_coordinates * sqrt(P.scale))) return -1;
-  // Beside a near-double pair of roots two solutions may be (nearly) one: every solution is
-  // then proved simple in a ball of its own (certified_depth_error), the balls apart.
-  constexpr bool prove_apart = near_double_pair;
-  Vec3<T> proved_u[prove_apart ? 4 : 1];
-  T proved_error[prove_apart ? 4 : 1];
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
@@ -241,27 +225,17 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
       if (!solves_distance_equations(d)) return -1;
       // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      const bool near_boundary = !(u_min > depth_near_zero * u_max);
-      if (prove_apart || near_boundary) {
-        const T error = certified_depth_error(P, d);
-        if (!(u_max > error)) return -1;  // also Inf: not proved
-        if (u_min < -error) continue;
-        if (!(u_min > error)) return -1;
-        if constexpr (prove_apart) {
-          for (int k = 0; k < n; ++k)
-            if (!(max_abs3(d.u - proved_u[k]) > error + proved_error[k])) return -1;
-          proved_u[n] = d.u;
-          proved_error[n] = error;
-        }
-      }
-      if (near_boundary) {
+      if (!(u_min > depth_near_zero * u_max)) {
         // A depth near zero (the camera near a world point, where the instance's conditioning
         // decides signs): the exact solution's signs are those of d.u where d.u is proved
         // within its distance of one (certified_depth_error, Newton-Kantorovich on the exact
         // instance); a negative depth so proved is no physical solution, and anything
-        // nearer zero goes to the complete solver (above). A pose with a depth this small is
-        // checked against the whole pose invariant (it wants depths above the rounding of
-        // R X + t).
+        // nearer zero goes to the complete solver. A pose with a depth this small is checked
+        // against the whole pose invariant (it wants depths above the rounding of R X + t).
+        const T error = certified_depth_error(P, d);
+        if (!(u_max > error)) return -1;  // also Inf: not proved
+        if (u_min < -error) continue;
+        if (!(u_min > error)) return -1;
         if (!pose_from_depths(P, d.u, points[0], cam_from_world[n]) ||
             !satisfies_pose_invariant(cam_from_world[n], bearings, points))
           return -1;
@@ -286,12 +260,6 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
     if (roots == CubicRoots::one_real) break;  // the other line holds a conjugate pair
   }
   return n;
-}
-
-template <class T>
-P3P_COLD int solve_generic_near_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                                       std::array<Pose<T>, 4>& cam_from_world) {
-  return solve_generic_body<T, true>(bearings, points, cam_from_world);
 }
 
 #ifdef P3P_FMA_DISPATCH

@@ -126,11 +126,9 @@ inline int real_roots_cubic(T c3, T c2, T c1, T c0, T roots[3]) {
 
 // What separated_root_monic_cubic certified about the cubic's real roots.
 enum class CubicRoots {
-  unseparated,       // a (near) triple root, or no root given
+  unseparated,       // two roots closer than the coefficients can tell apart: no root given
   one_real,          // exactly one real root, by a margin (D > 1e3 times its noise)
   maybe_three_real,  // three real roots, or one not by that margin: treat as three
-  near_double,       // two roots closer than the coefficients can tell apart (real or a
-                     // conjugate pair: rounding decides), the third, simple one given
 };
 
 // One real root of the monic cubic t^3 + A t^2 + B t + C, for the generic-position path
@@ -150,13 +148,14 @@ enum class CubicRoots {
 // 16 times its own sensitivity to z's rounding nearer the double root (checked against
 // 2 cos(acos(-|z|) / 3) in 40-digit arithmetic on 2e4 points), without trigonometry and
 // with one division. The root is not polished: the solver refines what it leads to.
-// Near a multiple root (|D| within 64 times what errors of `coef_error`, absolute in each
-// of A, B, C, can move it, or within `separation` times the size of its own terms) the
-// rounding decides how many roots are real, and the caller must not guess: then the root
-// given is the simple one (near_double; D = 0 makes the cubic (u + 2 s)(u - s)^2 with
-// s = sign(R) sqrt(Q), so the simple root is -2 s, 3 sqrt(Q) from the pair, where two
-// Newton steps on the cubic polish it), unless Q too is within reach of its errors: a
-// (near) triple root, refused (unseparated).
+// Refused (unseparated): |D| within 64 times what errors of `coef_error` (absolute, in each of A, B,
+// C) can move it, or within `separation` times the size of its own terms: two roots
+// closer than the coefficients can tell apart, or a triple root. There the rounding
+// decides how many roots are real, and the caller must not guess. (The simple root beside
+// such a pair is no way out for the lean path: where four solutions lie near one line the
+// pair is a member near a double line, and the simple root's member then splits into
+// lines whose points rounding decides: a random 120 degree scene showed both its lines
+// carrying complex points where the instance has two real solutions.)
 template <class T>
 P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T separation, T& root) {
   using std::fabs;
@@ -174,18 +173,8 @@ P3P_INLINE CubicRoots separated_root_monic_cubic(T A, T B, T C, T coef_error, T 
   const T size = q_size * q_size * q_size + r_size * r_size;
   const T moved = coef_error * (T(2) * fabs(R) * fabs(a3 * a3 - B / T(6)) + T(2) * Q * Q * fabs(a3) + fabs(a3 * R) + Q * Q + fabs(R));
   const T noise = separation * size + T(64) * moved;
+  if (!(fabs(D) > noise)) return CubicRoots::unseparated;
   T u;
-  if (!(fabs(D) > noise)) {
-    // Q's error: |dQ/dA| + |dQ/dB| = 2 |a3| / 3 + 1 / 3 times coef_error, and its rounding.
-    const T q_noise = coef_error * (fabs(a3) + T(1)) + T(4) * std::numeric_limits<T>::epsilon() * q_size;
-    constexpr T pair_apart = T(1e4);
-    if (!(Q > pair_apart * q_noise)) return CubicRoots::unseparated;
-    const T sq = sqrt(Q);
-    u = R > T(0) ? T(-2) * sq : T(2) * sq;
-    for (int k = 0; k < 2; ++k) u -= ((u * u - T(3) * Q) * u + T(2) * R) / (T(3) * (u * u - Q));
-    root = u - a3;
-    return root == root ? CubicRoots::near_double : CubicRoots::unseparated;
-  }
   if (D > T(0)) {
     // u = S + Q / S with S = -sign(R) cbrt(|R| + sqrt(D)) (Cardano, the cancellation-free
     // sign; S != 0: |R| + sqrt(D) > 0 when D > 0). For double in cube_root_pair's range

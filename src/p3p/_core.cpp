@@ -97,7 +97,7 @@ void solve_rows(size_t n, const T* bp, const T* pp, int threads, int32_t* counts
   parallel_for(n, threads, [&](size_t begin, size_t end) {
     // Each row on its own: its status never depends on another row (a bad row is a
     // status, not an exception, and leaves the others bit-identical). Rows go through
-    // p3p::solve_batch (SIMD lanes, bit-identical to solve_checked) in blocks.
+    // p3p::solve_batch (SIMD lanes; a row's answer depends on that row alone) in blocks.
     constexpr size_t block = 256;
     std::vector<std::array<p3p::Pose<T>, 4>> poses(block);
     std::vector<std::array<bool, 4>> tan(block);

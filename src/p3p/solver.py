@@ -126,7 +126,10 @@ def solve_batch(bearings: Any, points: Any, threads: int | None = None, *, out: 
     mix is solved in float64 (never a silent downcast). The GIL is released and the batch
     is split over ``threads`` threads (default: all cores). Float64 rows run through the
     C++ ``p3p::solve_batch`` (the lean path in SIMD lanes: 8 with AVX-512F, 4 with AVX2,
-    ``p3p._core.batch_lanes_available()``), whose rows are bit-identical to :func:`solve`'s.
+    ``p3p._core.batch_lanes_available()``), whose rows have :func:`solve`'s counts, statuses
+    and tangent flags and its poses to rounding (within 1e-9, possibly in another order:
+    the lanes and the scalar path contract their own products into fused multiply-adds,
+    include/p3p/dispatch.hpp). A row's result does not depend on the batch around it.
 
     ``out``: a :class:`BatchSolution` to overwrite and return, e.g. an earlier result for
     the same N and dtype (:func:`empty_batch_solution` makes one). A loop over batches of

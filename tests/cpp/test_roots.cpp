@@ -1,6 +1,6 @@
 // roots.hpp's separated_root_monic_cubic: the root it returns is a root (when all three
-// are real, the largest or the smallest, whichever is nearer the middle one), the count is right, a (nearly) double root gives the simple
-// one and says near_double, and a (nearly) triple root is refused;
+// are real, the largest or the smallest, whichever is nearer the middle one), the count is
+// right, and (nearly) multiple roots are refused;
 // cube_root_pair and cube_root within a few ulps of libm over their whole range.
 #include <p3p/roots.hpp>
 
@@ -19,10 +19,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 using p3p::CubicRoots;
 
 const char* name(CubicRoots k) {
-  return k == CubicRoots::unseparated ? "unseparated"
-         : k == CubicRoots::one_real      ? "one_real"
-         : k == CubicRoots::near_double   ? "near_double"
-                                          : "maybe_three_real";
+  return k == CubicRoots::unseparated ? "unseparated" : (k == CubicRoots::one_real ? "one_real" : "maybe_three_real");
 }
 
 CubicRoots call(double r1, double r2, double r3, double& root) {  // monic cubic with roots r1, r2, r3
@@ -59,19 +56,11 @@ void one_real_root() {
   }
 }
 
-void multiple_roots_give_the_simple_one() {
+void multiple_roots_are_refused() {
   double root = 0;
-  // A double root, or two 1e-9 apart, beside a simple one on either side; the simple
-  // root comes back to working precision.
-  const double pairs[][3] = {{1, 1, 2}, {1, 1 + 1e-9, 2}, {2, 2, -1}, {-0.5, -0.5 - 1e-9, 0.25}, {3, 3, 0}};
-  for (const auto& r : pairs) {
-    const CubicRoots n = call(r[0], r[1], r[2], root);
-    CHECK(n == CubicRoots::near_double, "roots %g %.17g %g: reported %s", r[0], r[1], r[2], name(n));
-    CHECK(std::fabs(root - r[2]) <= 1e-14 * (1 + std::fabs(r[2])), "roots %g %.17g %g: returned %.17g", r[0], r[1], r[2],
-          root);
-  }
+  CHECK(call(1, 1, 2, root) == CubicRoots::unseparated, "a double root was not refused");
   CHECK(call(0.5, 0.5, 0.5, root) == CubicRoots::unseparated, "a triple root was not refused");
-  CHECK(call(0.5, 0.5 + 1e-9, 0.5 - 1e-9, root) == CubicRoots::unseparated, "a near-triple root was not refused");
+  CHECK(call(1, 1 + 1e-9, 2, root) == CubicRoots::unseparated, "roots 1e-9 apart were not refused");
   CHECK(call(1, 1 + 1e-2, 2, root) == CubicRoots::maybe_three_real, "roots 1e-2 apart were refused");
   // Far from three real roots: (t - 1)(t^2 + 1) is certified to have one.
   CHECK(p3p::separated_root_monic_cubic(-1.0, 1.0, -1.0, 16 * eps, 1e3 * eps, root) == CubicRoots::one_real,
@@ -108,7 +97,7 @@ int main() {
   cube_roots_are_accurate();
   three_real_roots();
   one_real_root();
-  multiple_roots_give_the_simple_one();
+  multiple_roots_are_refused();
   std::printf("%s\n", p3p_test::failures == 0 ? "all passed" : "FAILED");
   return p3p_test::failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
