@@ -81,11 +81,14 @@ namespace p3p {
 // where the build dispatches to it: dispatch.hpp) or 1.
 inline int batch_lanes_available() {
 #ifdef P3P_BATCH_X86
+  static const int lanes = [] {
 #ifdef P3P_FMA_DISPATCH
-  static const int lanes = __builtin_cpu_supports("avx512f") ? 8 : (detail::cpu_has_avx2_fma() ? 4 : 1);
+    const bool four = detail::cpu_has_avx2_fma();
 #else
-  static const int lanes = __builtin_cpu_supports("avx512f") ? 8 : (__builtin_cpu_supports("avx2") ? 4 : 1);
+    const bool four = __builtin_cpu_supports("avx2");
 #endif
+    return __builtin_cpu_supports("avx512f") ? 8 : (four ? 4 : 1);
+  }();
   return lanes;
 #else
   return 1;

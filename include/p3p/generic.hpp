@@ -225,22 +225,19 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
       if (!solves_distance_equations(d)) return -1;
       // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      if (!(u_min > depth_near_zero * u_max)) {
+      const bool near_boundary = !(u_min > depth_near_zero * u_max);
+      if (near_boundary) {
         // A depth near zero (the camera near a world point, where the instance's conditioning
         // decides signs): the exact solution's signs are those of d.u where d.u is proved
         // within its distance of one (certified_depth_error, Newton-Kantorovich on the exact
         // instance); a negative depth so proved is no physical solution, and anything
         // nearer zero goes to the complete solver. A pose with a depth this small is checked
-        // against the whole pose invariant (it wants depths above the rounding of R X + t).
+        // against the whole pose invariant below (it wants depths above the rounding of
+        // R X + t).
         const T error = certified_depth_error(P, d);
         if (!(u_max > error)) return -1;  // also Inf: not proved
         if (u_min < -error) continue;
         if (!(u_min > error)) return -1;
-        if (!pose_from_depths(P, d.u, points[0], cam_from_world[n]) ||
-            !satisfies_pose_invariant(cam_from_world[n], bearings, points))
-          return -1;
-        ++n;
-        continue;
       }
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
@@ -249,10 +246,10 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
       // puts A on its ray). A pose failing any of it goes to the complete solver.
       // (d.err is computed: the true residual may be larger by its rounding, 4 eps size.)
       // Where that a-priori bound is too coarse (thin world triangles: it grows like
-      // 1 / |n|^2), the pose itself is checked against the whole invariant, as the complete
-      // path checks its poses; the count does not depend on it.
+      // 1 / |n|^2), or a depth is near zero, the pose itself is checked against the whole
+      // invariant, as the complete path checks its poses; the count does not depend on it.
       if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
-      if (!(d.err + rounding_floor(d.size) <= rotation_residual) &&
+      if ((near_boundary || !(d.err + rounding_floor(d.size) <= rotation_residual)) &&
           !satisfies_pose_invariant(cam_from_world[n], bearings, points))
         return -1;
       ++n;
