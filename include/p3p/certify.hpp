@@ -65,6 +65,7 @@
 
 #include "p3p/circumcircle.hpp"
 #include "p3p/ddouble.hpp"
+#include "p3p/dispatch.hpp"
 #include "p3p/input.hpp"
 #include "p3p/pencil.hpp"
 #include "p3p/invariant.hpp"
@@ -646,6 +647,36 @@ std::array<Vec3<double>, 3> widened_rows(const std::array<Vec3<T>, 3>& v) {
 
 }  // namespace detail
 
+namespace detail {
+
+// certify() for double or long double: the proof in T, then in double-double if critical.
+template <class T>
+P3P_INLINE Certificate certify_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+  Verified<T> found;
+  Pencil<T> P;
+  bool rescaled = false;
+  const Certificate cert = certify_with<false>(bearings, points, found, P, rescaled);
+  if (cert.certified() || cert.status != Status::ok) return cert;
+  return certify_in_double_double(bearings, points, cert);
+}
+
+#ifdef P3P_FMA_DISPATCH
+// The proof compiled for AVX2 and FMA (dispatch.hpp), for processors that have them. The
+// bounds hold unchanged: a fused multiply-add rounds once where the analysis counts two
+// roundings (the contract comment's error model is per operation, each at most u relative).
+P3P_TARGET_AVX2_FMA inline Certificate certify_avx2_fma(const std::array<Vec3<double>, 3>& bearings,
+                                                        const std::array<Vec3<double>, 3>& points) {
+  return certify_body(bearings, points);
+}
+#endif
+
+template <class T>
+Certificate certify_default(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points) {
+  return certify_body(bearings, points);
+}
+
+}  // namespace detail
+
 template <class T>
 inline Certificate certify(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world) {
   static_assert(std::is_floating_point<T>::value, "p3p::certify takes float, double or long double input");
@@ -653,12 +684,12 @@ inline Certificate certify(const std::array<Vec3<T>, 3>& bearings_in_cam, const 
     // float input is exactly representable in double: its certificate is the double one.
     return certify(detail::widened_rows(bearings_in_cam), detail::widened_rows(points_in_world));
   } else {
-    detail::Verified<T> found;
-    detail::Pencil<T> P;
-    bool rescaled = false;
-    const Certificate cert = detail::certify_with<false>(bearings_in_cam, points_in_world, found, P, rescaled);
-    if (cert.certified() || cert.status != Status::ok) return cert;
-    return detail::certify_in_double_double(bearings_in_cam, points_in_world, cert);
+#ifdef P3P_FMA_DISPATCH
+    if constexpr (std::is_same<T, double>::value) {
+      if (detail::cpu_has_avx2_fma()) return detail::certify_avx2_fma(bearings_in_cam, points_in_world);
+    }
+#endif
+    return detail::certify_default(bearings_in_cam, points_in_world);
   }
 }
 
@@ -671,7 +702,7 @@ namespace detail {
 // check. Returns their number, or -1 if one fails (the caller then keeps another solver's
 // poses).
 template <class T>
-int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::array<Vec3<T>, 3>& bearings,
+P3P_INLINE int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::array<Vec3<T>, 3>& bearings,
                    const std::array<Vec3<T>, 3>& points, std::array<Pose<T>, 4>& cam_from_world) {
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   int n = 0;
@@ -689,6 +720,55 @@ int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::arra
   return n;
 }
 
+
+// The certificate and, on a certified instance that needed no rescaling, the poses of its
+// verified physical solutions (poses_of_boxes): `poses` is their number, or -1 where the
+// certificate is critical, the input was rescaled or a pose failed its checks (the
+// complete solver then answers). P is the pencil the certificate was computed on.
+template <class T>
+struct CertifiedBoxes {
+  Certificate cert;
+  Pencil<T> P;
+  bool rescaled = false;
+  int poses = -1;
+};
+
+template <class T>
+P3P_INLINE void certified_boxes_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                     std::array<Pose<T>, 4>& cam_from_world, CertifiedBoxes<T>& C) {
+  Verified<T> found;
+  C.cert = certify_with<true>(bearings, points, found, C.P, C.rescaled);
+  if (!C.cert.certified() || C.rescaled) return;
+  const int n = poses_of_boxes(C.P, found, bearings, points, cam_from_world);
+  if (n == C.cert.count) C.poses = n;
+}
+
+#ifdef P3P_FMA_DISPATCH
+// The same compiled for AVX2 and FMA (dispatch.hpp; the bounds hold as for certify_avx2_fma).
+P3P_TARGET_AVX2_FMA inline void certified_boxes_avx2_fma(const std::array<Vec3<double>, 3>& bearings,
+                                                         const std::array<Vec3<double>, 3>& points,
+                                                         std::array<Pose<double>, 4>& cam_from_world,
+                                                         CertifiedBoxes<double>& C) {
+  certified_boxes_body(bearings, points, cam_from_world, C);
+}
+#endif
+
+template <class T>
+void certified_boxes_default(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                             std::array<Pose<T>, 4>& cam_from_world, CertifiedBoxes<T>& C) {
+  certified_boxes_body(bearings, points, cam_from_world, C);
+}
+
+template <class T>
+P3P_INLINE void certified_boxes(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                std::array<Pose<T>, 4>& cam_from_world, CertifiedBoxes<T>& C) {
+#ifdef P3P_FMA_DISPATCH
+  if constexpr (std::is_same<T, double>::value) {
+    if (cpu_has_avx2_fma()) return certified_boxes_avx2_fma(bearings, points, cam_from_world, C);
+  }
+#endif
+  certified_boxes_default(bearings, points, cam_from_world, C);
+}
 
 // certify_in_double_double with the poses of its verified physical solutions (built in
 // double-double from the refined depths and rounded to T; the caller checks them against

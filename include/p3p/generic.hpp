@@ -77,6 +77,18 @@
 namespace p3p {
 namespace detail {
 
+// Whether the world triangle is far enough from collinear for the pose from depths
+// (pencil.hpp's pose_from_depths) to be accurate: the world matrix's inverse grows like
+// 1 / sin(angle at A), and R inherits the depths' error (<= 1e4 eps,
+// solves_distance_equations) times that. With sin^2 > 1e4 eps (angle > ~1.5e-6 rad) the
+// factor stays below ~7e5 and R's error below ~1.5e-6; flatter triangles go to the
+// complete solver, whose poses are more accurate there.
+template <class T>
+P3P_INLINE bool far_from_collinear(const Pencil<T>& P) {
+  constexpr T collinear_sin2 = T(1e4) * std::numeric_limits<T>::epsilon();
+  return P.normal_sq > collinear_sin2 * P.a12 * P.a13;
+}
+
 template <class T>
 P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                   std::array<Pose<T>, 4>& cam_from_world) {
@@ -92,13 +104,8 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   const T n0 = dot(bearings[0], bearings[0]), n1 = dot(bearings[1], bearings[1]), n2 = dot(bearings[2], bearings[2]);
   if (!(std::min(n0, std::min(n1, n2)) >= safe_min && std::max(n0, std::max(n1, n2)) <= huge)) return -1;
   const Pencil<T> P = make_pencil(bearings, points);
-  // Nearly collinear: the world matrix's inverse grows like 1 / sin(angle at A), and R
-  // inherits the depths' error (<= 1e4 eps, solves_distance_equations) times that. With
-  // sin^2 > 1e4 eps (angle > ~1.5e-6 rad) the factor stays below ~7e5 and R's error below
-  // ~1.5e-6; flatter triangles go to the complete solver.
-  constexpr T collinear_sin2 = T(1e4) * eps;
   // (normal_sq <= a12 a13, so a normal normal_sq keeps both distances normal too.)
-  if (!(P.normal_sq > collinear_sin2 * P.a12 * P.a13 && P.normal_sq >= safe_min && P.scale <= huge)) return -1;
+  if (!(far_from_collinear(P) && P.normal_sq >= safe_min && P.scale <= huge)) return -1;
 
   const Cubic<T> c = pencil_cubic(P);
   const bool in_g = fabs(c.c3) >= fabs(c.c0);

@@ -42,10 +42,15 @@
 // solve() first runs the lean path of generic.hpp (the same pencil, one root of the cubic,
 // no escalation; in double for float input), which answers only when its checks certify
 // the instance far from every configuration above where solutions merge or rounding
-// decides; otherwise, and for ddouble, solve_complete() (this file's solver) answers. On
-// random scenes the lean path answers all but about one in a thousand
-// (tests/cpp/test_generic.cpp prints the share, and compares the two paths on 42,000
-// random scenes and 1,500 symmetric layouts at perturbations 0 ... 1e-3).
+// decides. What it refuses (its margins are wide: about one random scene in a thousand,
+// tests/cpp/test_generic.cpp prints the share) is mostly still far from such a
+// configuration: there the certificate of certify.hpp, proved in working precision, gives
+// the poses (its verified physical solutions, refined and checked as the lean path checks
+// its own: solve_by_boxes below; those of solve_certified). Otherwise, and for ddouble,
+// solve_complete() (this file's solver) answers (tests/cpp/test_generic.cpp compares the
+// lean and complete paths on 42,000 random scenes and 1,500 symmetric layouts at
+// perturbations 0 ... 1e-3; tests/cpp/test_solve.cpp the certified poses with the
+// complete solver's).
 #pragma once
 
 #include <algorithm>
@@ -715,6 +720,23 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
 
 // solve() with the reason when there is no pose: the input's status, or whether a pose
 // was dropped by the invariant.
+// What the lean path refuses, its margins being wide (a near pair of solutions at 1e-3, a
+// cubic's roots within ~1e-5 of each other), is mostly far from any configuration where
+// rounding decides the count: there certify.hpp proves the count in working precision and
+// its verified physical solutions, refined and checked as the lean path checks its own,
+// are the poses (those of solve_certified). Returns their number, or -1 (the certificate
+// is critical, the input needed rescaling, a pose failed its checks or the world triangle
+// is nearly collinear): the complete solver answers then. Cold: ~0.1% of random scenes.
+template <class T>
+P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                            std::array<Pose<T>, 4>& cam_from_world) {
+  CertifiedBoxes<T> C;
+  certified_boxes(bearings, points, cam_from_world, C);
+  // (A nearly collinear world triangle, as the lean path, leaves the poses to the complete
+  // solver: from depths, R's error grows like 1 / sin of the triangle's angle.)
+  return C.poses >= 0 && far_from_collinear(C.P) ? C.poses : -1;
+}
+
 template <class T>
 int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                       std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, Status& status) {
@@ -752,7 +774,8 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     if constexpr (std::is_floating_point<T>::value) {
       // Instances certified generic (almost all real ones) take the lean path; it refuses,
       // rather than guesses, everything near a degenerate or rounding-decided configuration.
-      const int n = solve_generic(bearings_in_cam, points_in_world, cam_from_world);
+      int n = solve_generic(bearings_in_cam, points_in_world, cam_from_world);
+      if (n < 0) n = solve_by_boxes(bearings_in_cam, points_in_world, cam_from_world);
       if (n > 0) {
         if (tangent) tangent->fill(false);
         status = Status::ok;

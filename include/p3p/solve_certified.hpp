@@ -63,24 +63,22 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
                                         std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags,
                                         std::array<bool, 4>* tangent) {
   CertifiedSolutions out;
-  Verified<T> found;
-  Pencil<T> P;
-  bool rescaled = false;
-  out.certificate = certify_with<true>(bearings, points, found, P, rescaled);
-  if (out.certificate.status != Status::ok) {
-    out.status = out.certificate.status;
+  CertifiedBoxes<T> C;
+  certified_boxes(bearings, points, cam_from_world, C);
+  out.certificate = C.cert;
+  if (C.cert.status != Status::ok) {
+    out.status = C.cert.status;
     return out;
   }
-  if (out.certificate.certified() && !rescaled) {
-    // The verified physical solutions become poses (a pose failing its checks is left to
-    // the complete solver, which repairs the rescaled instance's own way).
-    const int n = poses_of_boxes(P, found, bearings, points, cam_from_world);
-    if (n == out.certificate.count) {
-      out.count = n;
-      out.status = n > 0 ? Status::ok : Status::no_solution;
-      return out;
-    }
+  if (C.poses >= 0) {
+    // The verified physical solutions are the poses (one failing its checks, or a rescaled
+    // instance, is left to the complete solver, which repairs it its own way).
+    out.count = C.poses;
+    out.status = C.poses > 0 ? Status::ok : Status::no_solution;
+    return out;
   }
+  const Pencil<T>& P = C.P;
+  const bool rescaled = C.rescaled;
   const Solutions s = solve_checked(bearings, points, cam_from_world, tangent);
   out.count = s.count;
   out.status = s.status;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <type_traits>
 
@@ -39,6 +40,42 @@ int compare(const Scene<T>& s, double tol) {
   for (int k = 0; k < m; ++k) {
     double best = 1e300;
     for (int j = 0; j < n; ++j) best = std::min(best, pose_distance(lean[j], full[k]));
+    if (!(best < tol)) return 0;
+  }
+  return 1;
+}
+
+// What solve() gives where the lean path refuses (solve.hpp solve_by_boxes: the verified
+// solutions of the certificate) against the complete solver: -1 the certificate is
+// critical (the complete solver answers), 1 the same poses, 0 different (a failure). A
+// pair of solutions the complete solver returns as one tangent pose may come as its two
+// certified poses, both near it. Both are poses from depths, whose R errs by up to ~12
+// max|residual| / |n|^2 (pencil.hpp's residual_for_rotation; n = e01 x e02 in units of
+// the largest squared side): the tolerance grows with that for thin world triangles.
+template <class T>
+int compare_boxes(const Scene<T>& s, double tol) {
+  const p3p::Vec3<double> X0{double(s[1][0].x), double(s[1][0].y), double(s[1][0].z)},
+      X1{double(s[1][1].x), double(s[1][1].y), double(s[1][1].z)}, X2{double(s[1][2].x), double(s[1][2].y), double(s[1][2].z)};
+  const double largest = std::max(p3p::dot(X1 - X0, X1 - X0), std::max(p3p::dot(X2 - X0, X2 - X0), p3p::dot(X2 - X1, X2 - X1)));
+  const p3p::Vec3<double> normal = p3p::cross(X1 - X0, X2 - X0);
+  const double flatness = p3p::dot(normal, normal) / (largest * largest);
+  tol = std::max(tol, 1e3 * double(std::numeric_limits<T>::epsilon()) / flatness);
+  std::array<p3p::Pose<T>, 4> boxed, full;
+  const int n = p3p::detail::solve_by_boxes(s[0], s[1], boxed);
+  if (n < 0) return -1;
+  std::array<bool, 4> tangent{};
+  const int m = p3p::solve_complete(s[0], s[1], full, &tangent);
+  int tangents = 0;
+  for (int k = 0; k < m; ++k) tangents += tangent[k];
+  if (!(n == m || (n > m && n <= m + tangents))) return 0;
+  for (int k = 0; k < m; ++k) {
+    double best = 1e300;
+    for (int j = 0; j < n; ++j) best = std::min(best, pose_distance(boxed[j], full[k]));
+    if (!(best < tol)) return 0;
+  }
+  for (int j = 0; j < n; ++j) {
+    double best = 1e300;
+    for (int k = 0; k < m; ++k) best = std::min(best, pose_distance(boxed[j], full[k]));
     if (!(best < tol)) return 0;
   }
   return 1;
@@ -78,12 +115,20 @@ std::array<p3p::Vec3<double>, 3> points_in_view(std::mt19937_64& rng, double hal
 template <class T>
 void random_scenes(unsigned seed, int count, double half_fov_deg, double tol) {
   std::mt19937_64 rng(seed);
-  int answered = 0;
+  int answered = 0, boxed = 0;
   for (int s = 0; s < count; ++s) {
-    const int r = compare(view<T>(rng, points_in_view(rng, half_fov_deg), {0, 0, 0}), tol);
+    const Scene<T> scene = view<T>(rng, points_in_view(rng, half_fov_deg), {0, 0, 0});
+    const int r = compare(scene, tol);
     CHECK(r != 0, "random scene %d (fov %g): the lean path disagrees with the complete solver", s, 2 * half_fov_deg);
     answered += r == 1;
+    if (r == -1) {
+      const int b = compare_boxes(scene, tol);
+      CHECK(b != 0, "random scene %d (fov %g): the certified poses disagree with the complete solver", s, 2 * half_fov_deg);
+      boxed += b == 1;
+    }
   }
+  std::printf("random scenes, fov %g: of %d the lean path refused, the certificate's poses answered %d\n",
+              2 * half_fov_deg, count - answered, boxed);
   // Refusals cost speed, not correctness; on random scenes they are rare.
   CHECK(answered >= count * 99 / 100, "random scenes (fov %g): lean path answered %d of %d", 2 * half_fov_deg, answered,
         count);
@@ -99,7 +144,7 @@ void symmetric_layouts() {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double deltas[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3};
   for (double delta : deltas) {
-    int refused = 0, total = 0;
+    int refused = 0, critical = 0, total = 0;
     for (int s = 0; s < 300; ++s) {
       std::array<p3p::Vec3<double>, 3> X;
       p3p::Vec3<double> centre;
@@ -117,12 +162,17 @@ void symmetric_layouts() {
              p3p::Vec3<double>{0, 0, 1 + 4 * u(rng)}};
       }
       centre = centre + delta * p3p::Vec3<double>{g(rng), g(rng), g(rng)};
-      const int r = compare(view<double>(rng, X, centre), 1e-7);
+      const Scene<double> scene = view<double>(rng, X, centre);
+      const int r = compare(scene, 1e-7);
       CHECK(r != 0, "layout %d delta %g scene %d: the lean path disagrees with the complete solver", layout, delta, s);
       refused += r == -1;
+      const int b = compare_boxes(scene, 1e-7);
+      CHECK(b != 0, "layout %d delta %g scene %d: the certified poses disagree with the complete solver", layout, delta, s);
+      critical += b == -1;
       ++total;
     }
-    std::printf("symmetric layouts, delta %g: lean path refused %d of %d\n", delta, refused, total);
+    std::printf("symmetric layouts, delta %g: lean path refused %d of %d, the certificate critical on %d\n", delta,
+                refused, total, critical);
   }
 }
 
@@ -176,6 +226,7 @@ void float_input(unsigned seed, int count) {
 int main() {
   random_scenes<double>(1, 20000, 30, 1e-9);
   random_scenes<double>(2, 20000, 60, 1e-9);
+  random_scenes<double>(5, 100000, 60, 1e-9);  // (for ~100 refused scenes: most of them certified)
   random_scenes<long double>(3, 2000, 30, 1e-9);
   float_input(4, 5000);
   symmetric_layouts();
