@@ -19,16 +19,17 @@
 // scale: its squared camera distances are positive).
 //  1. Candidates: the lean path's construction (generic.hpp): a real root of the pencil's
 //     cubic, its member's two lines, their points on one conic.
-//  2. Each candidate is enclosed (enclose_point) in the chart where its largest coordinate
-//     is 1: there the conics are two quadratics F in two unknowns z with Jacobian 2V,
+//  2. Each candidate is enclosed (enclose_point) in a chart where one of its coordinates
+//     is 1 (A's depth, unless it is below 1/16 of the largest: then the largest): there
+//     the conics are two quadratics F in two unknowns z with Jacobian 2V,
 //     V = [D1 z, D2 z] restricted to the free coordinates, which moves by at most 4 per
 //     unit step (entries of size <= 1). With Y = adj(V) / (2 det V), eta >= |Y F(z)| and
 //     kappa >= |I - Y J(z)| (max-norms), the test 16 |adj V| eta < (det V - kappa)^2 proves
 //     exactly one solution in the box of radius rho = 2 eta / (det V - kappa) about z. The
 //     box decides the depths' signs, or it straddles 0 (Critical::depth_near_zero; for the
 //     depth of C, x = |PA| / |PC| and y run off to infinity: Critical::near_infinity).
-//     Boxes must be apart (in one chart, in a coordinate; across charts by the product of
-//     the two cross coordinates, 1 for one point, or after mapping one into the other's).
+//     Boxes must be apart: the cross product of their centres (as points of P^2, in any
+//     two charts) larger than the boxes and its rounding can make it (apart()).
 //  3. Completeness: the conics meet in four points counted with multiplicity. The binary
 //     cubic det(D1 + g D2) has discriminant Delta != 0 exactly when the four are distinct,
 //     and then Delta < 0 means exactly two are real, Delta > 0 four or none. So four
@@ -47,8 +48,9 @@
 //         `scale`: |d - d*| <= 7u.  So each entry of D1, D2 (all of size <= 1) is within 20u
 //         of the exact one, and each cubic coefficient, a sum of at most 9 products of three
 //         entries evaluated with 5 roundings, within 27 * 20u + 45u < delta_c = 512 eps.
-//   F(z) as computed (D z, then the dot with z; |z| <= 1): coefficients 9 * 20u, rounding
-//         6u * 9: within 128 eps.  V's entries: 3 * 20u + 9u, 72 eps per row.
+//   F(z) as computed (D z, then the dot with z; |z| <= Z, Enclosure::size <= 16):
+//         coefficients 9 * 20u Z^2, rounding 6u * 9 Z^2: within 128 eps Z^2.  V's entries:
+//         (3 * 20u + 9u) Z, 72 eps Z per row.
 //   adj V is exact (V's own entries); det V = t1 - t2 within 2u (|t1| + |t2|).
 // Each bound carries a factor (1 + 16 eps) for the rounding of the bound itself, and
 // Sylvester's and the discriminant's bounds follow from delta_c as written beside them.
@@ -120,15 +122,16 @@ inline T certified_epsilon() {
   }
 }
 
-// A box holding exactly one common point of the two conics (when verified), in the chart
-// of P^2 where the candidate's largest coordinate is 1: the point is z (z[chart] = 1) and
-// the box z +- radius in the two other coordinates.
+// A box holding exactly one common point of the two conics (when verified), in a chart of
+// P^2 where a coordinate of the candidate not below 1/16 of its largest is 1: the point is
+// z (z[chart] = 1) and the box z +- radius in the two other coordinates.
 // (No default member values: Verified holds four, set only as they are found.)
 template <class T>
 struct Enclosure {
   bool verified;
   int chart;      // the coordinate fixed to 1
   Vec3<T> z;
+  T size;         // max(1, |z_i|, |z_j|): the bounds' scale (at most 16 before Newton steps)
   T radius;
   int sign;       // 1: all depths of one sign (physical), 0: mixed signs, -1: undecided
   int zero_axis;  // the row whose depth the box does not decide (sign == -1)
@@ -150,9 +153,14 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   e.zero_axis = -1;
   e.radius = T(0);
   const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
-  const int k = a0 >= a1 ? (a0 >= a2 ? 0 : 2) : (a1 >= a2 ? 1 : 2);
-  // z = L / L_k with z_k = 1 (|z_i|, |z_j| <= 1: a smaller magnitude over a larger), and its
-  // free coordinates i < j written out per chart (runtime indexing costs here).
+  // The chart: that of A's depth (z_A = 1) unless |L_A| is below 1/16 of the largest, then
+  // the largest's. One chart for nearly every candidate keeps the branches on it
+  // predictable (the largest coordinate is data the processor cannot predict: half of the
+  // candidates mispredicted a branch on it); the bounds below scale with
+  // size = max(1, |z_i|, |z_j|) <= 16 (1 + 2u).
+  const T largest = std::max(a0, std::max(a1, a2));
+  const int k = T(16) * a0 >= largest ? 0 : (a1 >= a2 ? 1 : 2);
+  // z = L / L_k with z_k = 1, and its free coordinates i < j written out per chart.
   const T inv = T(1) / (k == 0 ? L.x : (k == 1 ? L.y : L.z));
   Vec3<T> z;
   if (k == 0) {
@@ -184,18 +192,21 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   const T v1i = k == 0 ? v1.y : v1.x, v1j = k == 2 ? v1.y : v1.z;
   const T v2i = k == 0 ? v2.y : v2.x, v2j = k == 2 ? v2.y : v2.z;
   const T zi = k == 0 ? z.y : z.x, zj = k == 2 ? z.y : z.z;
-  // (After Newton steps |z_i|, |z_j| may exceed 1 by the steps' size: the bounds below
-  // assume 1, so such a point is left unverified.)
-  if (newton > 0 && !(fabs(zi) <= T(1) && fabs(zj) <= T(1))) return e;
+  // The scale Z of the bounds (exact). With |z| <= Z and the entries of D1, D2 within 20u
+  // of the exact ones (contract comment): F*(z) - F(z) within 180u Z^2 (coefficients) +
+  // 54u Z^2 (rounding), E_F = 128 eps Z^2; each row of V within 72 eps Z. V moves by at
+  // most 4 per unit step whatever Z (only the free coordinates move).
+  const T Z = std::max(T(1), std::max(fabs(zi), fabs(zj)));
+  e.size = Z;
   const int i = k == 0 ? 1 : 0, j = k == 2 ? 1 : 2;  // their indices
   // V = [v1_i v1_j; v2_i v2_j] (the Jacobian is 2V), adj V exact, det V = t1 - t2.
   const T t1 = v1i * v2j, t2 = v1j * v2i;
   const T det = fabs(t1 - t2);
   const T adj = std::max(fabs(v2j) + fabs(v1j), fabs(v2i) + fabs(v1i));
-  // |det_fl I - adj(V) V*| <= |det error| + |adj| |V* - V|: 2u (|t1| + |t2|) + 72 eps |adj|.
-  const T kappa = up * (eps * (fabs(t1) + fabs(t2)) + T(72) * eps * adj);
-  // |adj(V) F*(z)| / 2 <= |adj| (|F| + E_F) / 2, E_F = 128 eps.
-  const T eta = up * T(0.5) * adj * (std::max(fabs(F1), fabs(F2)) + T(128) * eps);
+  // |det_fl I - adj(V) V*| <= |det error| + |adj| |V* - V|: 2u (|t1| + |t2|) + 72 eps Z |adj|.
+  const T kappa = up * (eps * (fabs(t1) + fabs(t2)) + T(72) * eps * Z * adj);
+  // |adj(V) F*(z)| / 2 <= |adj| (|F| + E_F) / 2.
+  const T eta = up * T(0.5) * adj * (std::max(fabs(F1), fabs(F2)) + T(128) * eps * Z * Z);
   const T gap = (det - kappa) * (T(1) - T(4) * eps);
   if (!(gap > T(0) && T(16) * adj * eta * up < gap * gap * (T(1) - T(4) * eps))) return e;
   const T rho = up * T(2) * eta / gap;
@@ -212,50 +223,18 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   return e;
 }
 
-// [lo, hi] widened outward by the rounding of its computation (a few operations).
-template <class T>
-struct Interval {
-  T lo, hi;
-};
-template <class T>
-P3P_INLINE Interval<T> around(T centre, T radius) {
-  using std::fabs;
-  const T w = certified_epsilon<T>() * T(4);
-  const T r = radius + w * fabs(centre);
-  return {centre - r, centre + r};
-}
-template <class T>
-P3P_INLINE bool disjoint(const Interval<T>& a, const Interval<T>& b) {
-  return a.hi < b.lo || b.hi < a.lo;
-}
-
-// Whether two verified boxes certainly hold different points of P^2. In one chart: apart
-// in a free coordinate. In charts ka != kb: the same point would have a_kb * b_ka = 1 (a is
-// b scaled by 1 / b_ka), so a product interval without 1 separates them; else b is mapped
-// into a's chart (its coordinate ka, near +-1 then, divides) and compared there.
-template <class T>
-P3P_INLINE bool apart_across_charts(const Enclosure<T>& a, const Enclosure<T>& b) {
-  using std::fabs;
-  const T w = certified_epsilon<T>() * T(8);
-  const int ka = a.chart, kb = b.chart, c = 3 - ka - kb;
-  const Interval<T> ia = around(a.z[kb], a.radius), ib = around(b.z[ka], b.radius);
-  const T p[4] = {ia.lo * ib.lo, ia.lo * ib.hi, ia.hi * ib.lo, ia.hi * ib.hi};
-  const T plo = std::min(std::min(p[0], p[1]), std::min(p[2], p[3])), phi = std::max(std::max(p[0], p[1]), std::max(p[2], p[3]));
-  if (phi * (T(1) + w) < T(1) || plo * (T(1) - w) > T(1)) return true;
-  if (!(ib.lo > T(0) || ib.hi < T(0))) return false;
-  const Interval<T> nc = around(b.z[c], b.radius);
-  const T q[4] = {nc.lo / ib.lo, nc.lo / ib.hi, nc.hi / ib.lo, nc.hi / ib.hi};
-  const T qlo = std::min(std::min(q[0], q[1]), std::min(q[2], q[3])), qhi = std::max(std::max(q[0], q[1]), std::max(q[2], q[3]));
-  const Interval<T> mapped{qlo - w * fabs(qlo), qhi + w * fabs(qhi)};
-  return disjoint(around(a.z[c], a.radius), mapped);
-}
-
+// Whether two verified boxes certainly hold different points of P^2, in any two charts:
+// one point p would make p_a x p_b = 0. With p_a = z_a + d_a, |d_a| <= rho_a and
+// |z_a| <= Z_a (max-norms; Enclosure::size), each component of p_a x p_b - z_a x z_b is
+// below 2 (rho_a Z_b + rho_b Z_a + rho_a rho_b), and the computed z_a x z_b errs by at most
+// 2u (|u_i v_j| + |u_j v_i|) <= 2 eps Z_a Z_b per component: 4 eps Z_a Z_b covers it with
+// the rounding of the bound itself. No branch.
 template <class T>
 P3P_INLINE bool apart(const Enclosure<T>& a, const Enclosure<T>& b) {
-  if (a.chart != b.chart) return apart_across_charts(a, b);
-  const int i = a.chart == 0 ? 1 : 0, j = a.chart == 2 ? 1 : 2;
-  return disjoint(around(a.z[i], a.radius), around(b.z[i], b.radius)) ||
-         disjoint(around(a.z[j], a.radius), around(b.z[j], b.radius));
+  const T eps = certified_epsilon<T>();
+  const T reach = (T(1) + T(16) * eps) * (T(2) * (a.radius * b.size + b.radius * a.size + a.radius * b.radius) +
+                                          T(4) * eps * a.size * b.size);
+  return max_abs3(cross(a.z, b.z)) > reach;
 }
 
 // The discriminant of the binary cubic c3 g^3 + c2 g^2 h + c1 g h^2 + c0 h^3 (a, b, c, d),
@@ -492,12 +471,6 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
           cert.reason = e.zero_axis == 2 ? Critical::near_infinity : Critical::depth_near_zero;
           return cert;
         }
-        for (int k = 0; k < found.n; ++k) {
-          if (!apart(found[k], e)) {
-            cert.reason = Critical::near_double;
-            return cert;
-          }
-        }
         ++found.n;
       }
     }
@@ -506,6 +479,17 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
       if (delta_sign == 2) delta_sign = discriminant_sign(c, delta_c);
       if (delta_sign < 0) break;
     }
+  }
+  // The boxes hold distinct points (each line gives two boxes: 0, 2 or 4 of them; every
+  // pair tested, without a branch per pair).
+  bool distinct = found.n < 2 || apart(found[0], found[1]);
+  if (found.n == 4) {
+    distinct = distinct & apart(found[0], found[2]) & apart(found[0], found[3]) & apart(found[1], found[2]) &
+               apart(found[1], found[3]) & apart(found[2], found[3]);
+  }
+  if (!distinct) {
+    cert.reason = Critical::near_double;
+    return cert;
   }
   if (found.n == 2 && delta_sign == 2) delta_sign = discriminant_sign(c, delta_c);
   const bool complete = found.n == 4 || (found.n == 2 && delta_sign < 0);
