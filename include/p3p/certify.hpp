@@ -411,7 +411,12 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
     T root = T(0);
     roots = in_g ? separated_root_monic_cubic(c.c2 * il, c.c1 * il, c.c0 * il, delta_c * fabs(il), T(0), root)
                  : separated_root_monic_cubic(c.c1 * il, c.c2 * il, c.c3 * il, delta_c * fabs(il), T(0), root);
-    member_of_root(root, in_g, g1, g2);
+    // The member through the root unscaled (no division on the path): only the candidates
+    // depend on it, and enclose_point normalises them. Every |c_k| <= 9 and |lead| > delta_c,
+    // so |root| < 1 + 9 / delta_c (Cauchy), below 1e11 in double (1e28 in double-double),
+    // and the candidates, of degree 5 in it, stay far inside the range.
+    g1 = in_g ? T(1) : root;
+    g2 = in_g ? root : T(1);
   }
   if (roots == CubicRoots::unseparated && !best_member(P, c, in_g, lead_tiny, g1, g2)) {
     cert.reason = discriminant_sign(c, delta_c) == 0 ? Critical::near_double : Critical::unverified;
