@@ -48,9 +48,9 @@
 // the poses (its verified physical solutions, refined and checked as the lean path checks
 // its own: solve_by_boxes below; those of solve_certified). Otherwise, and for ddouble,
 // solve_complete() (this file's solver) answers (tests/cpp/test_generic.cpp compares the
-// lean and complete paths on 42,000 random scenes and 1,500 symmetric layouts at
-// perturbations 0 ... 1e-3; tests/cpp/test_solve.cpp the certified poses with the
-// complete solver's).
+// lean and complete paths on 142,000 random scenes and 1,500 symmetric layouts at
+// perturbations 0 ... 1e-3, and the certified poses with the complete solver's on the
+// scenes the lean path refuses and on those layouts).
 #pragma once
 
 #include <algorithm>
@@ -718,8 +718,6 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
   return n;
 }
 
-// solve() with the reason when there is no pose: the input's status, or whether a pose
-// was dropped by the invariant.
 // What the lean path refuses, its margins being wide (a near pair of solutions at 1e-3, a
 // cubic's roots within ~1e-5 of each other), is mostly far from any configuration where
 // rounding decides the count: there certify.hpp proves the count in working precision and
@@ -737,6 +735,8 @@ P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::a
   return C.poses >= 0 && far_from_collinear(C.P) ? C.poses : -1;
 }
 
+// solve() with the reason when there is no pose: the input's status, or whether a pose
+// was dropped by the invariant.
 template <class T>
 int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                       std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, Status& status) {
