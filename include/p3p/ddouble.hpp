@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 
+#include "p3p/inline.hpp"
+
 namespace p3p {
 
 struct ddouble {
@@ -24,21 +26,21 @@ struct ddouble {
 };
 
 namespace dd_detail {
-inline ddouble quick_two_sum(double a, double b) {
+P3P_INLINE ddouble quick_two_sum(double a, double b) {
   const double s = a + b;
   return {s, b - (s - a)};
 }
-inline ddouble two_sum(double a, double b) {
+P3P_INLINE ddouble two_sum(double a, double b) {
   const double s = a + b, bb = s - a;
   return {s, (a - (s - bb)) + (b - bb)};
 }
-inline ddouble two_prod(double a, double b) {
+P3P_INLINE ddouble two_prod(double a, double b) {
   const double p = a * b;
   return {p, std::fma(a, b, -p)};
 }
 }  // namespace dd_detail
 
-inline ddouble operator+(ddouble a, ddouble b) {
+P3P_INLINE ddouble operator+(ddouble a, ddouble b) {
   ddouble s = dd_detail::two_sum(a.hi, b.hi);
   const ddouble t = dd_detail::two_sum(a.lo, b.lo);
   s.lo += t.hi;
@@ -46,14 +48,14 @@ inline ddouble operator+(ddouble a, ddouble b) {
   s.lo += t.lo;
   return dd_detail::quick_two_sum(s.hi, s.lo);
 }
-inline ddouble operator-(ddouble a) { return {-a.hi, -a.lo}; }
-inline ddouble operator-(ddouble a, ddouble b) { return a + (-b); }
-inline ddouble operator*(ddouble a, ddouble b) {
+P3P_INLINE ddouble operator-(ddouble a) { return {-a.hi, -a.lo}; }
+P3P_INLINE ddouble operator-(ddouble a, ddouble b) { return a + (-b); }
+P3P_INLINE ddouble operator*(ddouble a, ddouble b) {
   ddouble p = dd_detail::two_prod(a.hi, b.hi);
   p.lo += a.hi * b.lo + a.lo * b.hi;
   return dd_detail::quick_two_sum(p.hi, p.lo);
 }
-inline ddouble operator/(ddouble a, ddouble b) {
+P3P_INLINE ddouble operator/(ddouble a, ddouble b) {
   const double q1 = a.hi / b.hi;
   const ddouble r = a - b * ddouble(q1);
   const double q2 = r.hi / b.hi;
@@ -61,19 +63,19 @@ inline ddouble operator/(ddouble a, ddouble b) {
   const double q3 = r2.hi / b.hi;
   return dd_detail::quick_two_sum(q1, q2) + ddouble(q3);
 }
-inline ddouble& operator+=(ddouble& a, ddouble b) { return a = a + b; }
-inline ddouble& operator-=(ddouble& a, ddouble b) { return a = a - b; }
-inline ddouble& operator*=(ddouble& a, ddouble b) { return a = a * b; }
+P3P_INLINE ddouble& operator+=(ddouble& a, ddouble b) { return a = a + b; }
+P3P_INLINE ddouble& operator-=(ddouble& a, ddouble b) { return a = a - b; }
+P3P_INLINE ddouble& operator*=(ddouble& a, ddouble b) { return a = a * b; }
 
-inline bool operator<(ddouble a, ddouble b) { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
-inline bool operator>(ddouble a, ddouble b) { return b < a; }
-inline bool operator<=(ddouble a, ddouble b) { return !(b < a); }
-inline bool operator>=(ddouble a, ddouble b) { return !(a < b); }
-inline bool operator==(ddouble a, ddouble b) { return a.hi == b.hi && a.lo == b.lo; }
-inline bool operator!=(ddouble a, ddouble b) { return !(a == b); }
+P3P_INLINE bool operator<(ddouble a, ddouble b) { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
+P3P_INLINE bool operator>(ddouble a, ddouble b) { return b < a; }
+P3P_INLINE bool operator<=(ddouble a, ddouble b) { return !(b < a); }
+P3P_INLINE bool operator>=(ddouble a, ddouble b) { return !(a < b); }
+P3P_INLINE bool operator==(ddouble a, ddouble b) { return a.hi == b.hi && a.lo == b.lo; }
+P3P_INLINE bool operator!=(ddouble a, ddouble b) { return !(a == b); }
 
-inline ddouble fabs(ddouble a) { return a.hi < 0 ? -a : a; }
-inline ddouble sqrt(ddouble a) {
+P3P_INLINE ddouble fabs(ddouble a) { return a.hi < 0 ? -a : a; }
+P3P_INLINE ddouble sqrt(ddouble a) {
   if (!(a.hi > 0)) return ddouble(a.hi == 0 ? 0.0 : std::sqrt(a.hi));  // NaN for negatives
   const double x = 1.0 / std::sqrt(a.hi);
   const double ax = a.hi * x;

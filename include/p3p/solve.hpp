@@ -718,21 +718,51 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
   return n;
 }
 
+// The poses of a valid instance (one that passed input_status) whose certificate in
+// working precision is critical (two solutions closer than double can separate, ~1e-6, or
+// the cubic's discriminant within its bound): the proof in double-double and its poses
+// (certified_poses_in_double_double, as the careful path's fallback), each checked against
+// the pose invariant. Returns their number and sets `wide` to that certificate, or returns
+// -1 (the proof fails too, or a pose fails the invariant).
+template <class T>
+P3P_COLD int poses_in_double_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                    std::array<Pose<T>, 4>& cam_from_world, Certificate& wide) {
+  const NormalizedInstance<T> N = normalized_instance(bearings, points);
+  std::array<Pose<T>, 4> poses;
+  int found = -1;
+  const int count = certified_poses_in_double_double(N, poses, found);
+  if (count < 0 || found != count) return -1;
+  for (int k = 0; k < count; ++k) {
+    cam_from_world[k] = pose_of_given(N, poses[k]);
+    if (!satisfies_pose_invariant(cam_from_world[k], bearings, points)) return -1;
+  }
+  wide.count = count;
+  wide.reason = Critical::none;
+  wide.status = Status::ok;
+  return count;
+}
+
 // What the lean path refuses, its margins being wide (a near pair of solutions at 1e-3, a
 // cubic's roots within ~1e-5 of each other), is mostly far from any configuration where
 // rounding decides the count: there certify.hpp proves the count in working precision and
 // its verified physical solutions, refined and checked as the lean path checks its own,
-// are the poses (those of solve_certified). Returns their number, or -1 (the certificate
-// is critical, the input needed rescaling, a pose failed its checks or the world triangle
-// is nearly collinear): the complete solver answers then. Cold: ~0.1% of random scenes.
+// are the poses (those of solve_certified). Where that proof fails on valid input, the
+// proof in double-double gives them (poses_in_double_double: about half the careful path's
+// time, which would compute them too). Returns the number of poses, or -1 (both proofs
+// fail, the input needed rescaling or the world triangle is nearly collinear for the first,
+// or a pose fails its checks): the complete solver answers then. Cold: ~0.1% of random
+// scenes.
 template <class T>
 P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                             std::array<Pose<T>, 4>& cam_from_world) {
   CertifiedBoxes<T> C;
   certified_boxes(bearings, points, cam_from_world, C);
   // (A nearly collinear world triangle, as the lean path, leaves the poses to the complete
-  // solver: from depths, R's error grows like 1 / sin of the triangle's angle.)
-  return C.poses >= 0 && far_from_collinear(C.P) ? C.poses : -1;
+  // solver: from depths in double, R's error grows like 1 / sin of the triangle's angle.)
+  if (C.poses >= 0) return far_from_collinear(C.P) ? C.poses : -1;
+  if (C.cert.certified() || C.cert.status != Status::ok) return -1;
+  Certificate wide;
+  return poses_in_double_double(bearings, points, cam_from_world, wide);
 }
 
 // solve() with the reason when there is no pose: the input's status, or whether a pose

@@ -6,9 +6,11 @@
 // with the certificate of certify.hpp from the same computation. On a certified instance
 // the poses are the certificate's verified physical solutions, refined (two Newton steps
 // on the distance equations) and checked as the lean path checks its own (generic.hpp), and
-// no pose is flagged; an instance certified only by certify()'s double-double retry is
-// certified here when solve_checked returns that many poses. On a critical one the poses
-// are solve_checked's, and each pose is flagged
+// no pose is flagged; an instance certified only by certify()'s double-double retry takes
+// that proof's poses (built in double-double from its verified solutions and checked
+// against the pose invariant: solve.hpp's poses_in_double_double, which solve() returns
+// there too), or, should one fail, is certified here when solve_checked returns that many
+// poses. On a critical one the poses are solve_checked's, and each pose is flagged
 // `boundary` (a depth within its proved error bound of 0) or `near_double` (no unique
 // solution could be proved near it: another is within its error). Preconditions: none
 // (invalid input gets its Status, as from solve_checked).
@@ -76,6 +78,18 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
     out.count = C.poses;
     out.status = C.poses > 0 ? Status::ok : Status::no_solution;
     return out;
+  }
+  if (!C.cert.certified()) {
+    // Critical in working precision: the proof in double-double and its poses, when it
+    // succeeds (solve.hpp's poses_in_double_double, the poses solve() returns there).
+    Certificate wide;
+    const int n = poses_in_double_double(bearings, points, cam_from_world, wide);
+    if (n >= 0) {
+      out.certificate = wide;
+      out.count = n;
+      out.status = n > 0 ? Status::ok : Status::no_solution;
+      return out;
+    }
   }
   const Pencil<T>& P = C.P;
   const bool rescaled = C.rescaled;
