@@ -37,10 +37,12 @@
 //     a member of the pencil is proved definite (Sylvester's criterion with error bounds).
 //     Anything short of this is critical (Critical::near_double, or near_circumcircle when
 //     every cubic coefficient is within its bound of 0).
-//  4. A critical valid instance is proved again in double-double (certify_in_double_double:
-//     the same steps at rounding unit 2^-100, two Newton steps on each candidate first):
-//     this decides all but the instances within ~1e-30 of a configuration where the count
-//     changes.
+//  4. A critical valid instance is proved again in double-double. Where two boxes are
+//     proved and only Delta's sign is missing, that sign alone, from the pencil in
+//     double-double (certify_by_wide_discriminant); otherwise the whole proof
+//     (certify_in_double_double: the same steps at rounding unit 2^-100, two Newton steps
+//     on each candidate first): this decides all but the instances within ~1e-30 of a
+//     configuration where the count changes.
 // Error bounds (u = eps / 2 of the working type, certified_epsilon; IEEE round to nearest —
 // a fused multiply-add only removes a rounding; under -ffast-math nothing is certified):
 //   b_ij: the bearings are normalised (1/sqrt: 4.5u per component) and dotted (3u):
@@ -373,6 +375,10 @@ struct Verified {
     Enclosure<T> box[4];
   } storage;
   int n = 0;
+  // Set by a critical certify_pencil whose two boxes are proved and apart and whose only
+  // failure is the sign of the cubic's discriminant (exactly two real solutions iff it is
+  // negative): certify_by_wide_discriminant may decide that sign in double-double.
+  bool discriminant_undecided = false;
   Enclosure<T>& operator[](int k) { return storage.box[k]; }
   const Enclosure<T>& operator[](int k) const { return storage.box[k]; }
 };
@@ -388,6 +394,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
   const T delta_c = T(512) * eps;  // the cubic coefficients' error bound (contract comment)
   Certificate cert;
   found.n = 0;
+  found.discriminant_undecided = false;
 #ifdef __FAST_MATH__
   // -ffast-math reorders and contracts arithmetic past the bounds' rounding model: nothing
   // is proved (solve() still works; every certificate says why not).
@@ -508,6 +515,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
       }
     }
     cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;
+    found.discriminant_undecided = found.n == 2 && delta_sign == 0;
     return cert;
   }
   cert.count = 0;
@@ -558,6 +566,7 @@ P3P_COLD Certificate certify_rescaled(const std::array<Vec3<T>, 3>& bearings, co
                                       Verified<T>& found, Pencil<T>& P) {
   Certificate cert;
   found.n = 0;
+  found.discriminant_undecided = false;
   cert.status = input_status(bearings, points);
   if (cert.status != Status::ok) {
     cert.reason = Critical::invalid_input;
@@ -611,6 +620,39 @@ void certify_widened(const NormalizedInstance<double>& N, WideCertificate& W) {
   if (pencil_in_range(W.bearings, W.P)) W.cert = certify_pencil<for_poses>(W.P, W.found);
 }
 
+// A critical certificate whose two proved boxes miss only the sign of the cubic's
+// discriminant (Verified::discriminant_undecided): that sign on the exact instance, from
+// the pencil in double-double (the squared distances and cosines within 2^-100 of the
+// exact ones; discriminant_sign's bound with delta_c = 512 eps of double-double, as in the
+// full retry). The sign is the instance's: D1 and D2 depend on the unit bearings and the
+// ratios of squared distances only, which the exact rescaling of N does not change.
+// Negative: the two boxes are all the real solutions, and `cert` becomes the count of the
+// physical ones among them (true returned). Cold: ~1e-4 of random scenes; about a fifth
+// of the full retry's time.
+template <class T>
+P3P_COLD bool certify_by_wide_discriminant(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                           const Verified<T>& found, Certificate& cert) {
+  if constexpr (std::is_same<T, double>::value) {
+    if (!found.discriminant_undecided || cert.status != Status::ok) return false;
+    const NormalizedInstance<double> N = normalized_instance(bearings, points);
+    std::array<Vec3<ddouble>, 3> wb, wx;
+    for (int i = 0; i < 3; ++i) {
+      wb[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
+      wx[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
+    }
+    Pencil<ddouble> W;
+    fill_pencil<ddouble, false>(W, wb, wx);
+    if (!pencil_in_range(wb, W)) return false;
+    if (discriminant_sign(pencil_cubic(W), ddouble(512) * certified_epsilon<ddouble>()) >= 0) return false;
+    cert.count = int(found[0].sign == 1) + int(found[1].sign == 1);
+    cert.reason = Critical::none;
+    return true;
+  } else {
+    (void)bearings, (void)points, (void)found, (void)cert;
+    return false;
+  }
+}
+
 // The retry of a critical valid instance in double-double (about 2^-100 instead of 2^-53):
 // the same proof on the exactly rescaled instance, converted exactly. Cold: critical
 // instances are ~0.02% of random scenes; at a degenerate layout this decides all but
@@ -644,8 +686,9 @@ P3P_INLINE Certificate certify_body(const std::array<Vec3<T>, 3>& bearings, cons
   Verified<T> found;
   Pencil<T> P;
   bool rescaled = false;
-  const Certificate cert = certify_with<false>(bearings, points, found, P, rescaled);
+  Certificate cert = certify_with<false>(bearings, points, found, P, rescaled);
   if (cert.certified() || cert.status != Status::ok) return cert;
+  if (certify_by_wide_discriminant(bearings, points, found, cert)) return cert;
   return certify_in_double_double(bearings, points, cert);
 }
 
@@ -727,6 +770,7 @@ P3P_INLINE void certified_boxes_body(const std::array<Vec3<T>, 3>& bearings, con
                                      std::array<Pose<T>, 4>& cam_from_world, CertifiedBoxes<T>& C) {
   Verified<T> found;
   C.cert = certify_with<true>(bearings, points, found, C.P, C.rescaled);
+  if (!C.cert.certified()) certify_by_wide_discriminant(bearings, points, found, C.cert);
   if (!C.cert.certified() || C.rescaled) return;
   const int n = poses_of_boxes(C.P, found, bearings, points, cam_from_world);
   if (n == C.cert.count) C.poses = n;
