@@ -37,9 +37,11 @@
 //     a member of the pencil is proved definite (Sylvester's criterion with error bounds).
 //     Anything short of this is critical (Critical::near_double, or near_circumcircle when
 //     every cubic coefficient is within its bound of 0).
-//  4. A critical valid instance is proved again in double-double. Where two boxes are
-//     proved and only Delta's sign is missing, that sign alone, from the pencil in
-//     double-double (certify_by_wide_discriminant); otherwise the whole proof
+//  4. A critical valid instance is proved again in double-double. First with the pencil
+//     in double-double W only where double's rounding stood in the way (certify_with_wide_pencil):
+//     Delta's sign from W's cubic where two boxes are proved and only it is missing, or
+//     every box again with F and its bound from W (V from the pencil in T); otherwise the
+//     whole proof
 //     (certify_in_double_double: the same steps at rounding unit 2^-100, two Newton steps
 //     on each candidate first): this decides all but the instances within ~1e-30 of a
 //     configuration where the count changes.
@@ -141,11 +143,28 @@ struct Enclosure {
   T refined_err;      // their max |distance residual| as computed
 };
 
+// F(z) = (z^T D1 z, z^T D2 z) of the pencil W in double-double at a point z of T, rounded
+// to T, and (E) a bound on its distance from the exact instance's F*(z): W's entries are
+// within 20 u of the exact ones and its evaluation rounds as in T's analysis (the contract
+// comment), with u of double-double, so 128 eps_dd Z^2 (|z| <= Z); the rounding to T adds
+// at most eps |F| per component.
+template <class T>
+P3P_INLINE void wide_residual(const Pencil<ddouble>& W, const Vec3<T>& z, T Z, T& F1, T& F2, T& E) {
+  const Vec3<ddouble> w{ddouble(z.x), ddouble(z.y), ddouble(z.z)};
+  F1 = T(double(dot(D1_times(W, w), w)));
+  F2 = T(double(dot(D2_times(W, w), w)));
+  const T eps = certified_epsilon<T>(), eps_dd = T(double(certified_epsilon<ddouble>()));
+  E = eps * std::max(std::fabs(F1), std::fabs(F2)) + T(128) * eps_dd * Z * Z;
+}
+
 // The existence and uniqueness test of step 2 (the contract comment) for the candidate L,
 // after `newton` Newton steps on the two conics in its chart (the double-double retry's
-// candidates come from a cubic root of long double accuracy).
-template <int newton = 0, class T>
-P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
+// candidates come from a cubic root of long double accuracy). `wide` (T = double): F and
+// its bound from the pencil W in double-double (wide_residual), V still from P: the test
+// then proves boxes whose Jacobian is too near singular for F's rounding in double (two
+// solutions within ~1e-6), where the steps' residuals come from W as well.
+template <int newton = 0, bool wide = false, class T>
+P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L, const Pencil<ddouble>* W = nullptr) {
   using std::fabs;
   const T eps = certified_epsilon<T>();
   const T up = T(1) + T(16) * eps;  // the bounds' own rounding
@@ -175,7 +194,11 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   for (int step = 0; step < newton; ++step) {
     // z_free -= V^-1 F / 2 (the Jacobian is 2V), z_k = 1 kept.
     const Vec3<T> w1 = D1_times(P, z), w2 = D2_times(P, z);
-    const T G1 = dot(w1, z), G2 = dot(w2, z);
+    T G1 = dot(w1, z), G2 = dot(w2, z);
+    if constexpr (wide) {
+      T unused;
+      wide_residual(*W, z, T(1), G1, G2, unused);
+    }
     const T a = k == 0 ? w1.y : w1.x, b = k == 2 ? w1.y : w1.z, c = k == 0 ? w2.y : w2.x, d = k == 2 ? w2.y : w2.z;
     const T h = T(0.5) / (a * d - b * c);
     const T di = h * (d * G1 - b * G2), dj = h * (a * G2 - c * G1);
@@ -190,7 +213,7 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   e.chart = k;
   e.z = z;
   const Vec3<T> v1 = D1_times(P, z), v2 = D2_times(P, z);
-  const T F1 = dot(v1, z), F2 = dot(v2, z);
+  T F1 = dot(v1, z), F2 = dot(v2, z);
   const T v1i = k == 0 ? v1.y : v1.x, v1j = k == 2 ? v1.y : v1.z;
   const T v2i = k == 0 ? v2.y : v2.x, v2j = k == 2 ? v2.y : v2.z;
   const T zi = k == 0 ? z.y : z.x, zj = k == 2 ? z.y : z.z;
@@ -200,6 +223,8 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   // most 4 per unit step whatever Z (only the free coordinates move).
   const T Z = std::max(T(1), std::max(fabs(zi), fabs(zj)));
   e.size = Z;
+  T E_F = T(128) * eps * Z * Z;
+  if constexpr (wide) wide_residual(*W, z, Z, F1, F2, E_F);
   const int i = k == 0 ? 1 : 0, j = k == 2 ? 1 : 2;  // their indices
   // V = [v1_i v1_j; v2_i v2_j] (the Jacobian is 2V), adj V exact, det V = t1 - t2.
   const T t1 = v1i * v2j, t2 = v1j * v2i;
@@ -208,7 +233,7 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L) {
   // |det_fl I - adj(V) V*| <= |det error| + |adj| |V* - V|: 2u (|t1| + |t2|) + 72 eps Z |adj|.
   const T kappa = up * (eps * (fabs(t1) + fabs(t2)) + T(72) * eps * Z * adj);
   // |adj(V) F*(z)| / 2 <= |adj| (|F| + E_F) / 2.
-  const T eta = up * T(0.5) * adj * (std::max(fabs(F1), fabs(F2)) + T(128) * eps * Z * Z);
+  const T eta = up * T(0.5) * adj * (std::max(fabs(F1), fabs(F2)) + E_F);
   const T gap = (det - kappa) * (T(1) - T(4) * eps);
   if (!(gap > T(0) && T(16) * adj * eta * up < gap * gap * (T(1) - T(4) * eps))) return e;
   const T rho = up * T(2) * eta / gap;
@@ -273,6 +298,18 @@ P3P_INLINE int discriminant_sign(const Cubic<T>& c, T delta_c) {
   if (D > bound) return 1;
   if (D < -bound) return -1;
   return 0;
+}
+
+// discriminant_sign of the pencil's cubic c in T; for `wide` (T = double), where that is
+// within its bound, the sign from the cubic of the pencil W in double-double (the bound of
+// the full double-double retry, delta_c = 512 eps_dd).
+template <bool wide, class T>
+P3P_INLINE int delta_sign_of(const Cubic<T>& c, T delta_c, const Pencil<ddouble>* W) {
+  const int sign = discriminant_sign(c, delta_c);
+  if constexpr (wide) {
+    if (sign == 0) return discriminant_sign(pencil_cubic(*W), ddouble(512) * certified_epsilon<ddouble>());
+  }
+  return sign;
 }
 
 // Whether the member g1 D1* + g2 D2* of the exact pencil is definite (then the conics have
@@ -377,7 +414,7 @@ struct Verified {
   int n = 0;
   // Set by a critical certify_pencil whose two boxes are proved and apart and whose only
   // failure is the sign of the cubic's discriminant (exactly two real solutions iff it is
-  // negative): certify_by_wide_discriminant may decide that sign in double-double.
+  // negative): certify_with_wide_pencil may decide that sign in double-double.
   bool discriminant_undecided = false;
   Enclosure<T>& operator[](int k) { return storage.box[k]; }
   const Enclosure<T>& operator[](int k) const { return storage.box[k]; }
@@ -386,8 +423,8 @@ struct Verified {
 // Steps 1-3 on a pencil in range (make_pencil of valid, normally scaled input). `refine`:
 // Newton steps on the physical solutions after their test (the poses of solve_certified
 // want them; the count does not).
-template <bool refine, class T>
-P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
+template <bool refine, class T, bool wide = false>
+P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, const Pencil<ddouble>* W = nullptr) {
   using std::fabs;
   using std::sqrt;
   const T eps = certified_epsilon<T>();
@@ -426,7 +463,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
     g2 = in_g ? root : T(1);
   }
   if (roots == CubicRoots::unseparated && !best_member(P, c, in_g, lead_tiny, g1, g2)) {
-    cert.reason = discriminant_sign(c, delta_c) == 0 ? Critical::near_double : Critical::unverified;
+    cert.reason = delta_sign_of<wide>(c, delta_c, W) == 0 ? Critical::near_double : Critical::unverified;
     return cert;
   }
   const Sym3<T> M = pencil_member(P, g1, g2);
@@ -436,7 +473,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
   if (!(A.diagonal(axis) < T(0))) {
     // Not a real pair of lines: with three real roots the member may hold two conjugate
     // lines; the instance then has no real solution, or another member carries them.
-    delta_sign = discriminant_sign(c, delta_c);
+    delta_sign = delta_sign_of<wide>(c, delta_c, W);
     if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
       cert.count = 0;
       cert.reason = Critical::none;
@@ -468,7 +505,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
           return cert;
         }
         Enclosure<T>& e = found[found.n];  // kept only if accepted (found.n + 1)
-        e = enclose_point<std::is_same<T, ddouble>::value ? 2 : 0>(P, L);
+        e = enclose_point<std::is_same<T, ddouble>::value || wide ? 2 : 0, wide>(P, L, W);
         if (refine && e.sign == 1) {
           // The pose wants the solution to working precision (the box is proved as it is).
           const Depths<T> r = refined<false>(P, scaled_to_distances(P, e.z), 2);
@@ -488,7 +525,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
     }
     if (found.n == 2) {
       // Two real solutions are all of them when the cubic has one real root.
-      if (delta_sign == 2) delta_sign = discriminant_sign(c, delta_c);
+      if (delta_sign == 2) delta_sign = delta_sign_of<wide>(c, delta_c, W);
       if (delta_sign < 0) break;
     }
   }
@@ -503,11 +540,11 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found) {
     cert.reason = Critical::near_double;
     return cert;
   }
-  if (found.n == 2 && delta_sign == 2) delta_sign = discriminant_sign(c, delta_c);
+  if (found.n == 2 && delta_sign == 2) delta_sign = delta_sign_of<wide>(c, delta_c, W);
   const bool complete = found.n == 4 || (found.n == 2 && delta_sign < 0);
   if (!complete) {
     if (found.n == 0) {
-      delta_sign = discriminant_sign(c, delta_c);
+      delta_sign = delta_sign_of<wide>(c, delta_c, W);
       if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
         cert.count = 0;
         cert.reason = Critical::none;
@@ -620,20 +657,22 @@ void certify_widened(const NormalizedInstance<double>& N, WideCertificate& W) {
   if (pencil_in_range(W.bearings, W.P)) W.cert = certify_pencil<for_poses>(W.P, W.found);
 }
 
-// A critical certificate whose two proved boxes miss only the sign of the cubic's
-// discriminant (Verified::discriminant_undecided): that sign on the exact instance, from
-// the pencil in double-double (the squared distances and cosines within 2^-100 of the
-// exact ones; discriminant_sign's bound with delta_c = 512 eps of double-double, as in the
-// full retry). The sign is the instance's: D1 and D2 depend on the unit bearings and the
-// ratios of squared distances only, which the exact rescaling of N does not change.
-// Negative: the two boxes are all the real solutions, and `cert` becomes the count of the
-// physical ones among them (true returned). Cold: ~1e-4 of random scenes; about a fifth
-// of the full retry's time.
-template <class T>
-P3P_COLD bool certify_by_wide_discriminant(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                                           const Verified<T>& found, Certificate& cert) {
+// A critical certificate of valid input, proved again with the pencil W of the exact
+// instance in double-double (its squared distances and cosines within 2^-100 of the exact
+// ones) where double's rounding was the obstacle, before the whole retry: where two boxes
+// are proved and apart and only Delta's sign is missing (Verified::discriminant_undecided),
+// that sign from W's cubic; otherwise every box again with its residuals from W
+// (enclose_point's `wide`: two solutions within ~1e-6 of each other, whose boxes double
+// cannot prove), Delta's sign from W's cubic where the double one is undecided. W's D1 and
+// D2 are those of P's instance: they depend on the unit bearings and the ratios of squared
+// distances only, which the exact rescaling of N (and certify_rescaled's) does not change.
+// Returns true with `cert` (and `found`, the boxes in P's charts) certified; false leaves
+// both as they were. Cold: ~2e-4 of random scenes; a third of the whole retry's time.
+template <bool refine, class T>
+P3P_COLD bool certify_with_wide_pencil(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                                       const Pencil<T>& P, Verified<T>& found, Certificate& cert) {
   if constexpr (std::is_same<T, double>::value) {
-    if (!found.discriminant_undecided || cert.status != Status::ok) return false;
+    if (cert.status != Status::ok) return false;
     const NormalizedInstance<double> N = normalized_instance(bearings, points);
     std::array<Vec3<ddouble>, 3> wb, wx;
     for (int i = 0; i < 3; ++i) {
@@ -643,12 +682,21 @@ P3P_COLD bool certify_by_wide_discriminant(const std::array<Vec3<T>, 3>& bearing
     Pencil<ddouble> W;
     fill_pencil<ddouble, false>(W, wb, wx);
     if (!pencil_in_range(wb, W)) return false;
-    if (discriminant_sign(pencil_cubic(W), ddouble(512) * certified_epsilon<ddouble>()) >= 0) return false;
-    cert.count = int(found[0].sign == 1) + int(found[1].sign == 1);
+    if (found.discriminant_undecided) {
+      if (discriminant_sign(pencil_cubic(W), ddouble(512) * certified_epsilon<ddouble>()) >= 0) return false;
+      cert.count = int(found[0].sign == 1) + int(found[1].sign == 1);
+      cert.reason = Critical::none;
+      return true;
+    }
+    Verified<double> wide_found;
+    const Certificate wide = certify_pencil<refine, double, true>(P, wide_found, &W);
+    if (!wide.certified()) return false;
+    found = wide_found;
+    cert.count = wide.count;
     cert.reason = Critical::none;
     return true;
   } else {
-    (void)bearings, (void)points, (void)found, (void)cert;
+    (void)bearings, (void)points, (void)P, (void)found, (void)cert;
     return false;
   }
 }
@@ -688,7 +736,7 @@ P3P_INLINE Certificate certify_body(const std::array<Vec3<T>, 3>& bearings, cons
   bool rescaled = false;
   Certificate cert = certify_with<false>(bearings, points, found, P, rescaled);
   if (cert.certified() || cert.status != Status::ok) return cert;
-  if (certify_by_wide_discriminant(bearings, points, found, cert)) return cert;
+  if (certify_with_wide_pencil<false>(bearings, points, P, found, cert)) return cert;
   return certify_in_double_double(bearings, points, cert);
 }
 
@@ -770,7 +818,7 @@ P3P_INLINE void certified_boxes_body(const std::array<Vec3<T>, 3>& bearings, con
                                      std::array<Pose<T>, 4>& cam_from_world, CertifiedBoxes<T>& C) {
   Verified<T> found;
   C.cert = certify_with<true>(bearings, points, found, C.P, C.rescaled);
-  if (!C.cert.certified()) certify_by_wide_discriminant(bearings, points, found, C.cert);
+  if (!C.cert.certified()) certify_with_wide_pencil<true>(bearings, points, C.P, found, C.cert);
   if (!C.cert.certified() || C.rescaled) return;
   const int n = poses_of_boxes(C.P, found, bearings, points, cam_from_world);
   if (n == C.cert.count) C.poses = n;

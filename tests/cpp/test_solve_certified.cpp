@@ -63,7 +63,7 @@ void proved_in_double_double() {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double cos_max = std::cos(M_PI / 3);
-  int found = 0, by_discriminant = 0;
+  int found = 0, by_discriminant = 0, by_residuals = 0;
   for (int it = 0; it < 200000 && found < 24; ++it) {
     const p3p::Mat3<double> R = p3p_test::random_rotation(rng);
     const V t{10 * u(rng) - 5, 10 * u(rng) - 5, 10 * u(rng) - 5};
@@ -83,14 +83,15 @@ void proved_in_double_double() {
     ++found;
     const p3p::Certificate c = p3p::certify(b, X);
     CHECK(c.certified(), "scene %d: not proved in double-double (%s)", it, p3p::describe(c.reason));
-    // Two boxes and the discriminant's sign missing: that sign in double-double gives the
-    // count of the whole proof in double-double.
-    p3p::Certificate by_sign = in_double;
-    if (p3p::detail::certify_by_wide_discriminant(b, X, boxes, by_sign)) {
-      ++by_discriminant;
+    // The proof with the pencil in double-double where double's rounding stood in the way
+    // (the discriminant's sign, or the boxes' residuals) gives the whole retry's count.
+    p3p::Certificate by_wide = in_double;
+    const bool sign_only = boxes.discriminant_undecided;
+    if (p3p::detail::certify_with_wide_pencil<false>(b, X, P, boxes, by_wide)) {
+      ++(sign_only ? by_discriminant : by_residuals);
       const p3p::Certificate whole = p3p::detail::certify_in_double_double(b, X, in_double);
-      CHECK(whole.certified() && whole.count == by_sign.count, "scene %d: %d by the discriminant, %d by the whole proof", it,
-            by_sign.count, whole.count);
+      CHECK(whole.certified() && whole.count == by_wide.count, "scene %d: %d with the wide pencil, %d by the whole proof",
+            it, by_wide.count, whole.count);
     }
     const int m = p3p::solve(b, X, poses);
     std::array<p3p::Pose<double>, 4> certified_poses, full;
@@ -113,10 +114,12 @@ void proved_in_double_double() {
       CHECK(best < 1e-9, "scene %d: pose %d is %g from the complete solver's", it, k, best);
     }
   }
-  CHECK(found >= 5 && by_discriminant >= 1, "only %d scenes critical in double (%d by the discriminant)", found,
-        by_discriminant);
-  std::printf("scenes critical in double, proved in double-double: %d (%d by the discriminant's sign alone)\n", found,
-              by_discriminant);
+  CHECK(found >= 5 && by_discriminant >= 1 && by_residuals >= 1,
+        "only %d scenes critical in double (%d by the discriminant, %d by the residuals)", found, by_discriminant,
+        by_residuals);
+  std::printf("scenes critical in double, proved in double-double: %d (%d by the discriminant's sign from the pencil in "
+              "double-double, %d by residuals from it)\n",
+              found, by_discriminant, by_residuals);
 }
 
 // The camera at world point A: the true pose has the depth of A equal to 0, a solution on
