@@ -533,8 +533,9 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   // pair tested, without a branch per pair).
   bool distinct = found.n < 2 || apart(found[0], found[1]);
   if (found.n == 4) {
-    distinct = distinct & apart(found[0], found[2]) & apart(found[0], found[3]) & apart(found[1], found[2]) &
-               apart(found[1], found[3]) & apart(found[2], found[3]);
+    // (as ints: & on bools is what is meant, and clang warns of it)
+    distinct = (int(distinct) & int(apart(found[0], found[2])) & int(apart(found[0], found[3])) &
+                int(apart(found[1], found[2])) & int(apart(found[1], found[3])) & int(apart(found[2], found[3]))) != 0;
   }
   if (!distinct) {
     cert.reason = Critical::near_double;
@@ -638,6 +639,15 @@ P3P_INLINE Certificate certify_with(const std::array<Vec3<T>, 3>& bearings, cons
   return certify_rescaled<for_poses>(bearings, points, found, P);
 }
 
+// The rows of N in double-double (exactly).
+inline void widened_exactly(const NormalizedInstance<double>& N, std::array<Vec3<ddouble>, 3>& bearings,
+                            std::array<Vec3<ddouble>, 3>& points) {
+  for (int i = 0; i < 3; ++i) {
+    bearings[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
+    points[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
+  }
+}
+
 // The proof of step 4 on the rescaled double instance N converted exactly to ddouble
 // (for_poses: the pencil's pose part and refined depths too, for the careful path's poses).
 struct WideCertificate {
@@ -649,10 +659,7 @@ struct WideCertificate {
 
 template <bool for_poses>
 void certify_widened(const NormalizedInstance<double>& N, WideCertificate& W) {
-  for (int i = 0; i < 3; ++i) {
-    W.bearings[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
-    W.points[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
-  }
+  widened_exactly(N, W.bearings, W.points);
   fill_pencil<ddouble, for_poses>(W.P, W.bearings, W.points);
   if (pencil_in_range(W.bearings, W.P)) W.cert = certify_pencil<for_poses>(W.P, W.found);
 }
@@ -673,12 +680,8 @@ P3P_COLD bool certify_with_wide_pencil(const std::array<Vec3<T>, 3>& bearings, c
                                        const Pencil<T>& P, Verified<T>& found, Certificate& cert) {
   if constexpr (std::is_same<T, double>::value) {
     if (cert.status != Status::ok) return false;
-    const NormalizedInstance<double> N = normalized_instance(bearings, points);
     std::array<Vec3<ddouble>, 3> wb, wx;
-    for (int i = 0; i < 3; ++i) {
-      wb[i] = {ddouble(N.bearings[i].x), ddouble(N.bearings[i].y), ddouble(N.bearings[i].z)};
-      wx[i] = {ddouble(N.points[i].x), ddouble(N.points[i].y), ddouble(N.points[i].z)};
-    }
+    widened_exactly(normalized_instance(bearings, points), wb, wx);
     Pencil<ddouble> W;
     fill_pencil<ddouble, false>(W, wb, wx);
     if (!pencil_in_range(wb, W)) return false;
