@@ -200,7 +200,8 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   // stands far above it (smaller depths are refused); beyond 1e8, every
   // instance goes to the complete solver, which checks the whole invariant.
   constexpr T far_coordinates = T(1e8);
-  if (!(max_abs3(points[0]) <= far_coordinates * sqrt(P.scale))) return -1;
+  const T unit = sqrt(P.scale);
+  if (!(max_abs3(points[0]) <= far_coordinates * unit)) return -1;
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
@@ -255,7 +256,7 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
       // Where that a-priori bound is too coarse (thin world triangles: it grows like
       // 1 / |n|^2), or a depth is near zero, the pose itself is checked against the whole
       // invariant, as the complete path checks its poses; the count does not depend on it.
-      if (!pose_from_depths(P, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
+      if (!pose_from_depths(P, unit, d.u, points[0], cam_from_world[n])) return -1;  // Inf or NaN
       if ((near_boundary || !(d.err + rounding_floor(d.size) <= rotation_residual)) &&
           !satisfies_pose_invariant(cam_from_world[n], bearings, points))
         return -1;

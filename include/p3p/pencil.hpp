@@ -344,10 +344,9 @@ P3P_INLINE bool solves_distance_equations(const Depths<T>& d) {
 // is not finite (t overflows for points near the largest float). |R| stays below
 // 1 / sin(smallest angle of the world triangle), so R itself is finite for finite input;
 // how far it is from a rotation follows from the residuals (residual_for_rotation).
+// `unit` = sqrt(P.scale), which the lean path has at hand (a square root per pose less).
 template <class T>
-P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec3<T>& X0, Pose<T>& pose) {
-  using std::sqrt;
-  const T unit = sqrt(P.scale);
+P3P_INLINE bool pose_from_depths(const Pencil<T>& P, T unit, const Vec3<T>& u, const Vec3<T>& X0, Pose<T>& pose) {
   const Vec3<T> c0 = (unit * u.x) * P.x[0];
   const Vec3<T> y01 = c0 - (unit * u.y) * P.x[1], y02 = c0 - (unit * u.z) * P.x[2];
   const Vec3<T> y3 = cross(y01, y02);
@@ -362,6 +361,11 @@ P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec
   // NaN and Inf propagate into the sum (R's entries are bounded when t is finite).
   const T s = pose.t.x + pose.t.y + pose.t.z;
   return s - s == T(0);
+}
+template <class T>
+P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec3<T>& X0, Pose<T>& pose) {
+  using std::sqrt;
+  return pose_from_depths(P, sqrt(P.scale), u, X0, pose);
 }
 
 // The largest distance residual (max |r|, scaled units) for which pose_from_depths' R is
