@@ -18,7 +18,7 @@ import numpy as np
 
 from report import main_branch_bench_arguments, publish, table
 
-from p3p import cassc
+from p3p.papers import cassc
 from p3p.exact.margin import stability_margin
 from p3p.exact.oracle import count_physical_solutions
 

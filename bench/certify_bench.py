@@ -34,7 +34,7 @@ from report import add_docs_argument, publish, table
 from solve_bench import cpp_speed, vectorised_scenes
 
 import p3p
-from p3p.experiments.zhou_wang_examples import EXAMPLES
+from p3p.papers.experiments.zhou_wang_examples import EXAMPLES
 from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene
 
 DELTAS = [0.0, 1e-12, 1e-9, 1e-6, 1e-3]

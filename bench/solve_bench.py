@@ -39,7 +39,7 @@ import numpy as np
 from report import add_docs_argument, publish, table
 
 import p3p
-from p3p.accuracy import Score, score_poses
+from p3p.scenes.scoring import Score, score_poses
 from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
 
 ROOT = Path(__file__).resolve().parents[1]

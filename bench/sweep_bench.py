@@ -5,7 +5,7 @@
 
 1. Raw rate: p3p.certify_batch on pre-drawn random 60° scenes (the same scenes the sweep
    draws: p3p._core.random_scenes), all cores.
-2. The local backend (p3p.sweep.run_sweep, chunks of 10^6): scenes drawn and certified in
+2. The local backend (p3p.scale.sweep.run_sweep, chunks of 10^6): scenes drawn and certified in
    C++, critical samples decided exactly, aggregated; its rate and its ratio to the raw rate.
 3. Dask LocalCluster with 1 and 2 worker processes (one thread each, started once; the
    start time is reported apart) at chunk sizes 10^4, 10^5 and 10^6: samples per second,
@@ -24,7 +24,7 @@ import time
 from report import add_docs_argument, publish, table
 
 import p3p
-from p3p.sweep import SweepSpec, run_sweep
+from p3p.scale.sweep import SweepSpec, run_sweep
 
 
 def main() -> None:

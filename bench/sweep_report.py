@@ -3,7 +3,7 @@
     python bench/sweep_report.py --write-docs      # 10^8 samples at 60° and 120° (~2 min on 2 cores)
     python bench/sweep_report.py --n 1000000 --family-n 10000 --fov-n 100000
 
-1. Random scenes (p3p.sweep: bearings uniform on the cap, depths uniform in [1, 10]) at 60°
+1. Random scenes (p3p.scale.sweep: bearings uniform on the cap, depths uniform in [1, 10]) at 60°
    and 120° field of view, --n samples each: the share of each count with its 95% Wilson
    interval, and the share the float certificate left critical (decided exactly).
 2. Every degenerate layout of p3p.scenes at δ = 1e-6, --family-n samples each.
@@ -21,7 +21,7 @@ from report import add_docs_argument, publish, table
 
 from p3p.plots import plot_count_distribution
 from p3p.scenes import DEGENERATE_LAYOUTS
-from p3p.sweep import SweepSpec, run_sweep
+from p3p.scale.sweep import SweepSpec, run_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -62,7 +62,7 @@ def main() -> None:
     plot = plot_count_distribution(results, ROOT / "docs" / "sweep_fov.png")
     fov_rows = [[f"{r.spec.fov:.0f}°", *(f"{r.share(k)[0]:.4f}" for k in range(5))] for r in results]
     body = [
-        "Every sample classified by `p3p.certify_batch` with the exact fallback (`p3p.sweep`): no count is "
+        "Every sample classified by `p3p.certify_batch` with the exact fallback (`p3p.scale.sweep`): no count is "
         "guessed. Cells: share [95% Wilson interval].",
         "",
         table(head, rows),

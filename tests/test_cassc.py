@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from p3p.scenes import random_scene
-from p3p import cassc
+from p3p.papers import cassc
 from p3p.exact import count_physical_solutions
 from p3p.exact.system import Params
-from p3p.experiments import cassc as experiment
-from p3p.experiments import stability_margin
+from p3p.papers.experiments import cassc as experiment
+from p3p.papers.experiments import stability_margin
 
 
 @pytest.mark.parametrize("mode", cassc.STABILITY)

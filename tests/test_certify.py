@@ -1,4 +1,4 @@
-"""Certified counts (p3p.certify, certify_batch, solve(certify=True)) against the exact oracle."""
+"""Certified counts (p3p.certify, certify_batch, solve_certified) against the exact oracle."""
 
 from __future__ import annotations
 
@@ -66,7 +66,7 @@ def test_batch_rows_equal_single_calls_and_fallback_fills_critical_rows():
     for i in range(len(B)):
         c = p3p.certify(B[i], X[i])
         assert out.counts[i] == (-1 if c.critical else c.count)
-        assert p3p.Critical(out.reasons[i]).label == c.reason
+        assert out.certificate(i) == c and p3p.Critical(out.reasons[i]) is c.reason
     assert (out.counts[-3:] < 0).all()
     full = p3p.certify_batch(B, X, exact_fallback=True)
     assert (full.exact == (out.counts < 0)).all()
@@ -96,11 +96,12 @@ def test_invalid_input_raises_like_solve():
         p3p.certify(X[:2], X[:2])
 
 
-def test_solve_with_certify_returns_poses_and_certificate():
+def test_solve_certified_returns_poses_and_certificate():
     X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])
-    res = p3p.solve(X, X, certify=True)
+    res = p3p.solve_certified(X, X)
     assert isinstance(res, p3p.CertifiedSolve)
-    assert res.certificate == p3p.Certificate(2, False, "certified", False)
+    assert res.certificate == p3p.Certificate(2, False, p3p.Critical.NONE, False, p3p.Status.OK)
+    assert res.certificate.label == "certified" and res.certificate.reason.label == "certified"
     assert len(res.poses) == 2 and not any(P.boundary or P.near_double for P in res.poses)
     plain = p3p.solve(X, X)
     assert all(not P.boundary and not P.near_double for P in plain)
@@ -115,10 +116,12 @@ def test_an_exact_double_root_is_critical_and_flagged():
     X = np.array([[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]])
     b = _bearings_from(X, np.array([3.0, -4, 7]))
     c = p3p.certify(b, X)
-    assert c.critical and c.reason == "near_double"
-    res = p3p.solve(b, X, certify=True)
+    assert c.critical and c.reason is p3p.Critical.NEAR_DOUBLE and c.label == "near_double"
+    res = p3p.solve_certified(b, X)
     assert any(P.near_double for P in res.poses)
-    assert p3p.certify(b, X, exact_fallback=True) == p3p.Certificate(_exact(b, X), False, "exact", True)
+    decided = p3p.certify(b, X, exact_fallback=True)
+    assert decided == p3p.Certificate(_exact(b, X), False, p3p.Critical.NEAR_DOUBLE, True, p3p.Status.OK)
+    assert decided.label == "exact"
 
 
 @pytest.mark.parametrize("row, reason", [(0, "depth_near_zero"), (2, "near_infinity")])
@@ -129,7 +132,7 @@ def test_a_camera_at_a_world_point_is_critical(row, reason):
     b = _bearings_from(X, X[row])
     b[row] = [5.0, -2, 100]
     c = p3p.certify(b, X)
-    assert c.critical and c.reason == reason
+    assert c.critical and c.reason.label == reason
     assert p3p.certify(b, X, exact_fallback=True).count == _exact(b, X)
     # Either side of the boundary, the camera moved by a few rounding steps along the
     # bearing: certified counts are exact, the rest critical for that reason.
@@ -138,7 +141,7 @@ def test_a_camera_at_a_world_point_is_critical(row, reason):
         bb = _bearings_from(X, centre)
         bb[row] = b[row]
         cc = p3p.certify(bb, X)
-        assert cc.reason in ("certified", reason, "near_double")
+        assert cc.label in ("certified", reason, "near_double")
         if not cc.critical:
             assert cc.count == _exact(bb, X)
 

@@ -125,10 +125,9 @@ def test_solve_reads_json_csv_and_npz_alike(tmp_path, capsys):
 
 
 def test_map_json_equals_the_oracle(tmp_path, capsys):
-    out = tmp_path / "m.json"
     args = ["map", "--x", "a", "1/3", "3", "--y", "p", "-1", "3/2", "--fix", "b=2", "q=1/2", "r=-1/3", "--res", "5", "--jobs", "1"]
-    assert main(args + ["--json", str(out)]) == 0
-    grid = json.loads(out.read_text())
+    assert main(args + ["--json"]) == 0
+    grid = json.loads(capsys.readouterr().out)
     for j, p in enumerate(grid["y_values"]):
         for i, a in enumerate(grid["x_values"]):
             truth = p3p.count_physical_solutions({"a": a, "b": 2, "p": p, "q": "1/2", "r": "-1/3"}).count
@@ -169,6 +168,30 @@ def test_solve_certify_reports_certificates_and_flags(tmp_path, capsys):
         np.array([[2.0, 4, -7], [-3, 9, -7], [-6, 8, -7]]), np.array([[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]]))
     assert main(["solve", str(path), "--certify"]) == 0
     assert "critical (near_double)" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as usage:  # the fallback decides certificates: it needs --certify
+        main(["solve", str(path), "--exact-fallback"])
+    assert usage.value.code == 2 and "--certify" in capsys.readouterr().err
+
+
+def test_solve_certify_flags_belong_to_their_poses(tmp_path, capsys):
+    # Each pose's flags come with it from one solve_certified call: the records' poses are
+    # solve_certified's, in its order, with its flags.
+    path = _certify_problems(tmp_path)
+    assert main(["solve", str(path), "--certify", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    X, Xd = [[0.0, 0, 4], [1, 0, 5], [0, 1, 6]], [[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]]
+    bd = [[p[0] - 3, p[1] + 4, p[2] - 7] for p in Xd]
+    for row, (b, x) in zip(rows, [(X, X), (bd, Xd)]):
+        poses, cert = p3p.solve_certified(b, x)
+        assert row["count"] == len(poses) and row["certified_count"] == cert.count
+        for rec, P in zip(row["poses"], poses):
+            assert np.allclose(rec["R"], P.R, atol=0) and np.allclose(rec["t"], P.t, atol=0)
+            assert (rec["boundary"], rec["near_double"]) == (P.boundary, P.near_double)
+
+
+def test_reproduce_refuses_an_unknown_claim_prefix(tmp_path, capsys):
+    assert main(["reproduce", "--quick", "--out", str(tmp_path), "--only", "bogus"]) == 2
+    assert "no claim id starts with 'bogus'" in capsys.readouterr().err
 
 
 def test_classify_instances_prints_the_certificate(tmp_path, capsys):
@@ -178,7 +201,8 @@ def test_classify_instances_prints_the_certificate(tmp_path, capsys):
     assert "critical: near double" in out[1]
     assert main(["classify", "--file", str(_certify_problems(tmp_path)), "--json"]) == 0
     first, second = json.loads(capsys.readouterr().out)[:2]
-    assert first == {"instance": 0, "certified_count": 2, "critical": False, "reason": "certified", "exact_count": 2}
+    assert first == {"instance": 0, "status": "ok", "certified_count": 2, "critical": False, "reason": "certified",
+                     "exact_count": 2}
     assert second["critical"] and second["reason"] == "near_double" and second["certified_count"] is None
     with pytest.raises(SystemExit) as usage:
         main(["classify", "1", "2"])

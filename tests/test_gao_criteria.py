@@ -1,6 +1,6 @@
 """Gao et al.'s printed criteria (Theorems 3–6, (13)) and our corrections, checked against the oracle.
 
-Every verdict other than ``correct`` that ``python -m p3p.experiments gao-criteria`` reports
+Every verdict other than ``correct`` that ``python -m p3p.papers gao-criteria`` reports
 at its default size (docs/errata.md) is pinned here by its rational counterexample and
 re-judged exactly: ``wrong`` — the statement holds there and the count differs;
 ``incomplete`` — the count is the stated one and no statement of its group holds. A smaller
@@ -15,9 +15,9 @@ import pytest
 from flint import fmpq
 
 from p3p.exact import gao
-from p3p.exact.gao_criteria import gao_b1, printed_criteria
+from p3p.papers.gao_printed_criteria import gao_b1, printed_criteria
 from p3p.exact.system import Params
-from p3p.experiments import gao_criteria
+from p3p.papers.experiments import gao_criteria
 
 B24 = ('7/6', '531900/11146037', '-9193/17712', '66334897/33438111', '1/3')
 B36 = ('35/12', '6572115/2231963', '-4327/5760', '1475619/8927852', '-3/2')
@@ -122,7 +122,7 @@ def test_the_derived_b1_gives_y_on_the_main_component():
 
 
 def test_command_line(capsys):
-    from p3p.experiments.__main__ import main
+    from p3p.papers.experiments.__main__ import main
 
     assert main(["gao-criteria", "--n", "30", "--only", "gao2003.thm3"]) == 0
     out = capsys.readouterr().out

@@ -8,8 +8,8 @@ from fractions import Fraction as F
 
 import pytest
 
-from p3p import geometric
-from p3p.experiments import geometric as experiment
+from p3p.papers import gao_geometric as geometric
+from p3p.papers.experiments import geometric as experiment
 
 
 def _angle_at(X, P, Q) -> float:

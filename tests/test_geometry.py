@@ -174,7 +174,7 @@ def test_params_batch_binding_checks_shapes():
 
 
 def test_lemma_8_counterexample_and_the_exact_angle_comparisons():
-    from p3p import geometric
+    from p3p.papers import gao_geometric as geometric
 
     pt = ("4/13", "5/13", "81/50", "-3/25", "-71/100")  # docs/errata.md, Section 5
     assert geometric.lemma_8_holds(pt) == ["A"] and geometric.real_camera_angles(pt)

@@ -14,7 +14,7 @@ from p3p.scenes import random_scene
 from p3p.exact import cgs, count_physical_solutions
 from p3p.exact.margin import stability_margin
 from p3p.exact.system import Params
-from p3p.experiments import stability_margin as experiment
+from p3p.papers.experiments import stability_margin as experiment
 
 
 def test_perturbations_inside_the_margin_keep_the_count():

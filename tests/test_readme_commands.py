@@ -35,7 +35,7 @@ def test_readme_command(command, tmp_path, monkeypatch, capsys):
     if argv[0] == "p3p":
         assert main(argv[1:]) == 0, capsys.readouterr().err
         return
-    if argv[:3] == ["python", "-m", "p3p.experiments"]:
+    if argv[:3] == ["python", "-m", "p3p.papers"]:
         run = subprocess.run([sys.executable, *argv[1:], "--n", "100"], capture_output=True, text=True, cwd=tmp_path)
         assert run.returncode == 0 and ("gao2003." in run.stdout or "p3p.margin." in run.stdout), run.stderr
         return

@@ -132,10 +132,13 @@ def test_a_camera_on_the_circumcircle_has_infinitely_many_poses(seed):
     plane = plane[:, axes] + shift  # any coordinate plane, the circle's centre at shift
     camera, X = plane[0], plane[1:]
     B = (X - camera) * 2.0 ** rng.integers(-20, 20)
-    with pytest.raises(ValueError, match="infinitely many"):
+    with pytest.raises(p3p.InfiniteSolutions, match="infinitely many"):
         p3p.exact_pose_count(B, X)
-    with pytest.raises(ValueError, match="infinitely many poses"):
+    with pytest.raises(p3p.InfiniteSolutions, match="infinitely many poses"):
         p3p.solve(B, X)
+    with pytest.raises(p3p.InfiniteSolutions):
+        p3p.solve_certified(B, X)
+    assert p3p.certify(B, X).status == p3p.Status.INFINITE_SOLUTIONS and p3p.certify(B, X).count is None
     out = p3p.solve_batch(np.stack([B, X_DOC]), np.stack([X, X_DOC + [0, 0, 1]]))
     assert out.status[0] == p3p.Status.INFINITE_SOLUTIONS and out.counts[0] == 0
     assert out.status[1] != p3p.Status.INFINITE_SOLUTIONS

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import p3p
-from p3p.accuracy import Score, poses_match, score_poses
+from p3p.scenes.scoring import Score, poses_match, score_poses
 from p3p.scenes import DEGENERATE_LAYOUTS, degenerate_scene, random_scene
 
 DELTAS = [0.0, 1e-12, 1e-9, 1e-6, 1e-3]
@@ -307,7 +307,7 @@ def test_camera_on_the_circumcircle_is_reported_not_solved():
     # Infinitely many poses (inscribed angles): said so, as the exact side says it.
     X = np.array([[5.0, 0, 0], [0, 5, 0], [-3, -4, 0]])
     b = X - np.array([4.0, -3, 0])
-    with pytest.raises(ValueError, match="infinitely many"):
+    with pytest.raises(p3p.InfiniteSolutions, match="infinitely many"):
         p3p.exact_poses(b, X)
-    with pytest.raises(ValueError, match="infinitely many poses"):
+    with pytest.raises(p3p.InfiniteSolutions, match="infinitely many poses"):
         p3p.solve(b, X)

@@ -1,4 +1,4 @@
-"""Sweeps (p3p.sweep): certified aggregates, equal on every backend, resumable, and
+"""Sweeps (p3p.scale.sweep): certified aggregates, equal on every backend, resumable, and
 unchanged when a Dask worker dies mid-sweep."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import p3p
-from p3p.sweep import SweepSpec, run_sweep, sweep_chunk, wilson_interval
+from p3p.scale.sweep import SweepSpec, run_sweep, sweep_chunk, wilson_interval
 
 distributed = pytest.importorskip("dask.distributed")
 
@@ -106,8 +106,8 @@ def test_the_sweep_command(capsys, tmp_path):
 
 
 def test_a_grid_sweep_on_dask_is_the_count_map(tmp_path):
-    from p3p.countmap import FIG2_SLICE, Slice, count_map
-    from p3p.sweep import run_grid_sweep
+    from p3p.scale.countmap import FIG2_SLICE, Slice, count_map
+    from p3p.scale.sweep import run_grid_sweep
 
     s = Slice.parse(FIG2_SLICE.x, FIG2_SLICE.x_range, FIG2_SLICE.y, FIG2_SLICE.y_range, FIG2_SLICE.fixed, FIG2_SLICE.tied, 12)
     reference = count_map(s, jobs=1)

@@ -1,6 +1,7 @@
 #!/bin/sh
 # ./add_batch.sh SCRATCH — add p3p::solve_batch (widest lanes and 4 lanes) to a scratch copy
-# of the peer harness laid out by ../shared/peer-bench/setup.sh, then rebuild it there:
+# of the peer harness (the side-by-side C++ timing of p3p::solve against PoseLib, Lambda Twist
+# and Ding's solver, kept outside the repository with the peers' sources), then rebuild it there:
 #   cd SCRATCH && P3P_ROOT=<p3p checkout> ./build.sh build_o3 && ./build_o3/bench time 100000 10
 # The two entries print as "project_batch (widest lanes)" and "project_batch (4 lanes)".
 set -e

@@ -1,4 +1,4 @@
-// p3p::solve_batch as two more entries of the peer harness (../shared/peer-bench): the whole
+// p3p::solve_batch as two more entries of the peer harness (bench/peer/add_batch.sh): the whole
 // range [b, e) in one call, the lane width chosen at run time (8 with AVX-512F) or forced to 4
 // (AVX2). Laid into the harness's scratch dir by add_batch.sh; the timed loop is the harness's.
 #include <p3p/p3p.hpp>

@@ -1,19 +1,32 @@
 """p3p: complete Perspective-Three-Point solving that knows how many solutions there are.
 
+This package is the float API (solve, certify, absolute pose, cameras, Pose) on the compiled
+core ``p3p._core``; ``p3p.exact`` the exact side (rationals only, never the core);
+``p3p.derive`` the re-derivation of its tables; ``p3p.papers`` the two papers reproduced;
+``p3p.scale`` sweeps and count maps; ``p3p.io`` problem files; ``p3p.scenes`` synthetic
+scenes and scoring; ``p3p.plots`` figures; ``p3p.cli`` the ``p3p`` command.
+
 Conventions: rows 0, 1, 2 of every (3,3) input are A, B, C; a pose is
 ``cam_from_world`` (``lambda_i * x_i = R @ X_i + t``, ``lambda_i > 0``); quaternions
 are w-first; a, b, p, q, r are the parameters of Gao et al. 2003 and Zhou & Wang 2016.
 """
 
-from p3p.exact import OracleResult, Params, PhysicalSolution, count_physical_solutions
-from p3p.certify import BatchCertificate, Certificate, CertifiedSolve, Critical, certify, certify_batch, solve_certified
+from p3p.exact import (
+    Classification,
+    InfiniteSolutions,
+    OracleResult,
+    Params,
+    PhysicalSolution,
+    classify,
+    count_physical_solutions,
+)
 from p3p.solver import BatchSolution, Status, empty_batch_solution, solve, solve_batch, solve_batch_chunks, solve_pixels
-from p3p.classify import Classification, classify
+from p3p.certify import BatchCertificate, Certificate, CertifiedSolve, Critical, certify, certify_batch, solve_certified
 from p3p.absolute_pose import AbsolutePose, estimate_absolute_pose, refine_pose
+from p3p.camera import bearings_from_pixels
 from p3p.geometry import (
     FloatParams,
     Pose,
-    bearings_from_pixels,
     exact_params_from_correspondences,
     exact_pose_count,
     exact_poses,
@@ -22,16 +35,6 @@ from p3p.geometry import (
 )
 
 __version__ = "0.1.0"
-
-
-def __getattr__(name):
-    """``p3p.cassc`` (CASSC and the stability margin) loads on first use: it reads the
-    decomposition's tables, which a solver-only user never needs."""
-    if name == "cassc":
-        import importlib
-
-        return importlib.import_module("p3p.cassc")
-    raise AttributeError(f"module 'p3p' has no attribute {name!r}")
 
 
 __all__ = [
@@ -47,6 +50,7 @@ __all__ = [
     "Classification",
     "classify",
     "FloatParams",
+    "InfiniteSolutions",
     "OracleResult",
     "Params",
     "PhysicalSolution",

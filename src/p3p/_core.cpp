@@ -277,7 +277,14 @@ nb::object pose_object(const p3p::Pose<double>& pose, bool tangent, bool boundar
   return out;
 }
 
+// An instance with infinitely many solutions: raised in Python as p3p.InfiniteSolutions (a
+// ValueError), the one exception every entry point raises for such an instance.
+struct InfiniteSolutionsError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 void check_instance_status(p3p::Status st, const std::array<p3p::Vec3<double>, 3>& b, const std::array<p3p::Vec3<double>, 3>& X) {
+  if (st == p3p::Status::infinite_solutions) throw InfiniteSolutionsError(status_message(st, b, X));
   if (st != p3p::Status::ok && st != p3p::Status::no_solution && st != p3p::Status::unresolved)
     throw std::invalid_argument(status_message(st, b, X));
 }
@@ -297,6 +304,28 @@ nb::list solve_one(Mat33 bearings, Mat33 points) {
   return out;
 }
 
+// The enumerators' names, for the Python enums (p3p.Status, p3p.Critical): C++ has no
+// reflection, so they are spelled here once, beside the binding; a static_assert ties each
+// list's length to the enum's (status_count, critical_count).
+nb::dict status_codes() {
+  static const char* const names[] = {"OK", "NO_SOLUTION", "NON_FINITE_BEARING", "ZERO_BEARING", "NON_FINITE_POINT",
+                                      "COINCIDENT_POINTS", "COLLINEAR_POINTS", "PARALLEL_BEARINGS", "NOT_REPRESENTABLE",
+                                      "UNRESOLVED", "INFINITE_SOLUTIONS"};
+  static_assert(sizeof(names) / sizeof(names[0]) == p3p::status_count, "a name for every p3p::Status");
+  nb::dict out;
+  for (int k = 0; k < p3p::status_count; ++k) out[names[k]] = k;
+  return out;
+}
+
+nb::dict critical_codes() {
+  static const char* const names[] = {"NONE", "NEAR_DOUBLE", "DEPTH_NEAR_ZERO", "NEAR_INFINITY", "NEAR_CIRCUMCIRCLE",
+                                      "UNVERIFIED", "INVALID_INPUT"};
+  static_assert(sizeof(names) / sizeof(names[0]) == p3p::critical_count, "a name for every p3p::Critical");
+  nb::dict out;
+  for (int k = 0; k < p3p::critical_count; ++k) out[names[k]] = k;
+  return out;
+}
+
 // (count, reason, status) of p3p::certify for one instance (no exception: the caller
 // turns an invalid status into its message with instance_problem).
 nb::tuple certify_one(Mat33 bearings, Mat33 points) {
@@ -309,7 +338,9 @@ std::string instance_problem(Mat33 bearings, Mat33 points, int status) {
   return status_message(static_cast<p3p::Status>(status), rows_of(bearings), rows_of(points));
 }
 
-// (poses with flags, count, reason) of p3p::solve_certified; ValueError for invalid input.
+// (poses with flags, count, reason, status) of p3p::solve_certified; ValueError for invalid
+// input (an infinite solution set is not: its status says so, and Python raises
+// p3p.InfiniteSolutions).
 nb::tuple solve_certified_one(Mat33 bearings, Mat33 points) {
   if (!pose_factory.pose_type) throw std::runtime_error("p3p._core.set_pose_type was not called");
   const auto b = rows_of(bearings);
@@ -318,11 +349,13 @@ nb::tuple solve_certified_one(Mat33 bearings, Mat33 points) {
   std::array<p3p::PoseFlags, 4> flags;
   std::array<bool, 4> tangent{};
   const p3p::CertifiedSolutions s = p3p::solve_certified(b, X, poses, &flags, &tangent);
-  if (s.certificate.status == p3p::Status::infinite_solutions) throw std::invalid_argument(p3p::describe(s.certificate.status));
-  check_instance_status(s.status, b, X);
   nb::list out;
+  if (s.certificate.status == p3p::Status::infinite_solutions)
+    return nb::make_tuple(out, -1, static_cast<int>(s.certificate.reason), static_cast<int>(s.certificate.status));
+  check_instance_status(s.status, b, X);
   for (int k = 0; k < s.count; ++k) out.append(pose_object(poses[k], tangent[k], flags[k].boundary, flags[k].near_double));
-  return nb::make_tuple(out, s.certificate.count, static_cast<int>(s.certificate.reason));
+  return nb::make_tuple(out, s.certificate.count, static_cast<int>(s.certificate.reason),
+                        static_cast<int>(s.certificate.status));
 }
 
 // Certificates of N instances: counts (N,) int8 (-1 critical), reasons (N,) uint8
@@ -360,6 +393,14 @@ void bind_sweep(nb::module_& m);   // _sweep.cpp
 
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of p3p (header-only C++17 library bound with nanobind).";
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const InfiniteSolutionsError& e) {
+      nb::object cls = nb::module_::import_("p3p.exact.system").attr("InfiniteSolutions");
+      PyErr_SetString(cls.ptr(), e.what());
+    }
+  });
   m.def("params_batch", &params_batch, nb::arg("bearings"), nb::arg("points"),
         "P3P parameters of N instances.\n\n"
         "bearings, points: C-contiguous float64 arrays of shape (N,3,3), rows A, B, C.\n"
@@ -388,6 +429,7 @@ NB_MODULE(_core, m) {
   nb::list names;
   for (int k = 0; k < p3p::status_count; ++k) names.append(p3p::describe(static_cast<p3p::Status>(k)));
   m.attr("STATUS_DESCRIPTIONS") = names;
+  m.def("status_codes", &status_codes, "The codes of p3p::Status by name (UPPER_CASE): p3p.Status is built from them.");
   m.def("batch_lanes_available", &p3p::batch_lanes_available,
         "The SIMD lanes solve_batch runs double rows in on this machine: 8 (AVX-512F), 4 (AVX2) or 1.");
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
@@ -405,7 +447,7 @@ NB_MODULE(_core, m) {
         "The message for an instance whose p3p::Status code is not ok.");
   m.def("solve_certified_one", &solve_certified_one, nb::arg("bearings"), nb::arg("points"),
         "p3p::solve_certified of one instance: (list of Pose with flags, count or -1,\n"
-        "p3p::Critical code). Raises ValueError for invalid input.");
+        "p3p::Critical code, p3p::Status code). Raises ValueError for invalid input.");
   const char* certify_doc =
       "Certificates of N instances (p3p::certify): (counts (N,) int8, -1 where critical,\n"
       "reasons (N,) uint8 p3p::Critical codes, status (N,) uint8 p3p::Status codes).";
@@ -414,6 +456,7 @@ NB_MODULE(_core, m) {
   nb::list reasons;
   for (int k = 0; k < p3p::critical_count; ++k) reasons.append(p3p::describe(static_cast<p3p::Critical>(k)));
   m.attr("CRITICAL_DESCRIPTIONS") = reasons;
+  m.def("critical_codes", &critical_codes, "The codes of p3p::Critical by name (UPPER_CASE): p3p.Critical is built from them.");
   bind_ransac(m);
   bind_sweep(m);
 }

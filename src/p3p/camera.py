@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["intrinsics", "undistorted_normalized", "pixel_rows"]
+__all__ = ["bearings_from_pixels", "intrinsics", "undistorted_normalized", "pixel_rows"]
 
 
 def intrinsics(K: Any) -> tuple[float, float, float, float]:
@@ -82,3 +82,37 @@ def pixel_rows(a: Any) -> np.ndarray:
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"pixels must have shape (N, 2) or (N, 1, 2), got {np.shape(a)}")
     return arr
+
+
+def _camera_matrix(K: Any) -> np.ndarray:
+    """K as a finite (3, 3) float array (any invertible matrix when there is no distortion)."""
+    try:
+        Km = np.asarray(K, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("K must be a numeric (3, 3) camera matrix") from None
+    if Km.shape != (3, 3):
+        raise ValueError(f"K must have shape (3, 3), got {Km.shape}")
+    if not np.all(np.isfinite(Km)):
+        raise ValueError("K contains NaN or inf")
+    return Km
+
+
+def bearings_from_pixels(pixels: Any, K: Any, dist: Any = None) -> np.ndarray:
+    """Unit bearings of pixels (N,2), or OpenCV's (N,1,2): ``K^-1 [u, v, 1]`` normalised for
+    intrinsics K (3,3); with ``dist`` (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]]) the pixels are
+    undistorted first (K then a pinhole matrix without skew). ValueError
+    for NaN/inf pixels, a singular K, or a pixel the distortion model cannot invert."""
+    px = pixel_rows(pixels)
+    if dist is not None:
+        uv, ok = undistorted_normalized(px, K, dist)
+        if not ok.all():
+            raise ValueError(f"pixel row {int(np.flatnonzero(~ok)[0])} is not finite or cannot be undistorted")
+        rays = np.column_stack([uv, np.ones(len(uv))])
+        return rays / np.linalg.norm(rays, axis=1, keepdims=True)
+    Km = _camera_matrix(K)
+    if not np.all(np.isfinite(px)):
+        raise ValueError("pixels contain NaN or inf")
+    if abs(np.linalg.det(Km)) < 1e-300:
+        raise ValueError("K is singular")
+    rays = np.linalg.solve(Km, np.column_stack([px, np.ones(len(px))]).T).T
+    return rays / np.linalg.norm(rays, axis=1, keepdims=True)

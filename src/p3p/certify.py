@@ -9,7 +9,7 @@ same float data, so the count is then always the truth.
 >>> import numpy as np, p3p
 >>> X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])
 >>> p3p.certify(X, X)
-Certificate(count=2, critical=False, reason='certified', exact=False)
+Certificate(count=2, critical=False, reason=Critical.NONE, exact=False, status=Status.OK)
 """
 
 from __future__ import annotations
@@ -22,50 +22,53 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from p3p import _core
-from p3p.geometry import Pose
-from p3p.solver import instance_arrays
+from p3p.exact import InfiniteSolutions
+from p3p.geometry import Pose, batch_arguments, exact_pose_count, instance_arrays
+from p3p.solver import Status
 
 __all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "certify", "certify_batch", "solve_certified"]
 
 
-class Critical(enum.IntEnum):
-    """Why a count could not be certified in floating point (codes of ``p3p::Critical``)."""
-
-    NONE = 0  #: certified
-    NEAR_DOUBLE = 1  #: two solutions within rounding of each other (a near-double root)
-    DEPTH_NEAR_ZERO = 2  #: a solution whose depth of A or B is within rounding of 0
-    NEAR_INFINITY = 3  #: a solution whose depth of C is within rounding of 0 (x, y -> inf)
-    NEAR_CIRCUMCIRCLE = 4  #: within rounding of an infinite solution set
-    UNVERIFIED = 5  #: the fast construction did not find every solution
-    INVALID_INPUT = 6  #: not a P3P instance (the batch's status says why)
-
-    @property
-    def label(self) -> str:
-        """The short name used in :class:`Certificate` (``'near_double'``, ...)."""
-        return "certified" if self is Critical.NONE else self.name.lower()
-
-    @property
-    def description(self) -> str:
-        return _core.CRITICAL_DESCRIPTIONS[self.value]
+Critical = enum.IntEnum("Critical", _core.critical_codes(), module=__name__)
+Critical.__doc__ = """Why a count could not be certified in floating point: the codes and names of
+``p3p::Critical`` (include/p3p/certify.hpp), as in :class:`Certificate` and
+:class:`BatchCertificate`. ``NONE``: certified."""
+Critical.label = property(lambda self: "certified" if self is Critical.NONE else self.name.lower(),
+                          doc="The short name: 'certified', 'near_double', 'depth_near_zero', ...")
+Critical.description = property(lambda self: _core.CRITICAL_DESCRIPTIONS[self.value],
+                                doc="One line on what the code means.")
+Critical.__repr__ = lambda self: f"Critical.{self.name}"
 
 
 class Certificate(NamedTuple):
     """The number of physical solutions of an instance's exact value, or why it is unknown.
 
-    ``count`` is an int when certified (``critical`` False) or decided exactly (``exact``
-    True), else None. ``reason`` is ``'certified'``, ``'exact'`` or a :class:`Critical`
-    label; ``'infinite_solutions'`` with ``count`` None when the exact oracle finds
-    infinitely many.
+    ``count``: an int when certified in floating point or decided by the exact oracle
+    (``exact`` True), else None (``critical`` True). ``reason``: the :class:`Critical` code of
+    the float proof (``Critical.NONE`` when it certified; when ``exact``, why the oracle had
+    to decide). ``status``: the :class:`p3p.Status` of the input, ``INFINITE_SOLUTIONS`` (with
+    ``count`` None) for a camera on the circumcircle of the points. The same fields as a row of
+    :class:`BatchCertificate` (:meth:`BatchCertificate.certificate`).
     """
 
     count: int | None
     critical: bool
-    reason: str
+    reason: Critical
     exact: bool
+    status: Status = Status.OK
+
+    @property
+    def label(self) -> str:
+        """'certified', 'exact', 'infinite_solutions' or the critical reason's label."""
+        if self.status == Status.INFINITE_SOLUTIONS:
+            return "infinite_solutions"
+        if self.exact:
+            return "exact"
+        return self.reason.label
 
 
 class CertifiedSolve(NamedTuple):
-    """``p3p.solve(..., certify=True)``: the poses (with their flags) and the certificate."""
+    """:func:`solve_certified`: the poses (with their flags) and the certificate."""
 
     poses: list[Pose]
     certificate: Certificate
@@ -74,11 +77,11 @@ class CertifiedSolve(NamedTuple):
 class BatchCertificate(NamedTuple):
     """Certificates of N instances.
 
-    ``counts`` (N,) int8: the count, -1 where critical (or invalid); ``reasons`` (N,) uint8
-    :class:`Critical` codes; ``status`` (N,) uint8 :class:`p3p.Status` codes of the input;
+    ``counts`` (N,) int8: the count, -1 where critical, invalid or infinite; ``reasons`` (N,)
+    uint8 :class:`Critical` codes; ``status`` (N,) uint8 :class:`p3p.Status` codes of the input;
     ``exact`` (N,) bool: the count was decided by the exact oracle (``exact_fallback``).
     With the fallback, a row is -1 only for invalid input or an infinite solution set
-    (``status`` then says which).
+    (``status`` then says which). :meth:`certificate` gives row i as a :class:`Certificate`.
     """
 
     counts: np.ndarray
@@ -86,68 +89,68 @@ class BatchCertificate(NamedTuple):
     status: np.ndarray
     exact: np.ndarray
 
+    def certificate(self, i: int) -> Certificate:
+        """Row ``i`` as a :class:`Certificate`, with its codes named."""
+        n = int(self.counts[i])
+        return Certificate(None if n < 0 else n, n < 0, Critical(int(self.reasons[i])), bool(self.exact[i]),
+                           Status(int(self.status[i])))
 
-def _exact_count(b: np.ndarray, X: np.ndarray) -> int | None:
-    """The exact oracle on the float data (None: infinitely many solutions)."""
-    from p3p.geometry import exact_pose_count
 
+def _exact_certificate(b: np.ndarray, X: np.ndarray, reason: Critical) -> Certificate:
+    """The exact oracle's count of the float data, for a row the float proof left critical."""
     try:
-        return exact_pose_count(b, X)
-    except ValueError:
-        return None
+        return Certificate(exact_pose_count(b, X), False, reason, True)
+    except InfiniteSolutions:
+        return Certificate(None, True, reason, True, Status.INFINITE_SOLUTIONS)
 
 
-def _exact_certificate(b: np.ndarray, X: np.ndarray) -> Certificate:
-    n = _exact_count(b, X)
-    if n is None:
-        return Certificate(None, True, "infinite_solutions", True)
-    return Certificate(n, False, "exact", True)
+def _certificate(count: int, reason: int, status: int, b, X, exact_fallback: bool) -> Certificate:
+    if status == Status.INFINITE_SOLUTIONS:
+        return Certificate(None, True, Critical(reason), False, Status.INFINITE_SOLUTIONS)
+    if count >= 0:
+        return Certificate(count, False, Critical(reason), False, Status(status))
+    if exact_fallback:
+        return _exact_certificate(b, X, Critical(reason))
+    return Certificate(None, True, Critical(reason), False, Status(status))
 
 
-def certify(bearings: Any, points: Any, exact_fallback: bool = False) -> Certificate:
+def certify(bearings: Any, points: Any, *, exact_fallback: bool = False) -> Certificate:
     """The certified number of physical solutions of one instance (bearings, points (3,3)).
 
     Raises ValueError for input that is not an instance, as :func:`p3p.solve` does.
     """
     b, X = instance_arrays(bearings, points)
     count, reason, status = _core.certify_one(b, X)
-    if status not in (0, 1) and status != 10:
+    if status not in (Status.OK, Status.NO_SOLUTION, Status.INFINITE_SOLUTIONS):
         raise ValueError(_core.instance_problem(b, X, status))
-    if count >= 0:
-        return Certificate(count, False, "certified", False)
-    if exact_fallback:
-        return _exact_certificate(b, X)
-    return Certificate(None, True, Critical(reason).label, False)
+    return _certificate(count, reason, status, b, X, exact_fallback)
 
 
-def solve_certified(bearings: Any, points: Any, exact_fallback: bool = False) -> CertifiedSolve:
+def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False) -> CertifiedSolve:
     """All poses of one instance and its certificate, from one computation.
 
     On a certified instance the poses are the proved solutions (flags all False); on a
     critical one they are :func:`p3p.solve`'s, each flagged ``boundary`` or
     ``near_double`` where its error bound reaches a depth of 0 or another solution.
+    Raises :class:`p3p.InfiniteSolutions` for a camera on the circumcircle of the points
+    (no finite list of poses), ValueError for input that is not an instance.
     """
     b, X = instance_arrays(bearings, points)
-    poses, count, reason = _core.solve_certified_one(b, X)
-    if count >= 0:
-        return CertifiedSolve(poses, Certificate(count, False, "certified", False))
-    if exact_fallback:
-        return CertifiedSolve(poses, _exact_certificate(b, X))
-    return CertifiedSolve(poses, Certificate(None, True, Critical(reason).label, False))
+    poses, count, reason, status = _core.solve_certified_one(b, X)
+    if status == Status.INFINITE_SOLUTIONS:
+        raise InfiniteSolutions(Status.INFINITE_SOLUTIONS.description)
+    return CertifiedSolve(poses, _certificate(count, reason, status, b, X, exact_fallback))
 
 
 def _exact_counts(rows: tuple[np.ndarray, np.ndarray]) -> list[int]:
     """Worker: exact counts of a chunk of rows (-1 for an infinite set)."""
-    B, X = rows
     out = []
-    for b, x in zip(B, X):
-        n = _exact_count(b, x)
-        out.append(-1 if n is None else n)
+    for b, x in zip(*rows):
+        try:
+            out.append(exact_pose_count(b, x))
+        except InfiniteSolutions:
+            out.append(-1)
     return out
-
-
-def _pool_size(threads: int | None) -> int:
-    return threads if threads is not None else (os.cpu_count() or 1)
 
 
 # Rows decided exactly in the calling process below this many (a process pool costs more
@@ -155,12 +158,10 @@ def _pool_size(threads: int | None) -> int:
 _POOL_MIN_ROWS = 64
 
 
-def certify_batch(bearings: Any, points: Any, exact_fallback: bool = False, threads: int | None = None) -> BatchCertificate:
+def certify_batch(bearings: Any, points: Any, *, exact_fallback: bool = False, threads: int | None = None) -> BatchCertificate:
     """Certificates of N instances (arrays (N,3,3), float32 or float64): all cores, GIL
     released. With ``exact_fallback`` the critical rows (only those) are decided by the
     exact oracle, in parallel over ``threads`` processes (default: all cores)."""
-    from p3p.solver import batch_arguments
-
     b, X, nthreads = batch_arguments(bearings, points, threads)
     counts, reasons, status = _core.certify_batch(b, X, nthreads)
     exact = np.zeros(len(counts), dtype=bool)
@@ -168,7 +169,7 @@ def certify_batch(bearings: Any, points: Any, exact_fallback: bool = False, thre
         rows = np.flatnonzero((counts < 0) & ((status == 0) | (status == 1)))
         if len(rows):
             B64, X64 = b[rows].astype(np.float64), X[rows].astype(np.float64)
-            workers = min(_pool_size(threads), max(1, len(rows) // _POOL_MIN_ROWS))
+            workers = min(threads or os.cpu_count() or 1, max(1, len(rows) // _POOL_MIN_ROWS))
             if workers <= 1:
                 found = _exact_counts((B64, X64))
             else:
@@ -178,5 +179,5 @@ def certify_batch(bearings: Any, points: Any, exact_fallback: bool = False, thre
             found = np.asarray(found, dtype=np.int8)
             counts[rows] = found
             exact[rows] = True
-            status[rows[found < 0]] = 10  # p3p.Status.INFINITE_SOLUTIONS
+            status[rows[found < 0]] = Status.INFINITE_SOLUTIONS
     return BatchCertificate(counts, reasons, status, exact)

@@ -17,13 +17,13 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from p3p.classify import classify
-from p3p.exact import count_physical_solutions
+from p3p.exact.classification import classification_record
 from p3p.geometry import exact_poses
 from p3p.scenes import random_scene
 
@@ -37,43 +37,9 @@ DEMO_EXAMPLES = [
 ]
 
 
-def _signs(values) -> str:
-    return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
-
-
-def classification_record(params) -> dict:
-    """Everything ``p3p classify`` knows of (a, b, p, q, r), computed once, as one JSON-ready
-    object (rationals as strings, beside floats where a number is wanted)."""
-    res = count_physical_solutions(params)
-    rec: dict = {
-        "params": {k: str(getattr(res.params, k)) for k in "abpqr"},
-        "count": res.count,
-        "complex_count": res.complex_count,
-        "real_count": res.real_count,
-        "coplanar": bool(res.coplanar),
-    }
-    if res.count is None:
-        rec["common_line"] = str(res.common_line.to_mpoly())
-    if not res.coplanar:
-        c = classify(res.params, method="cgs")
-        rec["zhou_wang_branch"] = c.branch
-        if isinstance(c.branch, int):
-            rec["cgs_branch"], rec["shape"], rec["cgs_count"] = c.cgs_branch, c.shape, c.count
-            rec["sign_lists"] = {k: _signs(v) for k, v in c.sign_lists.items()}
-            g = classify(res.params, method="gao")
-            rec["gao_component"], rec["gao_triangular_set"] = g.component, g.triangular_set
-            rec["gao_sets"], rec["gao_count"] = [str(st["set"]) for st in g.gao_steps], g.count
-            m = g.margin
-            rec["margin"] = {"rho": str(m.rho), "rho_float": float(m.rho), "stable": m.rho > 0, "reason": m.reason}
-    rec["solutions"] = []
-    for sol in res.solutions:
-        x, y = sol.approx()
-        rec["solutions"].append({"x": x, "y": y, "multiplicity": sol.multiplicity})
-    return rec
-
-
 def describe(params) -> str:
-    """``classification_record`` as the lines ``p3p classify`` and ``p3p demo`` print."""
+    """:func:`p3p.exact.classification.classification_record` as the lines ``p3p classify``
+    and ``p3p demo`` print."""
     rec = classification_record(params)
     lines = ["  parameters      " + ", ".join(f"{k}={v}" for k, v in rec["params"].items())]
     if rec["count"] is None:
@@ -153,54 +119,6 @@ def _progress(total: int, what: str):
     return update
 
 
-def _certificate_fields(count: int, reason: int, exact: bool) -> dict:
-    """The certificate of one row of certify_batch as the output's fields."""
-    from p3p.certify import Critical
-
-    if exact:
-        return {"certified_count": None if count < 0 else int(count), "critical": True, "reason": Critical(reason).label,
-                "exact": True}
-    return {"certified_count": None if count < 0 else int(count), "critical": count < 0,
-            "reason": Critical(reason).label, "exact": False}
-
-
-def _solved_rows(B, X, chunk: int = 50_000, certify: bool = False, exact_fallback: bool = False):
-    """One dict per problem, solved chunk by chunk (a progress bar on long inputs); with
-    ``certify`` each carries its certificate and each pose its flags."""
-    from p3p.certify import certify_batch, solve_certified
-    from p3p.geometry import quaternion_from_rotation
-    from p3p.solver import Status, solve_batch
-
-    progress = _progress(len(B), "problems") if len(B) > chunk else None
-    for s0 in range(0, len(B), chunk):
-        b, x = B[s0:s0 + chunk], X[s0:s0 + chunk]
-        out = solve_batch(b, x)
-        cert = certify_batch(b, x, exact_fallback=exact_fallback) if certify else None
-        for i in range(len(out.counts)):
-            flags = None
-            if certify and cert.counts[i] < 0 or (certify and cert.exact[i]):
-                try:  # the flags of a critical row's poses (solve_certified: the same poses)
-                    flags = [(P.boundary, P.near_double) for P in solve_certified(b[i], x[i]).poses]
-                except ValueError:
-                    flags = None
-            poses = []
-            for k in range(int(out.counts[i])):
-                R, t = out.R[i, k], out.t[i, k]
-                pose = {"R": R.tolist(), "t": t.tolist(), "quaternion_wxyz": quaternion_from_rotation(R).tolist(),
-                        "multiplicity": 2 if out.tangent[i, k] else 1}
-                if certify:
-                    boundary, near_double = flags[k] if flags and k < len(flags) else (False, False)
-                    pose |= {"boundary": bool(boundary), "near_double": bool(near_double)}
-                poses.append(pose)
-            row = {"problem": s0 + i, "status": Status(int(out.status[i])).name.lower(), "count": int(out.counts[i]),
-                   "poses": poses}
-            if certify:
-                row |= _certificate_fields(int(cert.counts[i]), int(cert.reasons[i]), bool(cert.exact[i]))
-            yield row
-        if progress:
-            progress(min(len(B), s0 + chunk), len(B))
-
-
 def _certificate_text(r: dict) -> str:
     if r["exact"]:
         n = r["certified_count"]
@@ -209,15 +127,12 @@ def _certificate_text(r: dict) -> str:
 
 
 def _solve(args) -> int:
-    from p3p.problem_files import read_problems
+    from p3p.io import read_problems, solved_records
 
-    K = None
-    if args.K is not None:
-        fx, fy, cx, cy = args.K
-        K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
-    B, X = read_problems(args.file, K)
-    certify = args.certify or args.exact_fallback
-    rows = _solved_rows(B, X, certify=certify, exact_fallback=args.exact_fallback)
+    B, X = read_problems(args.file, args.K)
+    certify = args.certify
+    rows = solved_records(B, X, certify=certify, exact_fallback=args.exact_fallback,
+                          progress=_progress(len(B), "problems") if len(B) > 50_000 else None)
     if args.json:  # streamed: one problem per line of the array
         sys.stdout.write("[")
         for n, r in enumerate(rows):
@@ -258,30 +173,22 @@ def _solve(args) -> int:
 
 def _classify_instances(path: str, K, as_json: bool = False) -> int:
     """The certificate and the exact count of each instance (bearings + points) in a file."""
-    from p3p.certify import certify
-    from p3p.geometry import exact_pose_count
-    from p3p.problem_files import read_problems
+    from p3p.io import classified_records, read_problems
 
-    B, X = read_problems(path, K)
-    records = []
-    for i, (b, x) in enumerate(zip(B, X)):
-        c = certify(b, x)
-        try:
-            count = exact_pose_count(b, x)
-            exact = f"{count} physical solutions"
-        except ValueError:
-            count, exact = None, "infinitely many physical solutions"
-        if as_json:  # exact_count None: infinitely many
-            records.append({"instance": i, "certified_count": c.count, "critical": c.critical, "reason": c.reason,
-                            "exact_count": count})
+    records = classified_records(*read_problems(path, K))
+    if as_json:  # exact_count None: infinitely many, or not an instance (status says which)
+        print(json.dumps(list(records), indent=2))
+        return 0
+    for r in records:
+        if r["status"] not in ("ok", "no_solution", "infinite_solutions"):
+            print(f"instance {r['instance']}: not an instance ({r['status'].replace('_', ' ')})")
             continue
-        if c.critical:
-            cert = f"critical: {c.reason.replace('_', ' ')} (the float fast path cannot certify the count)"
+        if r["critical"]:
+            cert = f"critical: {r['reason'].replace('_', ' ')} (the float fast path cannot certify the count)"
         else:
-            cert = f"{c.count} physical solutions, certified in floating point"
-        print(f"instance {i}: certificate: {cert}; exact value of the float data: {exact}")
-    if as_json:
-        print(json.dumps(records, indent=2))
+            cert = f"{r['certified_count']} physical solutions, certified in floating point"
+        exact = "infinitely many" if r["exact_count"] is None else r["exact_count"]
+        print(f"instance {r['instance']}: certificate: {cert}; exact value of the float data: {exact} physical solutions")
     return 0
 
 
@@ -302,20 +209,14 @@ def _count_arg(text: str) -> int:
 
 
 def _sweep(args) -> int:
-    from p3p.sweep import SweepSpec, run_sweep
+    from p3p.scale.sweep import SweepSpec, run_sweep
 
-    scheduler, cluster = args.scheduler, None
-    if args.cluster is not None:
-        kind, n = args.cluster
-        if kind != "local":
-            raise ValueError(f"--cluster takes 'local N', got {kind!r}")
-        cluster = _count_arg(n)
     results = []
     for fov in args.fov:
         spec = SweepSpec(n=args.n, fov=fov, depth=tuple(args.depth), layout=args.layout, delta=args.delta, seed=args.seed,
                          chunk=args.chunk)
         resume = args.resume if len(args.fov) == 1 else (f"{args.resume}.fov{fov:g}" if args.resume else None)
-        results.append(run_sweep(spec, scheduler=scheduler, cluster=cluster, resume=resume, progress=not args.json))
+        results.append(run_sweep(spec, scheduler=args.scheduler, cluster=args.cluster, resume=resume, progress=not args.json))
     if args.json:
         print(json.dumps([r.to_json() for r in results], indent=1))
     else:
@@ -348,7 +249,7 @@ def _key_values(items: list[str], what: str) -> dict:
 
 
 def _map(args) -> int:
-    from p3p.countmap import FIG2_SLICE, Slice, count_map
+    from p3p.scale import FIG2_SLICE, Slice, run_grid_sweep
 
     default = args.x is None and args.y is None and not args.fix and not args.tie
     if default:
@@ -360,20 +261,13 @@ def _map(args) -> int:
         s = Slice.parse(args.x[0], args.x[1:], args.y[0], args.y[1:], _key_values(args.fix, "--fix"),
                         _key_values(args.tie, "--tie"), args.res)
     print(f"p3p map: {s.describe()}", file=sys.stderr)
-    if args.scheduler or args.cluster or args.resume:
-        from p3p.sweep import run_grid_sweep
+    if args.out:
+        from p3p.plots import require_matplotlib
 
-        cluster = None
-        if args.cluster is not None:
-            if args.cluster[0] != "local":
-                raise ValueError(f"--cluster takes 'local N', got {args.cluster[0]!r}")
-            cluster = _count_arg(args.cluster[1])
-        cmap = run_grid_sweep(s, scheduler=args.scheduler, cluster=cluster, jobs=args.jobs, resume=args.resume)
-    else:
-        cmap = count_map(s, jobs=args.jobs, progress=_progress(s.res, "rows"))
+        require_matplotlib()  # before the computation, not after it
+    cmap = run_grid_sweep(s, scheduler=args.scheduler, cluster=args.cluster, jobs=args.jobs, resume=args.resume)
     if args.json:
-        Path(args.json).write_text(json.dumps(cmap.to_json()))
-        print(f"grid written to {args.json}", file=sys.stderr)
+        print(json.dumps(cmap.to_json()))
     if args.npy:
         np.save(args.npy, cmap.counts)
         print(f"counts written to {args.npy}", file=sys.stderr)
@@ -387,7 +281,7 @@ def _map(args) -> int:
         print(f"map written to {plot_count_map(cmap, args.out, curves)}", file=sys.stderr)
     values, counts = np.unique(cmap.counts, return_counts=True)
     summary = ", ".join(f"{'infinite' if v < 0 else v}: {c}" for v, c in zip(values.tolist(), counts.tolist()))
-    print(f"points by count ({s.res * s.res} in all): {summary}")
+    print(f"points by count ({s.res * s.res} in all): {summary}", file=sys.stderr if args.json else sys.stdout)
     return 0
 
 
@@ -397,10 +291,10 @@ EXAMPLES = {
     "  p3p classify --file scene.json   # instances: the float certificate and the exact count",
     "solve": "examples:\n  p3p solve problems.json\n  p3p solve scenes.csv --K 500 500 320 240 --csv > poses.csv\n"
     "  p3p solve problems.json --certify --exact-fallback\n"
-    "  p3p solve batch.npz --json\n\n" + "formats: see p3p.problem_files (JSON objects with bearings or pixels+K, CSV columns\n"
+    "  p3p solve batch.npz --json\n\n" + "formats: see p3p.io.problem_files (JSON objects with bearings or pixels+K, CSV columns\n"
     "bAx..bCz or uA vA..vC and XAx..XCz, .npy (N,2,3,3), .npz arrays bearings/pixels/K/dist/points)",
     "map": "examples:\n  p3p map --out fig2.png                      # Gao et al. Fig. 2: a = b = 1, r = q, over (q, p)\n"
-    "  p3p map --x p -2 2 --y q -2 2 --fix a=1 b=1 --tie r=q --res 400 --json grid.json\n"
+    "  p3p map --x p -2 2 --y q -2 2 --fix a=1 b=1 --tie r=q --res 400 --json > grid.json\n"
     "  p3p map --x a 1/10 3 --y b 1/10 3 --fix p=1 q=1 r=1 --npy counts.npy\n"
     "  p3p map --res 400 --cluster local 2 --resume rows.jsonl --out fig2.png   # on Dask, resumable",
     "demo": "example:\n  p3p demo --plot scene.png",
@@ -419,6 +313,41 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+class _Intrinsics(argparse.Action):
+    """--K FX FY CX CY: the pinhole camera matrix, as every verb that reads pixels takes it."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        fx, fy, cx, cy = values
+        setattr(namespace, self.dest, np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]]))
+
+
+class _LocalCluster(argparse.Action):
+    """--cluster local N: the number of workers of a Dask LocalCluster."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        kind, n = values
+        if kind != "local":
+            parser.error(f"--cluster takes 'local N', got {kind!r}")
+        try:
+            setattr(namespace, self.dest, _count_arg(n))
+        except argparse.ArgumentTypeError as err:
+            parser.error(f"--cluster: {err}")
+
+
+def _intrinsics_option(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument("--K", nargs=4, type=float, action=_Intrinsics, metavar=("FX", "FY", "CX", "CY"),
+                   help=f"intrinsics for pixel input{what}")
+
+
+def _where_options(p: argparse.ArgumentParser, what: str) -> None:
+    """--scheduler / --cluster / --resume: where a long job runs and where it keeps its parts."""
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help=f"compute the {what} on the Dask scheduler at tcp://HOST:PORT")
+    where.add_argument("--cluster", nargs=2, action=_LocalCluster, metavar=("local", "N"),
+                       help=f"compute the {what} on a Dask LocalCluster of N workers")
+    p.add_argument("--resume", help=f"JSON-lines file of finished {what}: read first, appended to")
+
+
 def _parser() -> argparse.ArgumentParser:
     from p3p import __version__
 
@@ -431,11 +360,11 @@ def _parser() -> argparse.ArgumentParser:
                          formatter_class=fmt)
     cls.add_argument("params", nargs="*", metavar="a b p q r", help="the five parameters (int, decimal or fraction like 3/2)")
     cls.add_argument("--file", help="classify instances instead: a problem file as for 'p3p solve' (bearings + points)")
-    cls.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input (--file)")
+    _intrinsics_option(cls, " (--file)")
     cls.add_argument("--json", action="store_true", help="JSON output: count, branch, component, margin, solutions (with --file: each instance's certificate and exact count)")
     sol = sub.add_parser("solve", help="every pose of the problems in a file", epilog=EXAMPLES["solve"], formatter_class=fmt)
     sol.add_argument("file", help="a .json, .csv, .npy or .npz file of problems")
-    sol.add_argument("--K", nargs=4, type=float, metavar=("FX", "FY", "CX", "CY"), help="intrinsics for pixel input")
+    _intrinsics_option(sol, "")
     out = sol.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="JSON output")
     out.add_argument("--csv", action="store_true", help="CSV output, one row per pose")
@@ -452,12 +381,9 @@ def _parser() -> argparse.ArgumentParser:
     mp.add_argument("--res", type=int, default=200, help="grid points per axis (default 200)")
     mp.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
     mp.add_argument("--out", help="write the map as PNG (needs matplotlib: pip install \"p3p[plot]\")")
-    mp.add_argument("--json", help="write the grid and counts as JSON")
+    mp.add_argument("--json", action="store_true", help="JSON output: the grid and its counts")
     mp.add_argument("--npy", help="write the counts as .npy (rows: y, columns: x; -1 = infinitely many)")
-    mwhere = mp.add_mutually_exclusive_group()
-    mwhere.add_argument("--scheduler", help="compute the rows on the Dask scheduler at tcp://HOST:PORT")
-    mwhere.add_argument("--cluster", nargs=2, metavar=("local", "N"), help="compute the rows on a Dask LocalCluster of N workers")
-    mp.add_argument("--resume", help="JSON-lines file of finished rows: read first, appended to")
+    _where_options(mp, "rows")
     rp = sub.add_parser("reproduce", help="regenerate and judge both papers' checkable claims", epilog=EXAMPLES["reproduce"],
                         formatter_class=fmt)
     rp.add_argument("--out", default="reproduce", help="output directory (default ./reproduce)")
@@ -472,16 +398,40 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument("--delta", type=float, default=0.0, help="the layout's perturbation δ (relative)")
     sw.add_argument("--seed", type=int, default=0, help="seed (default 0): equal seeds give equal aggregates")
     sw.add_argument("--chunk", type=_count_arg, default=10**6, help="samples per task (default 10**6)")
-    where = sw.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", help="a Dask scheduler address, tcp://HOST:PORT")
-    where.add_argument("--cluster", nargs=2, metavar=("local", "N"), help="start a Dask LocalCluster of N workers")
-    sw.add_argument("--resume", help="JSON-lines file of finished chunks: read first, appended to")
+    _where_options(sw, "chunks")
     sw.add_argument("--json", action="store_true", help="JSON output")
     sw.add_argument("--plot", help="with several --fov: the count distribution against the field of view, as PNG")
     dm = sub.add_parser("demo", help="classify the papers' examples and solve a random scene", epilog=EXAMPLES["demo"],
                         formatter_class=fmt)
     dm.add_argument("--plot", help="where to write the 3-D view of the random scene (default: the temporary directory)")
     return parser
+
+
+def _reproduce(args) -> int:
+    import time
+
+    from p3p.papers.reproduce import reproduce
+
+    t0 = time.perf_counter()
+    out = Path(args.out)
+    claims = reproduce(out, args.quick, args.only)
+    print(f"{len(claims)} claims ({sum(not c.agrees for c in claims)} where the paper is not right) in "
+          f"{time.perf_counter() - t0:.0f} s: {out / 'report.md'}, claims.json")
+    return 0
+
+
+def _classify(args) -> int:
+    if args.file is not None:
+        return _classify_instances(args.file, args.K, args.json)
+    if args.json:
+        print(json.dumps(classification_record(tuple(args.params)), indent=2))
+    else:
+        print(describe(tuple(args.params)))
+    return 0
+
+
+VERBS = {"classify": _classify, "solve": _solve, "map": _map, "sweep": _sweep, "reproduce": _reproduce,
+         "demo": lambda args: demo(getattr(args, "plot", None)) or 0}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -495,38 +445,20 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command == "classify" and (args.file is None) == (len(args.params) != 5):
         parser.error("classify takes five parameters a b p q r, or --file with instances")
+    if args.command == "solve" and args.exact_fallback and not args.certify:
+        parser.error("--exact-fallback decides critical certificates: give --certify too")
     try:
-        if args.command == "classify":
-            if args.file is not None:
-                K = None
-                if args.K is not None:
-                    fx, fy, cx, cy = args.K
-                    K = np.array([[fx, 0, cx], [0, fy, cy], [0, 0, 1.0]])
-                return _classify_instances(args.file, K, args.json)
-            if args.json:
-                print(json.dumps(classification_record(tuple(args.params)), indent=2))
-            else:
-                print(describe(tuple(args.params)))
-        elif args.command == "solve":
-            return _solve(args)
-        elif args.command == "map":
-            return _map(args)
-        elif args.command == "sweep":
-            return _sweep(args)
-        elif args.command == "reproduce":
-            from p3p.reproduce import main as reproduce_main
-
-            return reproduce_main(["--out", args.out] + (["--quick"] if args.quick else []) + (["--only", args.only] if args.only else []))
-        else:
-            demo(getattr(args, "plot", None))
-    except (ValueError, TypeError, OverflowError, ImportError, OSError, KeyError) as err:
+        return VERBS[args.command or "demo"](args)
+    except BrokenPipeError:  # the reader went away (p3p ... | head): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
+    except (ValueError, OSError, ImportError) as err:  # the library's errors: a bad value, a file, a missing extra
         msg = str(err).splitlines()[0] if str(err) else type(err).__name__
         print(f"p3p: error: {msg}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("p3p: interrupted", file=sys.stderr)
         return 130
-    return 0
 
 
 if __name__ == "__main__":

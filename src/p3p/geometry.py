@@ -1,4 +1,5 @@
-"""The float boundary: validation, pixels to bearings, correspondences to parameters, Pose.
+"""The float boundary: Pose, the validation of instances and batches, correspondences to
+parameters, and the hand-over of float data to the exact side.
 
 Conventions (README, docs/conventions.md): rows 0, 1, 2 are A, B, C; a pose is
 ``cam_from_world``, ``lambda_i * x_i = R @ X_i + t`` with ``lambda_i > 0``; bearings
@@ -13,17 +14,19 @@ from __future__ import annotations
 
 from typing import Any, NamedTuple
 
+import numbers
+
 import numpy as np
 from flint import fmpq
 
 from p3p import _core
 from p3p.exact import poses as exact
-from p3p.exact.system import Params, to_rational
+from p3p.exact.system import Params, rational_rows
 
 __all__ = [
     "Pose",
     "FloatParams",
-    "bearings_from_pixels",
+    "quaternion_from_rotation",
     "params_from_correspondences",
     "exact_params_from_correspondences",
     "poses_from_solutions",
@@ -32,7 +35,9 @@ __all__ = [
     "check_bearings",
     "check_points",
     "check_instance",
-    "rational_rows",
+    "instance_arrays",
+    "batch_arguments",
+    "int_argument",
 ]
 
 
@@ -137,29 +142,6 @@ def check_points(points: Any) -> np.ndarray:
     return arr
 
 
-def bearings_from_pixels(pixels: Any, K: Any, dist: Any = None) -> np.ndarray:
-    """Unit bearings of pixels (N,2), or OpenCV's (N,1,2): ``K^-1 [u, v, 1]`` normalised for
-    intrinsics K (3,3); with ``dist`` (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]]) the pixels are
-    undistorted first (``p3p.camera``; K then a pinhole matrix without skew). ValueError
-    for NaN/inf pixels, a singular K, or a pixel the distortion model cannot invert."""
-    from p3p.camera import pixel_rows, undistorted_normalized
-
-    px = pixel_rows(pixels)
-    if dist is not None:
-        uv, ok = undistorted_normalized(px, K, dist)
-        if not ok.all():
-            raise ValueError(f"pixel row {int(np.flatnonzero(~ok)[0])} is not finite or cannot be undistorted")
-        rays = np.column_stack([uv, np.ones(len(uv))])
-        return rays / np.linalg.norm(rays, axis=1, keepdims=True)
-    Km = _as_array(K, "K", (3, 3))
-    if not np.all(np.isfinite(px)):
-        raise ValueError("pixels contain NaN or inf")
-    if abs(np.linalg.det(Km)) < 1e-300:
-        raise ValueError("K is singular")
-    rays = np.linalg.solve(Km, np.column_stack([px, np.ones(len(px))]).T).T
-    return rays / np.linalg.norm(rays, axis=1, keepdims=True)
-
-
 def params_from_correspondences(bearings: Any, points: Any) -> FloatParams:
     """Float parameters (a, b, p, q, r) and the coplanarity term, via the C++ core.
 
@@ -170,21 +152,6 @@ def params_from_correspondences(bearings: Any, points: Any) -> FloatParams:
     return FloatParams(*(float(v) for v in out[0]))
 
 
-def rational_rows(values: Any, name: str) -> list[list[fmpq]]:
-    """Three rows of three exact rationals (floats at their exact binary value)."""
-    try:
-        rows = [[to_rational(v, f"{name}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(values)]
-    except TypeError as exc:
-        raise ValueError(f"{name} must be 3 rows of 3 numbers: {exc}") from None
-    if len(rows) != 3 or any(len(r) != 3 for r in rows):
-        raise ValueError(f"{name} must be 3 rows of 3 numbers")
-    return rows
-
-
-def _as_rows(values: Any, name: str) -> list[list[fmpq]]:
-    return rational_rows(np.asarray(values, dtype=object).tolist(), name)
-
-
 def exact_params_from_correspondences(bearings: Any, points: Any) -> Params:
     """Exact rational parameters of rational bearings and points.
 
@@ -193,7 +160,7 @@ def exact_params_from_correspondences(bearings: Any, points: Any) -> Params:
     unit rational bearings). Otherwise p, q, r are irrational and a ValueError says so;
     :func:`exact_poses` solves such instances exactly anyway.
     """
-    return exact.params_of_instance(_as_rows(bearings, "bearings"), _as_rows(points, "points"))
+    return exact.params_of_instance(rational_rows(bearings, "bearings"), rational_rows(points, "points"))
 
 
 def poses_from_solutions(bearings: Any, points: Any, solutions) -> list[Pose]:
@@ -230,14 +197,15 @@ def check_instance(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
 
 def _checked_rows(bearings: Any, points: Any) -> tuple[list[list[fmpq]], list[list[fmpq]]]:
     check_instance(bearings, points)
-    return _as_rows(bearings, "bearings"), _as_rows(points, "points")
+    return rational_rows(bearings, "bearings"), rational_rows(points, "points")
 
 
 def exact_pose_count(bearings: Any, points: Any) -> int:
     """The exact number of distinct poses of a float (or rational) instance, as given.
 
     Like :func:`exact_poses` without computing the poses: the data are taken at their
-    exact rational values. Raises ValueError for infinitely many solutions.
+    exact rational values. Raises :class:`p3p.exact.InfiniteSolutions` (a ValueError) for
+    infinitely many solutions.
     """
     return exact.pose_count(*_checked_rows(bearings, points))
 
@@ -248,6 +216,56 @@ def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
     The inputs are taken at their exact rational values; the conics are formed from
     them directly; every physical solution is isolated exactly and its pose evaluated
     in interval arithmetic at ``bits`` bits before rounding to float64. Raises
-    ValueError if the instance has infinitely many solutions.
+    :class:`p3p.exact.InfiniteSolutions` (a ValueError) for infinitely many solutions.
     """
     return [Pose(np.array(R), np.array(t), m) for R, t, m in exact.poses(*_checked_rows(bearings, points), bits)]
+
+
+def instance_arrays(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
+    """bearings and points of one instance as float64 (3,3) arrays, or ValueError."""
+    try:
+        b = np.asarray(bearings, dtype=np.float64)
+        X = np.asarray(points, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("bearings and points must be numeric arrays of shape (3, 3)") from None
+    for name, arr in (("bearings", b), ("points", X)):
+        if arr.shape != (3, 3):
+            raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
+    return b, X
+
+
+def _batch_array(values: Any, name: str) -> np.ndarray:
+    arr = np.asarray(values)
+    if arr.dtype not in (np.float32, np.float64):
+        try:
+            arr = arr.astype(np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} must be a numeric array of shape (N, 3, 3)") from None
+    if arr.ndim != 3 or arr.shape[1:] != (3, 3):
+        raise ValueError(f"{name} must have shape (N, 3, 3), got {arr.shape}")
+    return arr
+
+
+def batch_arguments(bearings: Any, points: Any, threads: int | None) -> tuple[np.ndarray, np.ndarray, int]:
+    """The checked arguments of a batch call: C-contiguous (N,3,3) arrays of one dtype
+    (float32 only if both are, else float64) and the thread count (0: all cores)."""
+    b = _batch_array(bearings, "bearings")
+    X = _batch_array(points, "points")
+    if b.shape[0] != X.shape[0]:
+        raise ValueError(f"bearings has {b.shape[0]} instances but points has {X.shape[0]}")
+    if b.dtype != X.dtype:
+        b, X = b.astype(np.float64), X.astype(np.float64)
+    n_threads = 0 if threads is None else int_argument("threads", threads, 1)
+    return np.ascontiguousarray(b), np.ascontiguousarray(X), n_threads
+
+
+def int_argument(name: str, value: Any, low: int, high: int | None = None) -> int:
+    """``value`` as an int in [low, high]: the one check of every count, size and seed
+    argument (``threads``, ``chunk_size``, ``n``, ``seed``, ``max_iterations``, ...).
+    TypeError when it is not an int (a bool is not), ValueError when out of range."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an int, got {type(value).__name__}")
+    if value < low or (high is not None and value > high):
+        bound = f">= {low}" if high is None else f"in [{low}, {high}]"
+        raise ValueError(f"{name} must be {bound}, got {value}")
+    return int(value)

@@ -38,7 +38,7 @@ def saved(fig, path) -> Path:
 
 def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = (),
                    note: str = "") -> Path:
-    """PNG of a :class:`p3p.countmap.CountMap`: one colour per count (black: infinitely
+    """PNG of a :class:`p3p.scale.countmap.CountMap`: one colour per count (black: infinitely
     many), hatched where no real camera has the angles; ``curves`` are (label, y = f(x))
     drawn on top; ``note`` is printed under the axes."""
     plt = require_matplotlib()
@@ -95,7 +95,7 @@ def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
 
 
 def plot_count_distribution(results: Sequence, path: Path) -> Path:
-    """PNG of sweep results (p3p.sweep.SweepResult, one per field of view): the share of
+    """PNG of sweep results (p3p.scale.sweep.SweepResult, one per field of view): the share of
     scenes with 1, 2, 3 and 4 physical solutions against the field of view, with the 95%
     intervals as bands (on a log scale: the rare counts stay visible; a count never seen
     at a field of view has no point there, only its interval's upper end)."""

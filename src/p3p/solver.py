@@ -10,51 +10,33 @@ True
 from __future__ import annotations
 
 import enum
-import numbers
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from p3p import _core
-from p3p.geometry import Pose, bearings_from_pixels
+from p3p.camera import bearings_from_pixels
+from p3p.geometry import Pose, batch_arguments, instance_arrays, int_argument
 
-__all__ = ["BatchSolution", "Status", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
+__all__ = ["BatchSolution", "Status", "empty_batch_solution", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
 
 _core.set_pose_type(Pose)  # solve_one builds p3p.Pose results itself (the cheap path per call)
 
 
-def solve(bearings: Any, points: Any, certify: bool = False):
+def solve(bearings: Any, points: Any) -> list[Pose]:
     """All poses (cam_from_world) of one instance: bearings (3,3) in the camera frame and
     world points (3,3), rows A, B, C. Bearings are normalised (any non-zero length is
     fine); zero, NaN or inf vectors and coincident or collinear points raise ValueError.
     A multiple (tangent) solution is returned once with ``multiplicity == 2`` (meaning
     "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities).
 
-    With ``certify=True`` the result is ``CertifiedSolve(poses, certificate)``
-    (:func:`p3p.solve_certified`): the certified count of the instance, or why it is
-    critical, and the poses flagged where their error bounds reach a boundary."""
-    if certify:
-        from p3p.certify import solve_certified
-
-        return solve_certified(bearings, points)
+    :func:`p3p.solve_certified` gives the poses with the instance's certified count (or why
+    it is critical) and each pose's flags."""
     try:  # float64 arrays of shape (3, 3) go straight to the core, which validates them
         return _core.solve_one(bearings, points)
     except TypeError:
         pass  # anything else (lists, other dtypes or shapes) is converted and checked here
     return _core.solve_one(*instance_arrays(bearings, points))
-
-
-def instance_arrays(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
-    """bearings and points of one instance as float64 (3,3) arrays, or ValueError."""
-    try:
-        b = np.asarray(bearings, dtype=np.float64)
-        X = np.asarray(points, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError("bearings and points must be numeric arrays of shape (3, 3)") from None
-    for name, arr in (("bearings", b), ("points", X)):
-        if arr.shape != (3, 3):
-            raise ValueError(f"{name} must have shape (3, 3), got {arr.shape}")
-    return b, X
 
 
 def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pose]:
@@ -69,24 +51,11 @@ def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pos
     return solve(b, points)
 
 
-class Status(enum.IntEnum):
-    """Why a row of :func:`solve_batch` has the poses it has (codes of ``p3p::Status``)."""
-
-    OK = 0  #: valid input, at least one pose
-    NO_SOLUTION = 1  #: valid input, no physical pose
-    NON_FINITE_BEARING = 2  #: a bearing has a NaN or inf component
-    ZERO_BEARING = 3  #: a bearing is the zero vector
-    NON_FINITE_POINT = 4  #: a world point has a NaN or inf coordinate
-    COINCIDENT_POINTS = 5  #: two world points are equal (within rounding)
-    COLLINEAR_POINTS = 6  #: the world points are collinear (to working precision)
-    PARALLEL_BEARINGS = 7  #: the three bearings lie on one line through the camera
-    NOT_REPRESENTABLE = 8  #: the points' differences or the pose overflow float64
-    UNRESOLVED = 9  #: a pose failed the pose invariant and was dropped
-    INFINITE_SOLUTIONS = 10  #: camera on the circumcircle of the points, in their plane
-
-    @property
-    def description(self) -> str:
-        return _core.STATUS_DESCRIPTIONS[self.value]
+Status = enum.IntEnum("Status", _core.status_codes(), module=__name__)
+Status.__doc__ = """Why an instance has the poses it has: the codes and names of ``p3p::Status``
+(include/p3p/input.hpp), as in :class:`BatchSolution` and :class:`p3p.Certificate`."""
+Status.description = property(lambda self: _core.STATUS_DESCRIPTIONS[self.value], doc="One line on what the code means.")
+Status.__repr__ = lambda self: f"Status.{self.name}"
 
 
 class BatchSolution(NamedTuple):
@@ -104,19 +73,7 @@ class BatchSolution(NamedTuple):
     status: np.ndarray
 
 
-def _batch_array(values: Any, name: str) -> np.ndarray:
-    arr = np.asarray(values)
-    if arr.dtype not in (np.float32, np.float64):
-        try:
-            arr = arr.astype(np.float64)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} must be a numeric array of shape (N, 3, 3)") from None
-    if arr.ndim != 3 or arr.shape[1:] != (3, 3):
-        raise ValueError(f"{name} must have shape (N, 3, 3), got {arr.shape}")
-    return arr
-
-
-def solve_batch(bearings: Any, points: Any, threads: int | None = None, *, out: BatchSolution | None = None) -> BatchSolution:
+def solve_batch(bearings: Any, points: Any, *, threads: int | None = None, out: BatchSolution | None = None) -> BatchSolution:
     """All poses of N instances at once: arrays (N,3,3) of float32 or float64.
 
     Returns a :class:`BatchSolution` ``(counts, R, t, tangent, status)``. Each row is
@@ -151,8 +108,7 @@ def empty_batch_solution(n: int, dtype: Any = np.float64) -> BatchSolution:
     dtype = np.dtype(dtype)
     if dtype not in (np.float32, np.float64):
         raise ValueError(f"dtype must be float32 or float64, got {dtype}")
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 0:
-        raise ValueError(f"n must be a non-negative int, got {n!r}")
+    n = int_argument("n", n, 0)
     return BatchSolution(np.empty(n, np.int32), np.empty((n, 4, 3, 3), dtype), np.empty((n, 4, 3), dtype),
                          np.empty((n, 4), np.bool_), np.empty(n, np.uint8))
 
@@ -173,25 +129,8 @@ def _check_out(out: Any, n: int, dtype: np.dtype, inputs: tuple) -> None:
             raise ValueError(f"out.{name} shares memory with the inputs")
 
 
-def batch_arguments(bearings: Any, points: Any, threads: int | None) -> tuple[np.ndarray, np.ndarray, int]:
-    """The checked arguments of a batch call: C-contiguous (N,3,3) arrays of one dtype
-    (float32 only if both are, else float64) and the thread count (0: all cores)."""
-    b = _batch_array(bearings, "bearings")
-    X = _batch_array(points, "points")
-    if b.shape[0] != X.shape[0]:
-        raise ValueError(f"bearings has {b.shape[0]} instances but points has {X.shape[0]}")
-    if b.dtype != X.dtype:
-        b, X = b.astype(np.float64), X.astype(np.float64)
-    if threads is not None:
-        if isinstance(threads, bool) or not isinstance(threads, numbers.Integral):
-            raise TypeError(f"threads must be an int, got {type(threads).__name__}")
-        if threads < 1:
-            raise ValueError(f"threads must be >= 1, got {threads}")
-    return np.ascontiguousarray(b), np.ascontiguousarray(X), 0 if threads is None else int(threads)
-
-
-def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, threads: int | None = None,
-                       *, reuse_outputs: bool = False):
+def solve_batch_chunks(bearings: Any, points: Any, *, chunk_size: int = 1_000_000, threads: int | None = None,
+                       reuse_outputs: bool = False):
     """:func:`solve_batch` over consecutive chunks of (N,3,3) arrays, one chunk in memory at
     a time: yields ``(start, BatchSolution)`` for rows ``start ... start + len - 1``.
 
@@ -201,13 +140,11 @@ def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, 
     changes nothing (every row is solved on its own).
 
     ``reuse_outputs=True`` solves every full chunk into the arrays of the first
-    (``solve_batch(..., out=...)``): no fresh pages per chunk (10^6 float64 rows on 2
-    cores: 17.8 instead of 7.4 M rows/s, bench/solve_bench.py; less where reading a
-    memory-mapped input dominates, bench/stream_bench.py), but each yielded result is
-    overwritten by the next, so copy what is to be kept before advancing.
+    (``solve_batch(..., out=...)``): no fresh pages per chunk (docs/benchmarks.md measures the
+    gain), but each yielded result is overwritten by the next, so copy what is to be kept
+    before advancing.
     """
-    if isinstance(chunk_size, bool) or not isinstance(chunk_size, numbers.Integral) or chunk_size < 1:
-        raise ValueError(f"chunk_size must be a positive int, got {chunk_size!r}")
+    chunk_size = int_argument("chunk_size", chunk_size, 1)
     n = len(bearings)
     if len(points) != n:
         raise ValueError(f"bearings has {n} instances but points has {len(points)}")
@@ -216,7 +153,7 @@ def solve_batch_chunks(bearings: Any, points: Any, chunk_size: int = 1_000_000, 
         stop = min(n, start + chunk_size)
         b, X = np.asarray(bearings[start:stop]), np.asarray(points[start:stop])
         if reuse_outputs and out is not None and len(out.counts) == stop - start:
-            yield start, solve_batch(b, X, threads, out=out)
+            yield start, solve_batch(b, X, threads=threads, out=out)
         else:
-            out = solve_batch(b, X, threads)
+            out = solve_batch(b, X, threads=threads)
             yield start, out

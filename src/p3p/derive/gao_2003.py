@@ -7,7 +7,7 @@ unreadable the entry says so (``None``, with the reason in ``unreadable``). Noth
 library reads these: ``python -m p3p.derive gao-map`` tests them on exact points of our
 own sets to decide which of the paper's components holds each of ours, and writes what
 disagrees (docs/gao_map.md). ``I_0`` is taken with the corrected constant ``−4``
-(../shared/ERRATA.md); the rest are as printed.
+(docs/errata.md); the rest are as printed.
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ _C10 = "(-p*q*r^3+r^4+r*p^3*q-4*r^2-p^2*q^2+4*r*p*q-p^4)"
 # TS_k: parameter members, the class-x member, the factors of T_k, and what is unreadable.
 PRINTED: dict[int, dict] = {
     1: {"parameters": [], "x": None, "T": ["I0", "I1", "I2"],
-        "unreadable": "a_2 of the quartic is corrupted (../shared/ERRATA.md); the quartic is Res_y(p1, p2)"},
+        "unreadable": "a_2 of the quartic is corrupted (docs/errata.md); the quartic is Res_y(p1, p2)"},
     2: {"parameters": ["a^2+(-2+2*b-b*r^2)*a-2*b+b^2+1"], "x": None, "T": ["I0", "I2", "I3", "I4"],
         "unreadable": "a_6 … a_8 are printed but b_3 is not checkable term by term; the cubic is compared by its roots"},
     3: {"parameters": [f"{_A3}*a+r^2*p^2-4*p*q*r+4*q^2", f"{_A3}*b+r^2*q^2+4*p^2-4*p*q*r"],

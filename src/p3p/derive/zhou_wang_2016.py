@@ -1,7 +1,7 @@
 """Zhou & Wang 2016's printed branch conditions, kept only to align our branches with theirs.
 
 These are the constructible sets ``A_i = V(E_i) \\ V(N_i)`` as the paper prints them for the
-branches whose conditions passed exact checks (../shared/ERRATA.md: 2, 4–6, 9–13; the
+branches whose conditions passed exact checks (docs/errata.md: 2, 4–6, 9–13; the
 conditions, not the bases, of 7 and 8 are also legible). Nothing in the library reads them:
 derive/ uses them to decide which of the paper's branches contains each of our own
 (derived) branches, and, where a branch of ours meets two of theirs, which of their

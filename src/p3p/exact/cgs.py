@@ -63,6 +63,7 @@ __all__ = [
     "load",
     "branch_of",
     "locate",
+    "locate_point",
     "complex_count",
     "count_by_cgs",
     "cgs_count",
@@ -163,10 +164,11 @@ def locate(params: Any) -> Branch | str:
     ``params`` goes through :meth:`Params.of` (out of range: ValueError); an algebraic point
     outside the geometric range is located when given as ``Params.unchecked(...)``.
     """
-    return _locate_point(Params.of(params).as_tuple())
+    return locate_point(Params.of(params).as_tuple())
 
 
-def _locate_point(pt: tuple[fmpq, ...]) -> Branch | str:
+def locate_point(pt: tuple[fmpq, ...]) -> Branch | str:
+    """:func:`locate` of a point already given as five rationals (a, b, p, q, r)."""
     brs, empty, nonzero = load()
     if any(n(*pt) == 0 for n in nonzero):
         return OUTSIDE_S
@@ -293,7 +295,7 @@ def _count_quadratic(f, c2, c1, c0, out_lists) -> tuple[int, list[int]]:
 def cgs_count(params: Any) -> CGSCount:
     """Distinct real positive solutions by the CGS method, with multiplicities and sign lists."""
     pt = Params.of(params).as_tuple()
-    b = _locate_point(pt)
+    b = locate_point(pt)
     if b == OUTSIDE_S:
         raise ValueError("outside Zhou & Wang's parameter set S (a = 0, b = 0 or coplanar): use count_physical_solutions")
     if b == NO_SOLUTION:

@@ -56,10 +56,13 @@ __all__ = [
     "sets",
     "sets_at",
     "component_of",
+    "component_of_sets",
+    "count_in_branch",
+    "count_on_set",
+    "sets_in",
     "gao_count",
     "count_by_gao",
     "specialize",
-    "printed_criteria",
 ]
 
 _DATA = Path(__file__).resolve().parent / "data"
@@ -170,10 +173,11 @@ def specialize(ts: TriangularSet, pt: tuple[fmpq, ...]) -> tuple[fmpq_poly, dict
 def _located(params: Any) -> tuple[tuple[fmpq, ...], list[TriangularSet]]:
     """The point and our sets holding there (found within its CGS branch: the sets refine it)."""
     pt = Params.of(params).as_tuple()
-    return pt, _sets_in(pt, cgs._locate_point(pt))
+    return pt, sets_in(pt, cgs.locate_point(pt))
 
 
-def _sets_in(pt: tuple[fmpq, ...], branch) -> list[TriangularSet]:
+def sets_in(pt: tuple[fmpq, ...], branch) -> list[TriangularSet]:
+    """Our sets holding at the point ``pt`` of the CGS branch ``branch`` (``cgs.locate``)."""
     if branch == cgs.OUTSIDE_S:
         raise ValueError("outside the parameter set of the decomposition (a = 0, b = 0 or a coplanar camera)")
     if branch == cgs.NO_SOLUTION:
@@ -194,7 +198,8 @@ def sets_at(params: Any) -> list[TriangularSet]:
     return _located(params)[1]
 
 
-def _component(found: list[TriangularSet]) -> GaoComponent | None:
+def component_of_sets(found: list[TriangularSet]) -> GaoComponent | None:
+    """:func:`component_of` from the sets already found at a point (:func:`sets_in`)."""
     if not found:
         return None
     first = min(found, key=lambda t: (t.component, t.triangular_set))
@@ -208,7 +213,7 @@ def component_of(params: Any) -> GaoComponent | None:
     None where the system has no complex solution; ValueError outside the parameter set
     (a coplanar camera).
     """
-    return _component(sets_at(params))
+    return component_of_sets(sets_at(params))
 
 
 def _formula_7(f: fmpq_poly, G: fmpq_poly) -> dict:
@@ -237,7 +242,9 @@ def _positive_y_roots(c2: fmpq, c1: fmpq, c0: fmpq) -> list[int]:
     return [1, 1] if total > 0 else []
 
 
-def _count_on_set(ts: TriangularSet, pt: tuple[fmpq, ...]) -> tuple[int, list[int], dict]:
+def count_on_set(ts: TriangularSet, pt: tuple[fmpq, ...]) -> tuple[int, list[int], dict]:
+    """(count, multiplicities, formula (7)'s quantities) of the physical solutions that the
+    set ``ts`` provides at the point ``pt``."""
     full, g, hs = specialize(ts, pt)
     f = full
     for h in hs:  # roots where the set's condition in x vanishes are the sibling set's
@@ -284,18 +291,18 @@ def _count_on_set(ts: TriangularSet, pt: tuple[fmpq, ...]) -> tuple[int, list[in
 def gao_count(params: Any) -> GaoCount:
     """Distinct physical solutions by Gao's route, with multiplicities and the steps."""
     pt = Params.of(params).as_tuple()
-    return count_in_branch(pt, cgs._locate_point(pt))
+    return count_in_branch(pt, cgs.locate_point(pt))
 
 
 def count_in_branch(pt: tuple[fmpq, ...], branch) -> GaoCount:
     """:func:`gao_count` at a point whose CGS branch is already known (``cgs.locate``)."""
-    found = _sets_in(pt, branch)
-    comp = _component(found)
+    found = sets_in(pt, branch)
+    comp = component_of_sets(found)
     if comp is None:
         return GaoCount(0, [], None, 0, [])
     count, mults, steps = 0, [], []
     for ts in found:
-        n, m, step = _count_on_set(ts, pt)
+        n, m, step = count_on_set(ts, pt)
         count += n
         mults += m
         steps.append(step)
@@ -305,10 +312,3 @@ def count_in_branch(pt: tuple[fmpq, ...], branch) -> GaoCount:
 def count_by_gao(params: Any) -> int:
     """The number of distinct physical solutions (x > 0, y > 0), by Gao's route."""
     return gao_count(params).count
-
-
-def printed_criteria():
-    """The paper's numbered statements as data (:mod:`p3p.exact.gao_criteria`)."""
-    from p3p.exact.gao_criteria import printed_criteria as statements
-
-    return statements()

@@ -57,7 +57,7 @@ from flint import acb, arb, arb_poly, ctx, fmpq
 from p3p.exact import algebraic, cgs, gao
 from p3p.exact.system import Params, to_rational
 
-__all__ = ["Margin", "stability_margin", "certify_box", "MAIN_BRANCH"]
+__all__ = ["Margin", "stability_margin", "parameter_margin", "instance_point", "certify_box", "MAIN_BRANCH"]
 
 MAIN_BRANCH = 8  # Zhou–Wang's generic branch
 _PREC = 128
@@ -369,16 +369,12 @@ def stability_margin(*args: Any) -> Margin:
     ``stability_margin(bearings, points)``: ρ bounding the change of each angle at the
     camera (radians) and the relative change of the side ratios |BC|/|AB| and |AC|/|AB|.
     """
-    old = ctx.prec
-    ctx.prec = _PREC
-    try:
+    if len(args) not in (1, 2):
+        raise TypeError("stability_margin(params) or stability_margin(bearings, points)")
+    with ctx.workprec(_PREC):
         if len(args) == 2:
             return _instance_margin(*args)
-        if len(args) != 1:
-            raise TypeError("stability_margin(params) or stability_margin(bearings, points)")
-        return _parameter_margin(Params.of(args[0]))
-    finally:
-        ctx.prec = old
+        return parameter_margin(Params.of(args[0]))
 
 
 def _count(prm: Params) -> int | None:
@@ -432,7 +428,9 @@ def _certified_radius(pt, roots, box_of, scale) -> tuple[fmpq, int, list]:
     return rho, checks + more, used
 
 
-def _parameter_margin(prm: Params, count: int | None = None) -> Margin:
+def parameter_margin(prm: Params, count: int | None = None) -> Margin:
+    """:func:`stability_margin` of a checked parameter point, at the caller's working
+    precision; ``count``, when the caller knows it, saves recounting."""
     reason, found = _border(prm)
     if reason is not None:
         return Margin(fmpq(0), reason, _count(prm) if count is None else count)
@@ -452,7 +450,7 @@ def _instance_box(angles, sides, rho: fmpq) -> tuple:
     return (s1 * s1, s2 * s2, 2 * al.cos(), 2 * be.cos(), 2 * ga.cos())
 
 
-def _instance_point(bearings, points):
+def instance_point(bearings, points):
     """(pt, angles, sides): a rational parameter point of the instance, and arb enclosures
     of its angles α, β, γ (radians) and side ratios |BC|/|AB|, |AC|/|AB|.
 
@@ -460,10 +458,9 @@ def _instance_point(bearings, points):
     otherwise (float bearings) p, q, r are irrational and pt takes rationals inside their
     enclosures: the certified box is built around the enclosures, so it holds the
     instance's true point, and the count certified there is the instance's."""
-    from p3p.geometry import _as_rows, check_bearings, check_points
+    from p3p.exact.poses import instance_rows, params_of_instance
 
-    check_bearings(bearings), check_points(points)  # the float boundary's validation
-    v, X = _as_rows(bearings, "bearings"), _as_rows(points, "points")
+    v, X = instance_rows(bearings, points)
     dot = lambda u, w: u[0] * w[0] + u[1] * w[1] + u[2] * w[2]  # noqa: E731
     sub = lambda u, w: [u[0] - w[0], u[1] - w[1], u[2] - w[2]]  # noqa: E731
     d_ab = dot(sub(X[1], X[0]), sub(X[1], X[0]))
@@ -473,8 +470,6 @@ def _instance_point(bearings, points):
     cosines = [arb(dot(v[i], v[j])) / (arb(n[i]) * arb(n[j])).sqrt() for i, j in ((1, 2), (0, 2), (0, 1))]
     angles = tuple(c.acos() for c in cosines)
     try:
-        from p3p.exact.poses import params_of_instance
-
         pqr = params_of_instance(v, X).as_tuple()[2:]  # exact where the cosines are rational
     except ValueError:
         pqr = tuple(_to_fmpq(2 * c) for c in cosines)
@@ -487,7 +482,7 @@ def _to_fmpq(v: arb) -> fmpq:
 
 
 def _instance_margin(bearings, points) -> Margin:
-    pt, angles, sides = _instance_point(bearings, points)
+    pt, angles, sides = instance_point(bearings, points)
     prm = Params.unchecked(*pt)
     reason, found = _border(prm)
     if reason is not None:

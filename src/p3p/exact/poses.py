@@ -18,13 +18,13 @@ boundary (:mod:`p3p.geometry`) validates user arrays and converts them.
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 from flint import arb, ctx, fmpq, fmpz
 
 from p3p.exact.conics import Conic, intersect_conics
 from p3p.exact.oracle import PhysicalSolution, physical_solutions_of
-from p3p.exact.system import Params
+from p3p.exact.system import InfiniteSolutions, Params, rational_rows
 
 __all__ = [
     "Rows",
@@ -83,12 +83,12 @@ def conics_of_instance(v: Rows, X: Rows) -> tuple[Conic, Conic]:
 def physical_solutions_of_instance(v: Rows, X: Rows) -> list[PhysicalSolution]:
     """The distinct physical solutions ``(x, y)`` of the instance, with multiplicities.
 
-    Raises ValueError if there are infinitely many (a camera on a critical curve in the
-    plane ABC).
+    Raises :class:`~p3p.exact.system.InfiniteSolutions` (a ValueError) if there are
+    infinitely many (a camera on a critical curve in the plane ABC).
     """
     inter = intersect_conics(*conics_of_instance(v, X))
     if inter.infinite:
-        raise ValueError("the instance has infinitely many solutions (camera on a critical curve in the plane ABC)")
+        raise InfiniteSolutions("the instance has infinitely many solutions (camera on a critical curve in the plane ABC)")
     solutions, _ = physical_solutions_of(inter)
     return solutions
 
@@ -144,6 +144,24 @@ def poses(v: Rows, X: Rows, bits: int = 120) -> list[tuple[list[list[float]], li
             R, t = pose_from_camera_points(cam, Xa, lambda z: z.sqrt())
             out.append(([[float(c.mid()) for c in row] for row in R], [float(c.mid()) for c in t], sol.multiplicity))
     return out
+
+
+def instance_rows(bearings: Any, points: Any) -> tuple[Rows, Rows]:
+    """The exact rational rows of an instance (floats at their exact binary value), checked
+    exactly: no zero bearing, no two points equal, the points not on one line. ValueError
+    otherwise, naming what is wrong."""
+    v, X = rational_rows(bearings, "bearings"), rational_rows(points, "points")
+    for i, vi in enumerate(v):
+        if _dot(vi, vi) == 0:
+            raise ValueError(f"bearing {'ABC'[i]} is the zero vector")
+    u, w = _sub(X[1], X[0]), _sub(X[2], X[0])
+    for i, j in ((0, 1), (0, 2), (1, 2)):
+        if X[i] == X[j]:
+            raise ValueError(f"world points {'ABC'[i]} and {'ABC'[j]} coincide")
+    cross = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
+    if all(c == 0 for c in cross):
+        raise ValueError("the world points are collinear")
+    return v, X
 
 
 def params_of_instance(v: Rows, X: Rows) -> Params:

@@ -32,13 +32,20 @@ from flint import fmpq, fmpz
 
 from p3p.exact.conics import Conic
 
-__all__ = ["Params", "to_rational", "p3p_conics", "coplanarity_term", "P1_TEXT", "P2_TEXT"]
+__all__ = ["InfiniteSolutions", "Params", "to_rational", "rational_rows", "p3p_conics", "coplanarity_term", "P1_TEXT",
+           "P2_TEXT"]
 
 # The two equations as text in x, y, a, b, p, q, r (for derive/ and the CGS tables).
 P1_TEXT = "(1-a)*y^2-a*x^2-p*y+a*r*x*y+1"
 P2_TEXT = "(1-b)*x^2-b*y^2-q*x+b*r*x*y+1"
 
 _NAMES = ("a", "b", "p", "q", "r")
+
+
+class InfiniteSolutions(ValueError):
+    """The instance has infinitely many solutions (a camera on the circumcircle of ABC, in its
+    plane), so no finite list of poses or count can be returned. A ``ValueError``, so that
+    code which treats every unanswerable instance alike may catch that instead."""
 
 
 def to_rational(value: Any, name: str = "value") -> fmpq:
@@ -76,6 +83,31 @@ def to_rational(value: Any, name: str = "value") -> fmpq:
         n, d = f.as_integer_ratio()
         return fmpq(n, d)
     raise TypeError(f"{name} must be an int, Fraction, str, fmpq or float, got {type(value).__name__}")
+
+
+def rational_rows(values: Any, name: str) -> list[list[fmpq]]:
+    """Three rows of three exact rationals: a (3, 3) array or nested sequence of numbers, each
+    taken at its exact value (floats at their exact binary value).
+
+    >>> rational_rows([[1, 0, 0], [0, "1/2", 0], [0, 0, 0.25]], "points")[1]
+    [0, 1/2, 0]
+    >>> rational_rows([[1, 0], [0, 1]], "points")
+    Traceback (most recent call last):
+    ...
+    ValueError: points must be 3 rows of 3 numbers
+    """
+    if hasattr(values, "tolist") and not isinstance(values, (str, bytes)):
+        values = values.tolist()  # numpy scalars become Python ints and floats
+    try:
+        rows = [list(row) for row in values]
+    except TypeError:
+        raise ValueError(f"{name} must be 3 rows of 3 numbers") from None
+    if len(rows) != 3 or any(len(r) != 3 for r in rows):
+        raise ValueError(f"{name} must be 3 rows of 3 numbers")
+    try:
+        return [[to_rational(v, f"{name}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(rows)]
+    except TypeError as exc:
+        raise ValueError(f"{name} must be 3 rows of 3 numbers: {exc}") from None
 
 
 def coplanarity_term(p: fmpq, q: fmpq, r: fmpq) -> fmpq:

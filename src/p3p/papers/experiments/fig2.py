@@ -15,30 +15,28 @@ from typing import Optional
 
 import numpy as np
 
-from p3p.countmap import Slice, count_map
-from p3p.experiments.claims import Claim
+from p3p.scale.countmap import Slice, count_map
+from p3p.papers.claims import Claim
 
 SOURCE = "Gao et al. 2003"
 
 
-def _lt_sqrt(q: Fraction, n: int) -> bool:
+def lt_sqrt(q: Fraction, n: int) -> bool:
     """q < √n."""
     return q < 0 or q * q < n
 
 
-def _le_sqrt(q: Fraction, n: int) -> bool:
-    return q < 0 or q * q <= n
-
-
-def _gt_sqrt(q: Fraction, n: int) -> bool:
+def gt_sqrt(q: Fraction, n: int) -> bool:
+    """q > √n."""
     return q > 0 and q * q > n
 
 
-def _ge_sqrt(q: Fraction, n: int) -> bool:
+def ge_sqrt(q: Fraction, n: int) -> bool:
+    """q ≥ √n."""
     return q > 0 and q * q >= n
 
 
-def _gt_neg_sqrt(q: Fraction, n: int) -> bool:
+def gt_neg_sqrt(q: Fraction, n: int) -> bool:
     """q > −√n."""
     return q > 0 or q * q < n
 
@@ -51,14 +49,14 @@ def paper_count(p: Fraction, q: Fraction) -> Optional[int]:
     L1 = (4 + q * q) / 4
     L3 = 3 - 4 / (q * q) if q != 0 else None
     four = 1 < q < 2 and 1 < p < L1 and L3 is not None and p > L3
-    three = (1 < q and _lt_sqrt(q, 2) and L3 is not None and L3 < p <= 1) or (1 < q < 2 and p == L1)
+    three = (1 < q and lt_sqrt(q, 2) and L3 is not None and L3 < p <= 1) or (1 < q < 2 and p == L1)
     two = ((0 < q <= 1) and 1 < p < L1) or (1 < q < 2 and L1 < p < 2) or (
-        _gt_sqrt(q, 2) and q < 2 and L3 is not None and 1 < p <= L3 and p > q * q - 2
+        gt_sqrt(q, 2) and q < 2 and L3 is not None and 1 < p <= L3 and p > q * q - 2
     )
     one = (
-        ((_gt_neg_sqrt(q, 3) and q < 1) or (_ge_sqrt(q, 2) and _lt_sqrt(q, 3))) and q * q - 2 < p < 1
-        or (1 < q and _lt_sqrt(q, 2) and L3 is not None and q * q - 2 < p <= L3)
-        or ((0 < q <= 1) or (_ge_sqrt(q, 2) and _lt_sqrt(q, 3))) and p == 1
+        ((gt_neg_sqrt(q, 3) and q < 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and q * q - 2 < p < 1
+        or (1 < q and lt_sqrt(q, 2) and L3 is not None and q * q - 2 < p <= L3)
+        or ((0 < q <= 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and p == 1
         or (0 < q <= 1 and p == L1)
     )
     held = [n for n, c in ((4, four), (3, three), (2, two), (1, one)) if c]

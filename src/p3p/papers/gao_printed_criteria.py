@@ -426,7 +426,7 @@ def _corrections() -> list[Statement]:
 
 
 def _section_3_4() -> list[Statement]:
-    # Their predicates live with the slice a = b = 1, q = r (p3p.experiments.fig2 and
+    # Their predicates live with the slice a = b = 1, q = r (p3p.papers.experiments.fig2 and
     # gao_section_3_4, which check them on that slice); here they are listed as printed.
     return [
         Statement("gao2003.eq16.one", "gao2003.eq16", 1, "q > 0 and ((1/2)p = (4+q²)/4 or p < 1)",
@@ -452,6 +452,6 @@ def printed_criteria() -> tuple[Statement, ...]:
     order, then our corrections (``replaces`` names the printed statement each replaces).
 
     Section 3.4's (the slice a = b = 1, q = r) carry no predicate here (``holds`` is None):
-    :mod:`p3p.experiments.gao_section_3_4` checks them on that slice.
+    :mod:`p3p.papers.experiments.gao_section_3_4` checks them on that slice.
     """
     return tuple(_theorem_3() + _theorem_4() + _eq13() + _theorem_5() + _theorem_6() + _corrections() + _section_3_4())

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import random
 
-from p3p.classify import classify
+from p3p.exact.classification import classify
 from p3p.exact import Params, cgs, count_physical_solutions
-from p3p.experiments.claims import Claim
+from p3p.papers.claims import Claim
 
 SOURCE = "Zhou & Wang 2016"
 
@@ -108,5 +108,5 @@ def theorem_4_1_claims(samples: int = 20, seed: int = 2016) -> list[Claim]:
         out.append(Claim(f"zw2016.thm4.1.branch{k}", f"{SOURCE}, Theorem 4.1",
                          f"under A_{k} the P3P system has {THEOREM_4_1[k]} complex solution(s) with multiplicity",
                          THEOREM_4_1[k], derived[0] if len(derived) == 1 else derived,
-                         derived == [THEOREM_4_1[k]] and consistent, "python -m p3p.reproduce --only zw2016.thm4.1"))
+                         derived == [THEOREM_4_1[k]] and consistent, "p3p reproduce --only zw2016.thm4.1"))
     return out

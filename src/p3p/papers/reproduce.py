@@ -2,21 +2,18 @@
 exact computation, into one directory: ``report.md`` (per claim: source, statement, the
 paper's value, ours, the verdict and the command that checks it), ``claims.json`` (a list
 of ``{"id", "source", "statement", "paper", "ours", "agrees", "command"}``) and the
-figures as PNG.
-
-    python -m p3p.reproduce [--out DIR] [--quick] [--only ID_PREFIX]
+figures as PNG. The command is ``p3p reproduce [--out DIR] [--quick] [--only ID_PREFIX]``.
 """
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 import time
 from pathlib import Path
 from typing import Optional
 
-from p3p.experiments import (
+from p3p.papers.experiments import (
     cassc,
     fig2,
     fig3,
@@ -28,7 +25,7 @@ from p3p.experiments import (
     zhou_wang_examples,
 )
 
-__all__ = ["reproduce", "main"]
+__all__ = ["reproduce"]
 
 SIZES = {  # quick: under a minute on 2 cores; full: a few minutes
     True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=500),
@@ -56,6 +53,9 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=sy
          lambda: cassc.run(z["cassc_n"])),
         (("p3p.margin",), "The certified stability margin", lambda: stability_margin.run(z["margin_n"])),
     ]
+    if only and not any(p.startswith(only) or only.startswith(p) for prefixes, _, _ in steps for p in prefixes):
+        known = ", ".join(p for prefixes, _, _ in steps for p in prefixes)
+        raise ValueError(f"no claim id starts with {only!r} (the ids start with {known})")
     claims, details = [], {}
     for prefixes, title, step in steps:
         if only and not any(p.startswith(only) or only.startswith(p) for p in prefixes):
@@ -94,21 +94,3 @@ def _report(claims, details, quick: bool) -> str:
     if figures:
         lines += ["", "## Figures", ""] + [f"![{f}]({f})" for f in figures]
     return "\n".join(lines) + "\n"
-
-
-def main(argv: Optional[list[str]] = None) -> int:
-    ap = argparse.ArgumentParser(prog="p3p reproduce", description=__doc__.splitlines()[0],
-                                 epilog="example:\n  p3p reproduce --quick --out repro", formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default="reproduce", help="output directory (default ./reproduce)")
-    ap.add_argument("--quick", action="store_true", help="smaller samples: under a minute on 2 cores")
-    ap.add_argument("--only", help="only the claims whose id starts with this")
-    args = ap.parse_args(argv)
-    t0 = time.perf_counter()
-    claims = reproduce(Path(args.out), args.quick, args.only)
-    print(f"{len(claims)} claims ({sum(not c.agrees for c in claims)} where the paper is not right) in "
-          f"{time.perf_counter() - t0:.0f} s: {Path(args.out) / 'report.md'}, claims.json")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

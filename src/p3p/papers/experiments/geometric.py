@@ -6,7 +6,7 @@ Samples are exact rational parameter points: a triangle with rational vertices (
 a = |BC|²/|AB|² and b = |AC|²/|AB|² are rational) and rational p, q, r with
 4 − p² − q² − r² + pqr > 0 (a real camera has these angles), drawn where each hypothesis
 holds; a fifth of them within 1e-6 of a hypothesis boundary (p, q or r near 0, or an angle
-at P near the triangle's angle it is compared with). Predicates: p3p.geometric; counts:
+at P near the triangle's angle it is compared with). Predicates: p3p.papers.gao_geometric; counts:
 the oracle.
 """
 
@@ -16,9 +16,9 @@ import math
 import random
 from fractions import Fraction as F
 
-from p3p import geometric
+from p3p.papers import gao_geometric as geometric
 from p3p.exact import count_physical_solutions
-from p3p.experiments.claims import Claim
+from p3p.papers.claims import Claim
 
 SOURCE = "Gao et al. 2003, Section 5"
 
@@ -198,6 +198,6 @@ def section_5_1(n: int = 50_000, seed: int = 51) -> tuple[list[Claim], dict]:
                                       "beta_cos_sin": [str(beta.c), str(beta.s)], "gamma_cos_sin": [str(gamma.c), str(gamma.s)],
                                       "point": None if pts[point] is None else [str(v) for v in pts[point]]}
         claims.append(Claim(cid, SOURCE + ".1", statement, "exists iff the condition holds", ours, verdict == "correct",
-                            f"python -m p3p.experiments geometric --only {cid}"))
+                            f"python -m p3p.papers geometric --only {cid}"))
         detail[cid] = ours
     return claims, detail

@@ -2,7 +2,7 @@
 2-D slice of the parameter space (a, b, p, q, r), each point an exact rational decided by
 the oracle (``p3p.count_physical_solutions``), nothing decided in floating point.
 
->>> from p3p.countmap import Slice, count_map
+>>> from p3p.scale.countmap import Slice, count_map
 >>> s = Slice.parse("q", ("1/2", "3/2"), "p", ("1/2", "3/2"), {"a": "1", "b": "1"}, {"r": "q"}, 2)
 >>> count_map(s, jobs=1).counts.tolist()
 [[1, 3], [0, 4]]
@@ -20,7 +20,7 @@ import numpy as np
 
 from p3p.exact import Params, count_physical_solutions
 
-__all__ = ["Slice", "CountMap", "count_map", "FIG2_SLICE", "INFINITE", "NOT_A_CAMERA"]
+__all__ = ["Slice", "CountMap", "count_map", "count_row", "FIG2_SLICE", "INFINITE", "NOT_A_CAMERA"]
 
 NAMES = ("a", "b", "p", "q", "r")
 INFINITE = -1  #: code of a grid point with infinitely many solutions
@@ -129,8 +129,9 @@ class CountMap:
         }
 
 
-def _row(args) -> tuple[list[int], list[bool]]:
-    s, j = args
+def count_row(s: "Slice", j: int) -> tuple[list[int], list[bool]]:
+    """Row ``j`` of the map of ``s``: the exact count at each of its points (INFINITE for
+    infinitely many) and whether a real camera has those angles."""
     counts, real = [], []
     for i in range(s.res):
         v = s.point(i, j)
@@ -147,13 +148,13 @@ def count_map(s: Slice, jobs: Optional[int] = None, progress: Optional[Callable[
     jobs = (os.cpu_count() or 1) if jobs is None else jobs
     counts = np.zeros((s.res, s.res), dtype=np.int8)
     real = np.zeros((s.res, s.res), dtype=bool)
-    tasks = [(s, j) for j in range(s.res)]
+    rows = range(s.res)
     if jobs <= 1:
-        results = map(_row, tasks)
+        results = map(count_row, [s] * s.res, rows)
         pool = None
     else:
         pool = ProcessPoolExecutor(max_workers=jobs)
-        results = pool.map(_row, tasks, chunksize=max(1, s.res // (8 * jobs)))
+        results = pool.map(count_row, [s] * s.res, rows, chunksize=max(1, s.res // (8 * jobs)))
     try:
         for j, (c, r) in enumerate(results):
             counts[j] = c

@@ -1,6 +1,6 @@
 """The certified stability margin (p3p.exact.margin) checked against the oracle: soundness and tightness.
 
-``python -m p3p.experiments margin [--n N]``. N random rational points (a, b ∈ (0, 3],
+``python -m p3p.papers margin [--n N]``. N random rational points (a, b ∈ (0, 3],
 p, q, r ∈ [−2, 2], small denominators; those of the main branch get a positive margin),
 plus points constructed on the border, where ρ must be 0:
 
@@ -24,7 +24,7 @@ from flint import fmpq
 from p3p.exact import cgs, count_physical_solutions
 from p3p.exact.margin import stability_margin
 from p3p.exact.system import Params
-from p3p.experiments.claims import Claim
+from p3p.papers.claims import Claim
 
 SOURCE = "p3p (the certified margin that replaces Gao et al.'s 1% rule)"
 
@@ -98,15 +98,15 @@ def _first_change(pt, u, count, start: fmpq, limit: fmpq = fmpq(4)) -> fmpq | No
 
 def border_points(rng: random.Random, n: int) -> list[tuple[str, tuple]]:
     """Points constructed on the border, with the kind of border."""
-    from p3p.experiments.gao_criteria import _axis_point, _tangent_point
+    from p3p.papers.experiments.gao_criteria import axis_point, tangent_point
 
     out = []
     while len(out) < n:
         kind = len(out) % 5
         if kind == 0:
-            pt, name = _tangent_point(rng), "double solution"
+            pt, name = tangent_point(rng), "double solution"
         elif kind == 1:
-            pt, name = _axis_point(rng), "solution on an axis"
+            pt, name = axis_point(rng), "solution on an axis"
         elif kind == 2:  # a₀ = (a + b − 1)² − a b r² = 0
             a, m = fmpq(rng.randint(5, 300), 100), fmpq(rng.randint(20, 200), 100)
             b = a * m * m
@@ -176,8 +176,8 @@ def run(n: int = 10_000, seed: int = 13, tight: int | None = None) -> tuple[list
     }
     claims = [
         Claim("p3p.margin.sound", SOURCE, "no count change inside the certified margin", 0,
-              {**detail, **({"example": example} if example else {})}, unsound == 0, f"python -m p3p.experiments margin --n {n}"),
+              {**detail, **({"example": example} if example else {})}, unsound == 0, f"python -m p3p.papers margin --n {n}"),
         Claim("p3p.margin.border", SOURCE, "ρ = 0 on points constructed on the border", 0,
-              {"points": len(border), "positive": border_bad[:3]}, not border_bad, f"python -m p3p.experiments margin --n {n}"),
+              {"points": len(border), "positive": border_bad[:3]}, not border_bad, f"python -m p3p.papers margin --n {n}"),
     ]
     return claims, detail

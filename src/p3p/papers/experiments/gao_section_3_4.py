@@ -22,8 +22,8 @@ from fractions import Fraction as F
 from typing import Callable, Optional
 
 from p3p.exact import count_physical_solutions
-from p3p.experiments.claims import Claim, verdict
-from p3p.experiments.fig2 import _ge_sqrt, _gt_neg_sqrt, _gt_sqrt, _lt_sqrt, paper_count
+from p3p.papers.claims import Claim, verdict
+from p3p.papers.experiments.fig2 import ge_sqrt, gt_neg_sqrt, gt_sqrt, lt_sqrt, paper_count
 
 SOURCE = "Gao et al. 2003, Section 3.4"
 

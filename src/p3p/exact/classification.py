@@ -1,4 +1,4 @@
-"""``p3p.classify``: one answer type for every exact classification method.
+"""``p3p.exact.classification``: one answer type for every exact classification method.
 
 ``method="cgs"`` decides the instance by the comprehensive Gröbner system
 (:mod:`p3p.exact.cgs`: its branch, Theorem 4.1's complex count, and the revised sign lists
@@ -28,10 +28,10 @@ import numpy as np
 
 from p3p.exact import cgs, gao
 from p3p.exact.oracle import count_physical_solutions
-from p3p.exact.system import Params
-from p3p.geometry import exact_params_from_correspondences
+from p3p.exact.system import Params, rational_rows
+from p3p.exact.poses import params_of_instance
 
-__all__ = ["Classification", "classify", "METHODS"]
+__all__ = ["Classification", "classify", "classification_record", "METHODS"]
 
 METHODS = ("cgs", "gao", "oracle")
 
@@ -78,7 +78,7 @@ class Classification:
 
 def _params_of(obj: Any) -> Params:
     if isinstance(obj, tuple) and len(obj) == 2 and all(np.shape(o) == (3, 3) for o in obj):
-        return exact_params_from_correspondences(*obj)
+        return params_of_instance(rational_rows(obj[0], "bearings"), rational_rows(obj[1], "points"))
     # The one parser: out-of-range values raise ValueError naming the argument. An explicit
     # Params.unchecked(...) (an algebraic point outside the geometric range) passes as is.
     return Params.of(obj)
@@ -142,3 +142,41 @@ def classify(params_or_instance: Any, method: str = "cgs") -> Classification:
         shape=res.shape,
         sign_lists=res.sign_lists,
     )
+
+
+def _signs(values) -> str:
+    return "".join("+" if v > 0 else "-" if v < 0 else "0" for v in values)
+
+
+def classification_record(params: Any) -> dict:
+    """Everything known exactly of a parameter point, computed once, as one JSON-ready
+    object (rationals as strings, beside floats where a number is wanted): the oracle's
+    counts and solutions; off a coplanar camera the CGS branch and its sign lists; on a
+    branch, Gao's component and count and the certified stability margin. What
+    ``p3p classify`` prints."""
+    res = count_physical_solutions(params)
+    rec: dict = {
+        "params": {k: str(getattr(res.params, k)) for k in "abpqr"},
+        "count": res.count,
+        "complex_count": res.complex_count,
+        "real_count": res.real_count,
+        "coplanar": bool(res.coplanar),
+    }
+    if res.count is None:
+        rec["common_line"] = str(res.common_line.to_mpoly())
+    if not res.coplanar:
+        c = classify(res.params, method="cgs")
+        rec["zhou_wang_branch"] = c.branch
+        if isinstance(c.branch, int):
+            rec["cgs_branch"], rec["shape"], rec["cgs_count"] = c.cgs_branch, c.shape, c.count
+            rec["sign_lists"] = {k: _signs(v) for k, v in c.sign_lists.items()}
+            g = classify(res.params, method="gao")
+            rec["gao_component"], rec["gao_triangular_set"] = g.component, g.triangular_set
+            rec["gao_sets"], rec["gao_count"] = [str(st["set"]) for st in g.gao_steps], g.count
+            m = g.margin
+            rec["margin"] = {"rho": str(m.rho), "rho_float": float(m.rho), "stable": m.rho > 0, "reason": m.reason}
+    rec["solutions"] = []
+    for sol in res.solutions:
+        x, y = sol.approx()
+        rec["solutions"].append({"x": x, "y": y, "multiplicity": sol.multiplicity})
+    return rec

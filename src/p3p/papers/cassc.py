@@ -28,7 +28,7 @@ float values of the parameters:
 ρ > 0) and S4 by exact real-root isolation (bisection on rational intervals with exact
 signs) refined until x and y of every physical solution are known to ``digits`` digits
 (default: 16 where stable, 40 where critical). Where the paper's float rules and the exact
-truth differ, ``python -m p3p.experiments cassc`` counts it (docs/errata.md).
+truth differ, ``python -m p3p.papers cassc`` counts it (docs/errata.md).
 
 >>> r = solve((1.35, 1.65, 1.2, 1.67, 1.0))
 >>> r.count, r.component, r.stable, r.digits
@@ -51,7 +51,7 @@ import numpy as np
 from flint import acb, arb, ctx, fmpq, fmpq_poly
 
 from p3p.exact import algebraic, cgs, gao
-from p3p.exact.gao_criteria import gao_b1, printed_criteria, quantities
+from p3p.papers.gao_printed_criteria import gao_b1, printed_criteria, quantities
 from p3p.exact.margin import Margin, stability_margin
 from p3p.exact.polytext import parse
 from p3p.exact.sequences import card_signs, gdl, without_roots_of
@@ -237,7 +237,7 @@ def _paper(pt, prm, steps) -> CASSCResult:
         return CASSCResult(0, None, "S1: no component", True, None, 16, [], steps, "paper")
     component = sets[0].component
     t0 = time.perf_counter()
-    N = sum(gao._count_on_set(ts, pt)[0] for ts in sets)
+    N = sum(gao.count_on_set(ts, pt)[0] for ts in sets)
     steps.append(Step("S2", {"count": N}, time.perf_counter() - t0))
     if N == 0:
         return CASSCResult(0, component, "formula (7)", True, None, 16, [], steps, "paper", k)
@@ -329,8 +329,8 @@ def _y_of(gy: dict, x: arb) -> arb:
 def _certified(pt, prm, steps, digits) -> CASSCResult:
     t0 = time.perf_counter()
     located = cgs.locate(prm)
-    found = gao._sets_in(pt, located)
-    comp = gao._component(found)
+    found = gao.sets_in(pt, located)
+    comp = gao.component_of_sets(found)
     steps.append(Step("S1", {"component": None if comp is None else comp.component,
                              "triangular_set": None if comp is None else comp.triangular_set,
                              "our_sets": [ts.index for ts in found]}, time.perf_counter() - t0))
@@ -338,10 +338,10 @@ def _certified(pt, prm, steps, digits) -> CASSCResult:
     res = gao.count_in_branch(pt, located)
     steps.append(Step("S2", {"count": res.count, "formula_7": res.steps}, time.perf_counter() - t0))
     t0 = time.perf_counter()
-    from p3p.exact.margin import _parameter_margin
+    from p3p.exact.margin import parameter_margin
 
     with ctx.workprec(128):
-        margin: Margin = _parameter_margin(prm, count=res.count)
+        margin: Margin = parameter_margin(prm, count=res.count)
     stable = margin.rho > 0
     M = digits if digits is not None else (16 if stable else 40)
     steps.append(Step("S3", {"margin": str(margin.rho), "reason": margin.reason, "stable": stable, "M": M},
@@ -391,10 +391,10 @@ def solve(params_or_instance: Any, *, stability: str = "certified", digits: int 
     instance = isinstance(params_or_instance, tuple) and len(params_or_instance) == 2 and all(
         np.shape(o) == (3, 3) for o in params_or_instance)
     if instance:  # rational cosines: the instance's own point; else rationals inside the
-        # enclosures of the irrational p, q, r (p3p.exact.margin._instance_point)
-        from p3p.exact.margin import _instance_point
+        # enclosures of the irrational p, q, r (p3p.exact.margin.instance_point)
+        from p3p.exact.margin import instance_point
 
-        prm = Params.of(_instance_point(*params_or_instance)[0])
+        prm = Params.of(instance_point(*params_or_instance)[0])
     else:
         prm = Params.of(params_or_instance)
     if cgs.locate(prm) == cgs.OUTSIDE_S:

@@ -1,9 +1,9 @@
 """Gao et al. 2003, Section 4: the CASSC algorithm's float rules against the exact truth.
 
-``python -m p3p.experiments cassc [--n N]``. Samples: N random parameter sets as the paper
+``python -m p3p.papers cassc [--n N]``. Samples: N random parameter sets as the paper
 draws them (floats, a, b ∈ (1/10, 10), p, q, r ∈ (−2, 2)), and N/10 exact points of every
 lower-dimensional branch of the decomposition (the degenerate components, in the same
-box). On each, ``p3p.cassc.solve(..., stability="paper")`` (S1–S5 as printed) is compared
+box). On each, ``p3p.papers.cassc.solve(..., stability="paper")`` (S1–S5 as printed) is compared
 with the exact truth: the component (``p3p.exact.gao.component_of``), the count and the
 physical solutions (the oracle's). Also Gao's three sets S1, S2, S3, stable or critical in
 both modes, with the certified margin.
@@ -16,11 +16,11 @@ import random
 import numpy as np
 from flint import fmpq
 
-from p3p import cassc
+from p3p.papers import cassc
 from p3p.exact import cgs, count_physical_solutions, gao
 from p3p.exact.system import Params
-from p3p.experiments.claims import Claim
-from p3p.experiments.fig3 import S_SETS
+from p3p.papers.claims import Claim
+from p3p.papers.experiments.fig3 import S_SETS
 
 SOURCE = "Gao et al. 2003, Section 4"
 
@@ -100,7 +100,7 @@ def _stability_claims() -> list[Claim]:
                          f"{name} = {v} is {'stable' if expected else 'critical'}",
                          "stable" if expected else "critical", ours,
                          paper.stable == expected and certified.stable == expected,
-                         f"python -c \"from p3p import cassc; print(cassc.solve({v}))\""))
+                         f"python -c \"from p3p.papers import cassc; print(cassc.solve({v}))\""))
     return out
 
 
@@ -129,6 +129,6 @@ def run(n: int = 2000, seed: int = 2003) -> tuple[list[Claim], dict]:
         if key in examples:
             ours["example"] = examples[key]
         claims.append(Claim(f"gao2003.cassc.{'S1' if key == 'component' else 'S2' if key == 'count' else 'S5'}", SOURCE, text,
-                            "always", ours, totals[key] == 0, f"python -m p3p.experiments cassc --n {n}"))
+                            "always", ours, totals[key] == 0, f"python -m p3p.papers cassc --n {n}"))
     claims += _stability_claims()
     return claims, detail

@@ -19,7 +19,7 @@ where it stopped; a Dask worker lost mid-sweep has its chunks rerun by the sched
 (20000, True, 0)
 
 A grid sweep over a parameter slice (:func:`run_grid_sweep`, ``p3p map``) is the exact count
-at every grid point of a :class:`p3p.countmap.Slice`, one task per row, on the same
+at every grid point of a :class:`p3p.scale.countmap.Slice`, one task per row, on the same
 backends, resumable the same way.
 """
 
@@ -160,15 +160,15 @@ def _random_chunk(spec: SweepSpec, k: int, threads: int) -> dict:
     counts = [int(c) for c in counts]
     infinite = 0
     if len(critical):
-        from p3p.certify import _exact_count
+        from p3p.exact import InfiniteSolutions
+        from p3p.geometry import exact_pose_count
 
         for index in critical:  # the exact oracle on the critical samples' float data
             b, X = _core.random_scenes(spec.seed, int(index), 1, spec.fov, spec.depth[0], spec.depth[1])
-            n = _exact_count(b[0], X[0])
-            if n is None:
+            try:
+                counts[exact_pose_count(b[0], X[0])] += 1
+            except InfiniteSolutions:
                 infinite += 1
-            else:
-                counts[n] += 1
     return {"chunk": k, "counts": counts, "critical": int(len(critical)), "reasons": [int(r) for r in reasons],
             "infinite": infinite, "invalid": 0}
 
@@ -298,19 +298,19 @@ def run_sweep(spec: SweepSpec, *, scheduler: Optional[str] = None, cluster: Opti
 
 
 def _grid_row(s, j: int) -> dict:
-    from p3p.countmap import _row
+    from p3p.scale.countmap import count_row
 
-    counts, real = _row((s, j))
+    counts, real = count_row(s, j)
     return {"chunk": j, "counts": counts, "realizable": real}
 
 
 def run_grid_sweep(s, *, scheduler: Optional[str] = None, cluster: Optional[int] = None, jobs: Optional[int] = None,
                    resume: Optional[str | Path] = None, progress: bool = True):
-    """The exact count at every point of the slice ``s`` (:class:`p3p.countmap.Slice`),
+    """The exact count at every point of the slice ``s`` (:class:`p3p.scale.countmap.Slice`),
     one task per row: locally over ``jobs`` processes (default: all cores), on the Dask
     scheduler at ``scheduler`` or on a ``LocalCluster`` of ``cluster`` workers. ``resume``
-    as for :func:`run_sweep`. Returns a :class:`p3p.countmap.CountMap`."""
-    from p3p.countmap import CountMap, count_map
+    as for :func:`run_sweep`. Returns a :class:`p3p.scale.countmap.CountMap`."""
+    from p3p.scale.countmap import CountMap, count_map
 
     if scheduler is not None and cluster is not None:
         raise ValueError("give scheduler or cluster, not both")

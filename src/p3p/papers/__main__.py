@@ -1,4 +1,4 @@
-"""``python -m p3p.experiments``: one paper's statements checked against the exact truth.
+"""``python -m p3p.papers``: one paper's statements checked against the exact truth.
 
 Commands (each prints a table, or JSON with ``--json``):
   gao-criteria [--n N] [--only ID]   Gao et al. 2003, Theorems 3–6, (13) and Section 3.4, statement by statement
@@ -32,7 +32,7 @@ def _table(claims) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m p3p.experiments", description=__doc__.split("\n")[0],
+    parser = argparse.ArgumentParser(prog="python -m p3p.papers", description=__doc__.split("\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n", 2)[2])
     sub = parser.add_subparsers(dest="command", required=True)
     for name, default in (("gao-criteria", 2000), ("geometric", 50_000), ("cassc", 2000), ("margin", 10_000)):
@@ -47,17 +47,17 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     start = time.perf_counter()
     if args.command == "gao-criteria":
-        from p3p.experiments import gao_criteria as module
+        from p3p.papers.experiments import gao_criteria as module
     elif args.command == "geometric":
-        from p3p.experiments import geometric as module
+        from p3p.papers.experiments import geometric as module
     elif args.command == "cassc":
-        from p3p.experiments import cassc as module
+        from p3p.papers.experiments import cassc as module
     else:
-        from p3p.experiments import stability_margin as module
+        from p3p.papers.experiments import stability_margin as module
     kwargs = {} if args.seed is None else {"seed": args.seed}
     claims, _ = module.run(args.n, **kwargs)
     if args.command == "gao-criteria":  # and Section 3.4's statements, on their own slice
-        from p3p.experiments import gao_section_3_4
+        from p3p.papers.experiments import gao_section_3_4
 
         claims += gao_section_3_4.run(max(args.n, 2000))[0]
     claims = [c for c in claims if args.only is None or c.id.startswith(args.only)]

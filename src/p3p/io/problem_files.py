@@ -22,7 +22,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from p3p.geometry import bearings_from_pixels
+from p3p.camera import bearings_from_pixels
 
 __all__ = ["read_problems"]
 

@@ -1,7 +1,7 @@
 """Gao et al. 2003, Theorems 3–6 and condition (13): every printed statement against the oracle.
 
-``python -m p3p.experiments gao-criteria [--n N] [--json]``. For each theorem, N exact
-rational points where its hypothesis holds (p3p.exact.gao_criteria.HYPOTHESES), drawn at
+``python -m p3p.papers gao-criteria [--n N] [--json]``. For each theorem, N exact
+rational points where its hypothesis holds (p3p.papers.gao_printed_criteria.HYPOTHESES), drawn at
 random and on the equality strata its statements name:
 
 * Theorem 3 (p = r = 0): random a, b, q; and a = 1, a − b + 1 = 0, a − b − 1 = 0, q = 0,
@@ -15,7 +15,7 @@ random and on the equality strata its statements name:
   on C₁, where y is a function of x).
 
 Every statement gets: how often it holds, the exact counts seen where it holds, and a
-verdict (p3p.experiments.claims.verdict) with a rational counterexample. The count is the
+verdict (p3p.papers.claims.verdict) with a rational counterexample. The count is the
 oracle's number of physical solutions (for (13): the number of distinct real roots of f₁).
 """
 
@@ -27,23 +27,15 @@ from collections import Counter
 from flint import fmpq, fmpq_poly
 
 from p3p.exact import cgs, count_physical_solutions
-from p3p.exact.gao_criteria import HYPOTHESES, in_hypothesis, printed_criteria, quantities
+from p3p.papers.gao_printed_criteria import HYPOTHESES, in_hypothesis, printed_criteria, quantities
 from p3p.exact.system import Params
-from p3p.experiments.claims import Claim, verdict
+from p3p.papers.claims import Claim, verdict
 
 SOURCE = "Gao et al. 2003, Section 3"
 
 
 def _rat(rng: random.Random, lo: int, hi: int, den: int = 24) -> fmpq:
     return fmpq(rng.randint(lo * den, hi * den), den)
-
-
-def _sqrt(v: fmpq) -> fmpq | None:
-    if v < 0:
-        return None
-    n, d = v.p, v.q
-    rn, rd = n.isqrt(), d.isqrt()
-    return fmpq(rn, rd) if rn * rn == n and rd * rd == d else None
 
 
 def _valid(pt) -> tuple | None:
@@ -79,7 +71,7 @@ def _thm3_point(rng: random.Random, kind: int):
     return _valid((a, b, 0, q, 0))
 
 
-def _tangent_point(rng: random.Random):
+def tangent_point(rng: random.Random):
     """A double solution at (x₀, y₀): p1 = p2 = det J = 0 there (p, then b and q, solved)."""
     x0, y0, r, a = _rat(rng, -3, 3), _rat(rng, -3, 3), _rat(rng, -2, 2), _rat(rng, 0, 3)
     if x0 == 0 or y0 == 0:
@@ -100,7 +92,7 @@ def _tangent_point(rng: random.Random):
 def _tangent_on_a0_point(rng: random.Random):
     """A double solution on a₀ = (a + b − 1)² − a b r² = 0 (a double root of TS₂'s cubic).
 
-    As :func:`_tangent_point` with r left free: p, b and q are rational functions of r, and
+    As :func:`tangent_point` with r left free: p, b and q are rational functions of r, and
     a₀ = 0 becomes a polynomial in r, of which a rational root is taken (when it has one).
     """
     x0, y0, a = _rat(rng, -3, 3, 12), _rat(rng, -3, 3, 12), _rat(rng, 0, 3, 12)
@@ -128,7 +120,7 @@ def _tangent_on_a0_point(rng: random.Random):
     return None
 
 
-def _axis_point(rng: random.Random):
+def axis_point(rng: random.Random):
     s = fmpq(rng.randint(1, 40), rng.randint(1, 20))
     o = [_rat(rng, 0, 3), _rat(rng, -2, 2), _rat(rng, -2, 2)]
     if rng.random() < 0.5:  # y = 0 solution at x = 1/s
@@ -155,8 +147,8 @@ STRATA = {
     "thm3": [(1 / 7, lambda rng, k=k: _thm3_point(rng, k)) for k in range(7)],
     "thm4": [(0.3, _tangent_on_a0_point), (0.7, _branch_7_point)],
     "thm5": [(1.0, _random_point)],
-    "eq13": [(0.2, _axis_point), (0.8, _random_point)],
-    "thm6": [(1.0, _tangent_point)],
+    "eq13": [(0.2, axis_point), (0.8, _random_point)],
+    "thm6": [(1.0, tangent_point)],
 }
 
 
@@ -234,7 +226,7 @@ def run(n: int = 2000, seed: int = 2003) -> tuple[list[Claim], dict]:
             if ce is not None:
                 ours["counterexample"] = {**_fmt(ce[0]), "count": ce[1]}
             command = (f"p3p classify {' '.join(str(v) for v in ce[0])}" if ce is not None
-                       else f"python -m p3p.experiments gao-criteria --only {s.id}")
+                       else f"python -m p3p.papers gao-criteria --only {s.id}")
             claims.append(Claim(s.id, SOURCE, f"{s.count} {'real roots' if theorem == 'eq13' else 'physical solutions'} "
                                 f"iff {s.printed}" + (f" (read: {s.reading})" if s.reading else ""),
                                 s.count, ours, found == "correct", command))

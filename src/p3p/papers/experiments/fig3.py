@@ -18,7 +18,7 @@ from typing import Optional
 import numpy as np
 
 from p3p.exact import count_physical_solutions
-from p3p.experiments.claims import Claim
+from p3p.papers.claims import Claim
 
 SOURCE = "Gao et al. 2003"
 S_SETS = {"S1": (0.6, 0.5, 0.0, 0.0, 0.0), "S2": (1.0, 1.0, 1.2, 1.3, 1.2), "S3": (1.35, 1.65, 1.2, 1.67, 1.0)}
@@ -112,7 +112,7 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
         "S3 is stable and S1, S2 are critical (verdict: at the noise levels e = 0.08, 0.10, below the paper's 10 percent, fewer noisy copies of S3 change their count than of S1 and of S2; e up to 0.20 reported)",
         "S3 stable; S1, S2 critical",
         {k: {str(e): round(x, 3) for e, x in v["changed"].items()} for k, v in b.items()},
-        s3_below, "python -m p3p.reproduce --only gao2003.fig3b"))
+        s3_below, "p3p reproduce --only gao2003.fig3b"))
     small = [a[e]["median"] for e in FIG3A_NOISE if e <= 0.01]
     claims.append(Claim(
         "gao2003.fig3a", f"{SOURCE}, Fig. 3a",
@@ -122,7 +122,7 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
                   "certified_but_changed": v["certified_but_changed"]} for e, v in a.items()},
         all(x <= y + 1e-12 for x, y in zip([a[e]["mean"] for e in FIG3A_NOISE], [a[e]["mean"] for e in FIG3A_NOISE][1:]))
         and max(small) <= 0.05,
-        "python -m p3p.reproduce --only gao2003.fig3a"))
+        "p3p reproduce --only gao2003.fig3a"))
     values, freq = np.unique(counts, return_counts=True)
     summary = {"fig3a": {str(e): v for e, v in a.items()}, "fig3b": b,
                "counts_of_the_random_sets": {int(v): int(f) for v, f in zip(values, freq)}}
