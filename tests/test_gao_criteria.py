@@ -122,7 +122,7 @@ def test_the_derived_b1_gives_y_on_the_main_component():
 
 
 def test_command_line(capsys):
-    from p3p.papers.experiments.__main__ import main
+    from p3p.papers.__main__ import main
 
     assert main(["gao-criteria", "--n", "30", "--only", "gao2003.thm3"]) == 0
     out = capsys.readouterr().out

@@ -138,7 +138,11 @@ def test_a_camera_on_the_circumcircle_has_infinitely_many_poses(seed):
         p3p.solve(B, X)
     with pytest.raises(p3p.InfiniteSolutions):
         p3p.solve_certified(B, X)
-    assert p3p.certify(B, X).status == p3p.Status.INFINITE_SOLUTIONS and p3p.certify(B, X).count is None
+    c = p3p.certify(B, X)  # critical in floating point; the exact oracle says infinite
+    assert c.count is None and c.critical and c.reason is p3p.Critical.NEAR_CIRCUMCIRCLE
+    decided = p3p.certify(B, X, exact_fallback=True)
+    assert decided.count is None and decided.status == p3p.Status.INFINITE_SOLUTIONS
+    assert decided.label == "infinite_solutions"
     out = p3p.solve_batch(np.stack([B, X_DOC]), np.stack([X, X_DOC + [0, 0, 1]]))
     assert out.status[0] == p3p.Status.INFINITE_SOLUTIONS and out.counts[0] == 0
     assert out.status[1] != p3p.Status.INFINITE_SOLUTIONS

@@ -33,7 +33,9 @@ SIZES = {  # quick: under a minute on 2 cores; full: a few minutes
 }
 
 
-def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=sys.stderr) -> list:
+def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=None) -> list:
+    """Every claim of both papers judged, into ``out``; progress lines to ``log`` (default: stderr)."""
+    log = sys.stderr if log is None else log
     out.mkdir(parents=True, exist_ok=True)
     z = SIZES[quick]
     # (the id prefixes a step produces, its title, the step)
