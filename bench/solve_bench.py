@@ -157,6 +157,10 @@ def python_speed(n_batch: int, n_calls: int) -> dict:
         return (time.perf_counter() - t0) / n_calls * 1e6
 
     row["p3p.solve_us"] = per_call(p3p.solve)
+    # The certified answers beside it, in the same run: the poses with their certificate, and
+    # the certified count alone.
+    row["p3p.solve_certified_us"] = per_call(p3p.solve_certified)
+    row["p3p.certify_us"] = per_call(p3p.certify)
     if poselib is not None:
         row["poselib.p3p_us"] = per_call(lambda b, x: poselib.p3p(b, x))
     if cv2 is not None:
@@ -268,6 +272,10 @@ def main() -> None:
                 [f"C++ solve_batch, {speed['batch_threads']} threads",
                  f"{speed['batch_solves_per_s'] / 1e6:.2f} M solves/s", "—", "—"],
                 ["Python, per call (same scenes, one run)", *per_call],
+                ["Python, certified, per call (same run)",
+                 f"{py['p3p.solve_certified_us']:.2f} µs (`p3p.solve_certified`, "
+                 f"{py['p3p.solve_certified_us'] / py['p3p.solve_us']:.2f}× `p3p.solve`); "
+                 f"{py['p3p.certify_us']:.2f} µs (`p3p.certify`, {py['p3p.certify_us'] / py['p3p.solve_us']:.2f}×)", "—", "—"],
                 [f"Python batch, N = {py['solve_batch_n']:,}, {py['threads']} cores",
                  f"{py['solve_batch_per_s'] / 1e6:.2f} M solves/s (`p3p.solve_batch`); "
                  f"{py['solve_batch_out_per_s'] / 1e6:.2f} M solves/s into reused outputs (`out=`)", "—", "—"],

@@ -104,14 +104,33 @@ def _exact_certificate(b: np.ndarray, X: np.ndarray, reason: Critical) -> Certif
         return Certificate(None, True, reason, True, Status.INFINITE_SOLUTIONS)
 
 
+_CRITICAL = tuple(Critical)  # by code: indexing is cheaper than the enum's lookup, per call
+_STATUS = tuple(Status)
+_VALID = (int(Status.OK), int(Status.NO_SOLUTION), int(Status.INFINITE_SOLUTIONS))
+_FLOAT_CERTIFICATES: dict[tuple[int, int, int], Certificate] = {}  # immutable: one per outcome
+
+
 def _certificate(count: int, reason: int, status: int, b, X, exact_fallback: bool) -> Certificate:
-    if status == Status.INFINITE_SOLUTIONS:
-        return Certificate(None, True, Critical(reason), False, Status.INFINITE_SOLUTIONS)
-    if count >= 0:
-        return Certificate(count, False, Critical(reason), False, Status(status))
-    if exact_fallback:
-        return _exact_certificate(b, X, Critical(reason))
-    return Certificate(None, True, Critical(reason), False, Status(status))
+    """The certificate of the float proof's (count, reason, status); with ``exact_fallback``
+    a critical one decided by the exact oracle on the same data."""
+    if exact_fallback and count < 0 and status != Status.INFINITE_SOLUTIONS:
+        return _exact_certificate(b, X, _CRITICAL[reason])
+    key = (count, reason, status)
+    cert = _FLOAT_CERTIFICATES.get(key)
+    if cert is None:
+        cert = Certificate(None if count < 0 else count, count < 0, _CRITICAL[reason], False, _STATUS[status])
+        _FLOAT_CERTIFICATES[key] = cert
+    return cert
+
+
+def _checked_core_call(core_call, bearings: Any, points: Any):
+    """``core_call(bearings, points)`` and the arrays it ran on: float64 (3, 3) arrays go
+    straight to the core (the cheap path per call); anything else is converted and checked."""
+    try:
+        return core_call(bearings, points), bearings, points
+    except TypeError:
+        b, X = instance_arrays(bearings, points)
+        return core_call(b, X), b, X
 
 
 def certify(bearings: Any, points: Any, *, exact_fallback: bool = False) -> Certificate:
@@ -119,9 +138,8 @@ def certify(bearings: Any, points: Any, *, exact_fallback: bool = False) -> Cert
 
     Raises ValueError for input that is not an instance, as :func:`p3p.solve` does.
     """
-    b, X = instance_arrays(bearings, points)
-    count, reason, status = _core.certify_one(b, X)
-    if status not in (Status.OK, Status.NO_SOLUTION, Status.INFINITE_SOLUTIONS):
+    (count, reason, status), b, X = _checked_core_call(_core.certify_one, bearings, points)
+    if status not in _VALID:
         raise ValueError(_core.instance_problem(b, X, status))
     return _certificate(count, reason, status, b, X, exact_fallback)
 
@@ -135,11 +153,23 @@ def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False)
     Raises :class:`p3p.InfiniteSolutions` for a camera on the circumcircle of the points
     (no finite list of poses), ValueError for input that is not an instance.
     """
-    b, X = instance_arrays(bearings, points)
-    poses, count, reason, status = _core.solve_certified_one(b, X)
-    if status == Status.INFINITE_SOLUTIONS:
-        raise InfiniteSolutions(Status.INFINITE_SOLUTIONS.description)
-    return CertifiedSolve(poses, _certificate(count, reason, status, b, X, exact_fallback))
+    # Written out for the cost per call (about that of p3p.solve; bench/solve_bench.py): the
+    # core call on float64 (3, 3) arrays as they are, a certificate made once per outcome.
+    try:
+        poses, count, reason, status = _core.solve_certified_one(bearings, points)
+    except TypeError:
+        bearings, points = instance_arrays(bearings, points)
+        poses, count, reason, status = _core.solve_certified_one(bearings, points)
+    cert = _FLOAT_CERTIFICATES.get((count, reason, status)) if count >= 0 else None
+    if cert is None:
+        if status == _INFINITE:
+            raise InfiniteSolutions(Status.INFINITE_SOLUTIONS.description)
+        cert = _certificate(count, reason, status, bearings, points, exact_fallback)
+    return _new_tuple(CertifiedSolve, (poses, cert))
+
+
+_INFINITE = int(Status.INFINITE_SOLUTIONS)
+_new_tuple = tuple.__new__  # a named tuple from its fields without its __new__'s argument parsing
 
 
 def _exact_counts(rows: tuple[np.ndarray, np.ndarray]) -> list[int]:
