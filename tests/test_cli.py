@@ -100,7 +100,8 @@ def test_parameters_beyond_float_range_classify_without_warnings(capsys):
         warnings.simplefilter("error")  # no overflow warning from the float-side search
         assert main(["classify", "1e400", "1", "1", "1", "1"]) == 0
     out = capsys.readouterr().out
-    assert "physical        0 distinct" in out and "margin          stable" in out
+    assert "no real triangle has these sides" in out and "the algebraic count is 0 distinct" in out
+    assert "margin          stable" in out
 
 
 def test_solve_reads_json_csv_and_npz_alike(tmp_path, capsys):
@@ -207,3 +208,47 @@ def test_classify_instances_prints_the_certificate(tmp_path, capsys):
     with pytest.raises(SystemExit) as usage:
         main(["classify", "1", "2"])
     assert usage.value.code == 2
+
+
+def test_impossible_angles_are_said_so(capsys):
+    assert main(["classify", "1", "1", "-2", "-2", "-2"]) == 0
+    out = capsys.readouterr().out
+    assert "no real camera has these angles" in out and "the algebraic count is 1 distinct" in out
+    assert main(["classify", "1", "1", "-2", "-2", "-2", "--json"]) == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["geometric"] is False and rec["count"] == 1 and "angles" in rec["not_geometric_because"]
+    assert not p3p.count_physical_solutions((1, 1, -2, -2, -2)).geometric
+    assert p3p.classify((1, 1, "3/2", "3/2", "4/3")).geometric
+
+
+def test_problem_files_that_are_not_say_what_they_are(tmp_path, capsys):
+    (tmp_path / "empty.npy").write_bytes(b"")
+    (tmp_path / "garbage.npy").write_bytes(b"not an array at all")
+    np.save(tmp_path / "objects.npy", np.array([{"a": 1}], dtype=object))
+    (tmp_path / "short.csv").write_text(",".join(
+        [f"b{r}{c}" for r in "ABC" for c in "xyz"] + [f"X{r}{c}" for r in "ABC" for c in "xyz"]) + "\n1,2,3\n")
+    (tmp_path / "folder.json").mkdir()
+    expected = {"empty.npy": "the file is empty", "garbage.npy": "not in NumPy's .npy/.npz format",
+                "objects.npy": "an array of Python objects", "short.csv": "row 2: no value in column(s) bBx",
+                "folder.json": "a directory"}
+    for name, message in expected.items():
+        for verb in (["solve"], ["classify", "--file"]):
+            assert main([*verb, str(tmp_path / name)]) == 2
+            err = capsys.readouterr().err
+            assert message in err and "pickle" not in err, (name, err)
+
+
+def test_counts_and_seeds_out_of_range_are_refused(capsys):
+    assert main(["map", "--res", "5000000"]) == 2
+    assert "--res must be an int in [1, 10,000]" in capsys.readouterr().err
+    assert main(["map", "--res", "4", "--jobs", "0"]) == 2
+    assert "jobs must be >= 1" in capsys.readouterr().err
+    assert main(["sweep", "--n", "1e30"]) == 2
+    assert "at most 2^63 - 1 samples" in capsys.readouterr().err
+    assert main(["sweep", "--n", "10**13", "--chunk", "1000"]) == 2
+    assert "raise chunk" in capsys.readouterr().err
+    X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6], [1, 1, 7], [2, 1, 5]])
+    with pytest.raises(ValueError, match="seed must be in"):
+        p3p.estimate_absolute_pose(X, X, threshold=1e-3, seed=2**70)
+    with pytest.raises(ValueError, match="min_iterations must be in"):
+        p3p.estimate_absolute_pose(X, X, threshold=1e-3, min_iterations=200, max_iterations=100)

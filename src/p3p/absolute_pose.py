@@ -23,6 +23,7 @@ import numpy as np
 
 from p3p import _core
 from p3p.camera import intrinsics, undistorted_normalized
+from p3p.geometry import int_argument
 
 __all__ = ["AbsolutePose", "estimate_absolute_pose", "refine_pose"]
 
@@ -86,14 +87,6 @@ def _points(points: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
     return X, np.all(np.isfinite(X), axis=1)
 
 
-def _positive_int(name: str, v: Any, low: int) -> int:
-    if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
-        raise TypeError(f"{name} must be an int, got {type(v).__name__}")
-    if v < low:
-        raise ValueError(f"{name} must be >= {low}, got {v}")
-    return int(v)
-
-
 def estimate_absolute_pose(
     observations: Any,
     points: Any,
@@ -141,12 +134,12 @@ def estimate_absolute_pose(
         raise ValueError(f"loss must be one of {sorted(_LOSSES)}, got {loss!r}")
     if not (0 < success_probability < 1):
         raise ValueError(f"success_probability must lie in (0, 1), got {success_probability}")
-    max_iterations = _positive_int("max_iterations", max_iterations, 1)
-    min_iterations = _positive_int("min_iterations", min_iterations, 0)
-    seed = _positive_int("seed", seed, 0)
+    max_iterations = int_argument("max_iterations", max_iterations, 1, 2**31 - 1)
+    min_iterations = int_argument("min_iterations", min_iterations, 0, max_iterations)
+    seed = int_argument("seed", seed, 0, 2**64 - 1)
     if min_inliers is None:
         min_inliers = 5 if n < 50 else max(6, -(-n // 20))
-    min_inliers = _positive_int("min_inliers", min_inliers, 3)
+    min_inliers = int_argument("min_inliers", min_inliers, 3, 2**31 - 1)
     keep = np.flatnonzero(ok & ok_points)
     excluded = n - keep.size
     mask = np.zeros(n, dtype=bool)
@@ -190,7 +183,7 @@ def refine_pose(
         raise ValueError(f"threshold must be a positive finite number, got {threshold!r}")
     if loss not in _LOSSES:
         raise ValueError(f"loss must be one of {sorted(_LOSSES)}, got {loss!r}")
-    iterations = _positive_int("iterations", iterations, 1)
+    iterations = int_argument("iterations", iterations, 1, 2**31 - 1)
     obs = _observations(observations, K, dist)
     X, ok_points = _points(points, obs[-1].shape[0])
     keep = np.flatnonzero(obs[-1] & ok_points)

@@ -18,9 +18,7 @@ __all__ = ["bearings_from_pixels", "intrinsics", "undistorted_normalized", "pixe
 
 def intrinsics(K: Any) -> tuple[float, float, float, float]:
     """(fx, fy, cx, cy) of a pinhole camera matrix K, checked (no skew)."""
-    K = np.asarray(K, dtype=float)
-    if K.shape != (3, 3) or not np.all(np.isfinite(K)):
-        raise ValueError(f"K must be a finite (3, 3) camera matrix, got shape {K.shape}")
+    K = _camera_matrix(K)
     if K[2, 0] != 0 or K[2, 1] != 0 or K[2, 2] != 1 or K[1, 0] != 0:
         raise ValueError("K must be upper triangular with K[2] = (0, 0, 1)")
     if not (K[0, 0] > 0 and K[1, 1] > 0):

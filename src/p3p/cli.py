@@ -42,10 +42,11 @@ def describe(params) -> str:
     and ``p3p demo`` print."""
     rec = classification_record(params)
     lines = ["  parameters      " + ", ".join(f"{k}={v}" for k, v in rec["params"].items())]
+    algebraic = "" if rec["geometric"] else f"{rec['not_geometric_because']}; the algebraic count is "
     if rec["count"] is None:
-        lines.append(f"  physical        infinitely many (p1 and p2 share the line {rec['common_line']} = 0)")
+        lines.append(f"  physical        {algebraic}infinitely many (p1 and p2 share the line {rec['common_line']} = 0)")
     else:
-        lines.append(f"  physical        {rec['count']} distinct (x > 0, y > 0)")
+        lines.append(f"  physical        {algebraic}{rec['count']} distinct (x > 0, y > 0)")
     complex_count = rec["complex_count"] if rec["complex_count"] is not None else "infinite"
     lines.append(f"  complex         {complex_count} with multiplicity")
     lines.append(f"  real            {rec['real_count']} distinct")

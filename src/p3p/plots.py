@@ -78,18 +78,42 @@ def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.nd
     return saved(fig, path)
 
 
-def plot_count_histogram(counts: Sequence[int], path: Path, title: str) -> Path:
-    """PNG of how often each number of solutions occurs (-1: infinitely many), with the
-    share printed on each bar."""
+def plot_count_histogram(counts: Sequence[int], path: Path, title: str, geometric: Optional[Sequence[bool]] = None) -> Path:
+    """PNG of how often each number of solutions occurs (-1: infinitely many), on a log axis
+    (the rare counts stay visible), the share printed on each bar. With ``geometric`` (one
+    flag per count: a real camera has those parameters) each bar is split into the sets a
+    camera realises and the rest, whose count is only the algebraic system's."""
     plt = require_matplotlib()
-    values, freq = np.unique(np.asarray(counts), return_counts=True)
-    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
-    bars = ax.bar([str(v) if v >= 0 else "inf" for v in values], freq, color=[COUNT_COLOURS.get(int(v), "#777777") for v in values],
-                  edgecolor="#333333")
-    for b, f in zip(bars, freq):
-        ax.text(b.get_x() + b.get_width() / 2, b.get_height(), f"{100 * f / freq.sum():.1f}%", ha="center", va="bottom", fontsize=9)
+    counts = np.asarray(counts)
+    real = np.ones(len(counts), dtype=bool) if geometric is None else np.asarray(geometric, dtype=bool)
+    values = np.unique(counts)
+    labels = [str(v) if v >= 0 else "inf" for v in values]
+    with_camera = np.array([np.sum((counts == v) & real) for v in values])
+    without = np.array([np.sum((counts == v) & ~real) for v in values])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
+    colours = [COUNT_COLOURS.get(int(v), "#777777") for v in values]
+    x = np.arange(len(values))
+    width = 0.4 if geometric is not None else 0.8
+    total = len(counts)
+    left = x - width / 2 if geometric is not None else x
+    ax.bar(left, with_camera, width, color=colours, edgecolor="#333333")
+    for k, w in enumerate(with_camera):
+        ax.text(left[k], max(w, 1), f"{100 * w / total:.1f}%", ha="center", va="bottom", fontsize=8)
+    if geometric is not None:
+        ax.bar(x + width / 2, without, width, color="white", edgecolor="#555555", hatch="///")
+        for k, o in enumerate(without):
+            ax.text(x[k] + width / 2, max(o, 1), f"{100 * o / total:.1f}%", ha="center", va="bottom", fontsize=8,
+                    color="#555555")
+        from matplotlib.patches import Patch
+
+        ax.legend(handles=[Patch(facecolor="#9ecae1", edgecolor="#333333", label="a real camera has the parameters"),
+                           Patch(facecolor="white", edgecolor="#555555", hatch="///",
+                                 label="no real camera: the algebraic count")], fontsize=8, loc="upper right")
+    ax.set_xticks(x, labels)
+    ax.set_yscale("log")
+    ax.set_ylim(0.8, total * 3)
     ax.set_xlabel("number of physical solutions")
-    ax.set_ylabel("parameter sets")
+    ax.set_ylabel(f"parameter sets (of {total:,}; log scale)")
     ax.set_title(title, fontsize=10)
     return saved(fig, path)
 

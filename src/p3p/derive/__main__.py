@@ -9,6 +9,9 @@ Commands:
                                 (data/p3p_gao_map.json and docs/gao_map.md; no Singular needed)
   zw-map [--out FILE]           which of our branches meet (equal) which of Zhou & Wang's 13
                                 (docs/zhou_wang_map.md is this command's output)
+Every command writes where it is told, by default into the current directory, never into
+the installed package: to regenerate the committed tables of a checkout, pass
+``--out src/p3p/exact/data`` (and ``--doc docs/gao_map.md`` for gao-map).
 Needs the ``derive`` extra (Singular); the library itself only reads the files written here.
 """
 
@@ -19,24 +22,25 @@ import sys
 import time
 from pathlib import Path
 
-DATA = Path(__file__).resolve().parent.parent / "exact" / "data"
+DATA = Path(__file__).resolve().parent.parent / "exact" / "data"  # read (the committed CGS), never written
+HERE = Path(".")
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m p3p.derive", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     c = sub.add_parser("cgs", help="the P3P comprehensive Gröbner system")
-    c.add_argument("--out", type=Path, default=DATA, help=f"output folder (default {DATA})")
+    c.add_argument("--out", type=Path, default=HERE, help="output folder (default: the current directory)")
     c.add_argument("--tree", action="store_true", help="print the KSW branching tree")
     g = sub.add_parser("gao", help="triangular sets of a zero decomposition, from the committed CGS")
-    g.add_argument("--out", type=Path, default=DATA, help=f"output folder (default {DATA})")
+    g.add_argument("--out", type=Path, default=HERE, help="output folder (default: the current directory)")
     f = sub.add_parser("family", help="a CGS of a parameter sub-family")
     f.add_argument("name", choices=["isosceles", "equilateral"])
     f.add_argument("--tree", action="store_true")
     gm = sub.add_parser("gao-map", help="which of Gao et al.'s components holds each of our triangular sets")
-    gm.add_argument("--out", type=Path, default=DATA, help=f"folder of the JSON table (default {DATA})")
-    gm.add_argument("--doc", type=Path, default=DATA.parents[2].parent / "docs" / "gao_map.md",
-                    help="where to write the Markdown table (default docs/gao_map.md)")
+    gm.add_argument("--out", type=Path, default=HERE, help="folder of the JSON table (default: the current directory)")
+    gm.add_argument("--doc", type=Path, default=HERE / "gao_map.md",
+                    help="where to write the Markdown table (default ./gao_map.md)")
     z = sub.add_parser("zw-map", help="which of our branches meet (equal) which of Zhou & Wang's")
     z.add_argument("--out", type=Path, default=None, help="write the Markdown table here (default: print it)")
     args = parser.parse_args(argv)

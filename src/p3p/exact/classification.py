@@ -71,6 +71,12 @@ class Classification:
         return stability_margin(self.params)
 
     @property
+    def geometric(self) -> bool:
+        """Whether a real camera and triangle have these parameters (``params.is_geometric``):
+        where not, ``count`` is the algebraic count of the system, which no camera realises."""
+        return self.params.is_geometric
+
+    @property
     def critical(self) -> bool:
         """Whether the count can change arbitrarily close: ``margin.rho == 0``."""
         return self.margin.rho == 0
@@ -78,7 +84,16 @@ class Classification:
 
 def _params_of(obj: Any) -> Params:
     if isinstance(obj, tuple) and len(obj) == 2 and all(np.shape(o) == (3, 3) for o in obj):
-        return params_of_instance(rational_rows(obj[0], "bearings"), rational_rows(obj[1], "points"))
+        try:
+            return params_of_instance(rational_rows(obj[0], "bearings"), rational_rows(obj[1], "points"))
+        except ValueError as err:
+            if "not a rational square" not in str(err):
+                raise
+            raise ValueError(
+                "classify needs rational parameters, and float unit bearings have irrational cosines "
+                f"({err}). For such an instance p3p.exact_pose_count(bearings, points) gives its exact count, "
+                "p3p.certify(bearings, points) the certified one; classify takes exactly unit rational bearings "
+                "or the parameters (a, b, p, q, r)") from None
     # The one parser: out-of-range values raise ValueError naming the argument. An explicit
     # Params.unchecked(...) (an algebraic point outside the geometric range) passes as is.
     return Params.of(obj)
@@ -161,7 +176,10 @@ def classification_record(params: Any) -> dict:
         "complex_count": res.complex_count,
         "real_count": res.real_count,
         "coplanar": bool(res.coplanar),
+        "geometric": bool(res.geometric),
     }
+    if not res.geometric:
+        rec["not_geometric_because"] = res.params.not_geometric_because
     if res.count is None:
         rec["common_line"] = str(res.common_line.to_mpoly())
     if not res.coplanar:

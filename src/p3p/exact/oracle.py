@@ -66,7 +66,9 @@ class OracleResult:
     distinct real solutions of any sign. ``coplanar``: the camera lies in the plane
     ABC (the instance is still solved and counted). ``infinite``: p1 and p2 share a
     line; ``common_line`` then holds it and ``count`` is None iff that line meets
-    the open positive quadrant.
+    the open positive quadrant. ``geometric``: whether a real camera and triangle have these
+    parameters (:attr:`~p3p.exact.system.Params.is_geometric`); where not, ``count`` is the
+    algebraic count of the system and no camera realises it.
     """
 
     params: Params
@@ -82,6 +84,11 @@ class OracleResult:
     @property
     def multiplicities(self) -> list[int]:
         return [s.multiplicity for s in self.solutions]
+
+    @property
+    def geometric(self) -> bool:
+        """Whether a real camera and triangle have these parameters (``params.is_geometric``)."""
+        return self.params.is_geometric
 
     def separate_boxes(self, bits: int = 53) -> list[tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]]]:
         """Boxes of all solutions, refined until pairwise disjoint (so each isolates its solution)."""

@@ -193,11 +193,23 @@ class Params:
         ``coplanarity <= 0`` (with ``|p|, |q|, |r| <= 2`` already given). Whether a pose
         then exists is what the solution count says.
         """
+        return self.not_geometric_because is None
+
+    @property
+    def not_geometric_because(self) -> str | None:
+        """Why no real camera has these parameters (None where one does, :attr:`is_geometric`).
+
+        >>> Params.of(1, 1, -2, -2, -2).not_geometric_because
+        'no real camera has these angles (p² + q² + r² − pqr − 4 > 0)'
+        """
         a, b = self.a, self.b
         # Strict triangle inequality for sides sqrt(a), sqrt(b), 1, squared out exactly:
         # 2(ab + a + b) - (a^2 + b^2 + 1) > 0 is 16 * area^2 > 0 (Heron).
-        heron = 2 * (a * b + a + b) - (a * a + b * b + 1)
-        return heron > 0 and self.coplanarity <= 0
+        if 2 * (a * b + a + b) - (a * a + b * b + 1) <= 0:
+            return "no real triangle has these sides (|BC|² = a, |AC|² = b, |AB|² = 1)"
+        if self.coplanarity > 0:
+            return "no real camera has these angles (p² + q² + r² − pqr − 4 > 0)"
+        return None
 
     def as_tuple(self) -> tuple[fmpq, ...]:
         return (self.a, self.b, self.p, self.q, self.r)

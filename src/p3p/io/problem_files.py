@@ -93,6 +93,9 @@ def _read_csv(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
         out = []
         for k, row in enumerate(reader):
             what = f"{path}: row {k + 2}"
+            empty = [c for c in header if row.get(c) in (None, "")]
+            if empty:
+                raise ValueError(f"{what}: no value in column(s) {' '.join(empty[:6])}{' ...' if len(empty) > 6 else ''}")
             try:
                 X = np.array([float(row[c]) for c in POINT_COLUMNS]).reshape(3, 3)
                 if use_pixels:
@@ -108,8 +111,13 @@ def _read_csv(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
 def _read_numpy(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
     try:
         data = np.load(path, allow_pickle=False)
+    except EOFError:
+        raise ValueError(f"{path}: the file is empty") from None
     except (ValueError, OSError) as err:
-        raise ValueError(f"{path}: not a readable .npy/.npz file ({err})") from None
+        # numpy's own message may suggest loading pickles, which p3p never does: say what
+        # the file is not, and what a problem file must hold.
+        what = "an array of Python objects" if "Object arrays" in str(err) else "not in NumPy's .npy/.npz format"
+        raise ValueError(f"{path}: {what}; a problem file holds float arrays (see 'p3p solve --help')") from None
     if isinstance(data, np.ndarray):
         arr = data.astype(float)
         if arr.shape == (2, 3, 3):
@@ -144,6 +152,8 @@ def _read_numpy(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
 def read_problems(path: Any, K: Optional[Any] = None) -> tuple[np.ndarray, np.ndarray]:
     """(bearings, points), each (N,3,3) float64, from a .json, .csv, .npy or .npz file."""
     path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"{path}: a directory, not a problem file")
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
     suffix = path.suffix.lower()

@@ -19,11 +19,13 @@ from typing import Callable, Optional
 import numpy as np
 
 from p3p.exact import Params, count_physical_solutions
+from p3p.geometry import int_argument
 
 __all__ = ["Slice", "CountMap", "count_map", "count_row", "FIG2_SLICE", "INFINITE", "NOT_A_CAMERA"]
 
 NAMES = ("a", "b", "p", "q", "r")
 INFINITE = -1  #: code of a grid point with infinitely many solutions
+MAX_RES = 10_000  #: grid points per axis: 10^8 exact counts are days on a few cores
 NOT_A_CAMERA = -2  #: no real camera has these angles (p² + q² + r² − pqr − 4 > 0); the count is still given
 
 
@@ -67,8 +69,8 @@ class Slice:
         for name, target in tied.items():
             if target in tied:
                 raise ValueError(f"--tie {name}={target}: {target} is itself tied")
-        if not (isinstance(res, int) and res >= 1):
-            raise ValueError(f"--res must be a positive int, got {res!r}")
+        if not (isinstance(res, int) and 1 <= res <= MAX_RES):
+            raise ValueError(f"--res must be an int in [1, {MAX_RES:,}] (res² exact counts, a few ms each), got {res!r}")
         xr = (_rational(x_range[0], "--x"), _rational(x_range[1], "--x"))
         yr = (_rational(y_range[0], "--y"), _rational(y_range[1], "--y"))
         if not (xr[0] < xr[1] and yr[0] < yr[1]):
@@ -145,7 +147,7 @@ def count_row(s: "Slice", j: int) -> tuple[list[int], list[bool]]:
 def count_map(s: Slice, jobs: Optional[int] = None, progress: Optional[Callable[[int, int], None]] = None) -> CountMap:
     """The exact count at every grid point of ``s``, rows in parallel over ``jobs``
     processes (default: all cores); ``progress(done, total)`` after each row."""
-    jobs = (os.cpu_count() or 1) if jobs is None else jobs
+    jobs = (os.cpu_count() or 1) if jobs is None else int_argument("jobs", jobs, 1)
     counts = np.zeros((s.res, s.res), dtype=np.int8)
     real = np.zeros((s.res, s.res), dtype=bool)
     rows = range(s.res)

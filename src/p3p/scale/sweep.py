@@ -41,6 +41,8 @@ from p3p import _core
 __all__ = ["SweepResult", "SweepSpec", "run_grid_sweep", "run_sweep", "wilson_interval"]
 
 MAX_COUNT = 4  #: at most four physical solutions
+MAX_SAMPLES = 2**63 - 1  #: a sample's index is a 64-bit int in the C++ draw (_sweep.cpp)
+MAX_CHUNKS = 10**6  #: tasks per sweep: each is a task object and a line of the resume file
 N_REASONS = 7  #: p3p.Critical codes
 
 
@@ -65,6 +67,11 @@ class SweepSpec:
             raise ValueError(f"n must be a positive int, got {self.n!r}")
         if isinstance(self.chunk, bool) or not isinstance(self.chunk, (int, np.integer)) or self.chunk < 1:
             raise ValueError(f"chunk must be a positive int, got {self.chunk!r}")
+        if self.n > MAX_SAMPLES:
+            raise ValueError(f"n = {self.n:.3g}: a sweep draws at most 2^63 - 1 samples (their index is a 64-bit int)")
+        if self.chunks > MAX_CHUNKS:
+            raise ValueError(f"n = {self.n:.3g} in chunks of {self.chunk:,} is {self.chunks:.3g} tasks: at most "
+                             f"{MAX_CHUNKS:,} (each a line of the resume file and a task); raise chunk")
         if not 0 < float(self.fov) < 180:
             raise ValueError(f"fov must be in (0, 180) degrees, got {self.fov!r}")
         d0, d1 = (float(v) for v in self.depth)

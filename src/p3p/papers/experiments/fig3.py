@@ -17,7 +17,7 @@ from typing import Optional
 
 import numpy as np
 
-from p3p.exact import count_physical_solutions
+from p3p.exact import Params, count_physical_solutions
 from p3p.papers.claims import Claim
 
 SOURCE = "Gao et al. 2003"
@@ -43,7 +43,8 @@ def fig3a(trials: int, per_trial: int, seed: int = 3) -> dict:
     """Relative sets error |n_i − n| / n per noise level: median, mean, std over trials;
     beside it the share of noisy copies that the certified margin of their set
     (``p3p.exact.margin``) guarantees unchanged (``certified``), and how many of those
-    changed all the same (``certified_but_changed``, 0 if the margin is sound)."""
+    changed all the same (``certified_but_changed``, 0 if the margin is sound). Returns the
+    statistics and, per random set, (its count, whether a real camera has its parameters)."""
     from p3p.exact.margin import stability_margin
 
     rng = np.random.default_rng(seed)
@@ -55,7 +56,7 @@ def fig3a(trials: int, per_trial: int, seed: int = 3) -> dict:
         sets = [random_set(rng) for _ in range(per_trial)]
         base = [_count(v) for v in sets]
         rho = [float(stability_margin(tuple(float(x) for x in v)).rho) for v in sets]
-        all_counts += base
+        all_counts += [(c, Params.of(tuple(float(x) for x in v)).is_geometric) for c, v in zip(base, sets)]
         for e in FIG3A_NOISE:
             same = 0
             for v, c, r in zip(sets, base, rho):
@@ -123,15 +124,19 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
         all(x <= y + 1e-12 for x, y in zip([a[e]["mean"] for e in FIG3A_NOISE], [a[e]["mean"] for e in FIG3A_NOISE][1:]))
         and max(small) <= 0.05,
         "p3p reproduce --only gao2003.fig3a"))
+    counts, geometric = [c for c, _ in counts], [g for _, g in counts]
     values, freq = np.unique(counts, return_counts=True)
+    realised = {int(v): int(sum(1 for c, g in zip(counts, geometric) if c == v and g)) for v in values}
     summary = {"fig3a": {str(e): v for e, v in a.items()}, "fig3b": b,
-               "counts_of_the_random_sets": {int(v): int(f) for v, f in zip(values, freq)}}
+               "counts_of_the_random_sets": {int(v): int(f) for v, f in zip(values, freq)},
+               "counts_where_a_real_camera_has_the_parameters": realised}
     if out_dir is not None:
         from p3p.plots import plot_count_histogram
 
         summary["figures"] = _plot(a, b, Path(out_dir))
         plot_count_histogram(counts, Path(out_dir) / "gao2003_counts.png",
-                             f"Exact counts of {len(counts)} random sets (a, b in (1/10, 10); p, q, r in (-2, 2))")
+                             f"Exact counts of {len(counts)} random sets (a, b in (1/10, 10); p, q, r in (-2, 2))",
+                             geometric)
         summary["figures"].append("gao2003_counts.png")
     return claims, summary
 
