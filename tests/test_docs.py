@@ -21,11 +21,26 @@ def _section(text: str, title: str) -> str:
     return text.split(f"## {title}", 1)[1].split("\n## ", 1)[0]
 
 
-def test_every_figure_the_readme_quotes_stands_in_benchmarks_md():
-    quoted = FIGURE.findall(_section(README, "Solvers compared"))
+@pytest.mark.parametrize("title", ["Solvers compared", "How often 0, 1, 2, 3 or 4 poses"])
+def test_every_figure_the_readme_quotes_stands_in_benchmarks_md(title):
+    quoted = FIGURE.findall(_section(README, title))
     assert len(quoted) >= 10, quoted
     missing = [f for f in quoted if f not in BENCHMARKS]
     assert not missing, f"figures in README.md that docs/benchmarks.md does not have: {missing}"
+
+
+def test_the_command_line_block_and_help_quote_no_times():
+    # How long a command takes is measured in docs/benchmarks.md (bench/commands_bench.py),
+    # never typed beside the command.
+    block = README.split("The command line:", 1)[1].split("```bash", 1)[1].split("```", 1)[0]
+    timing = re.compile(r"\d\s*(?:s|ms|min|minutes?|seconds?)\b|under a minute")
+    assert not timing.findall(block), timing.findall(block)
+    from p3p.cli import _parser
+
+    parser = _parser()
+    verbs = parser._subparsers._group_actions[0].choices
+    for name, sub in verbs.items():
+        assert not timing.findall(sub.format_help()), (name, timing.findall(sub.format_help()))
 
 
 # A name the docs give in backticks: p3p.module.attribute (the dotted path ends at the first

@@ -388,7 +388,7 @@ def _parser() -> argparse.ArgumentParser:
     rp = sub.add_parser("reproduce", help="regenerate and judge both papers' checkable claims", epilog=EXAMPLES["reproduce"],
                         formatter_class=fmt)
     rp.add_argument("--out", default="reproduce", help="output directory (default ./reproduce)")
-    rp.add_argument("--quick", action="store_true", help="smaller samples: under a minute on 2 cores")
+    rp.add_argument("--quick", action="store_true", help="smaller samples, for a first look (its time: docs/benchmarks.md)")
     rp.add_argument("--only", help="only the claims whose id starts with this")
     sw = sub.add_parser("sweep", help="how often 0..4 poses: a certified Monte-Carlo sweep", epilog=EXAMPLES["sweep"],
                         formatter_class=fmt)

@@ -8,63 +8,92 @@ figures as PNG. The command is ``p3p reproduce [--out DIR] [--quick] [--only ID_
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Optional
 
-from p3p.papers.experiments import (
-    cassc,
-    fig2,
-    fig3,
-    gao_criteria,
-    gao_section_3_4,
-    geometric,
-    residual_timing,
-    stability_margin,
-    zhou_wang_examples,
-)
 
 __all__ = ["reproduce"]
 
-SIZES = {  # quick: under a minute on 2 cores; full: a few minutes
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=500),
+SIZES = {  # quick: a first look; full: a few minutes (both timed in docs/benchmarks.md)
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150),
     False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000),
 }
+_EXPERIMENTS = "p3p.papers.experiments."
+# The longest steps start first, so that the side-by-side run ends soonest (their order in
+# the report does not change).
+_LONGEST_FIRST = ("gao_criteria.run", "stability_margin.run", "fig3.run", "geometric.run", "cassc.run")
 
 
-def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=None) -> list:
-    """Every claim of both papers judged, into ``out``; progress lines to ``log`` (default: stderr)."""
+def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
+    """(the id prefixes a step produces, its title, its function, the function's arguments),
+    in the report's order. Each function returns its claims (and a dict of details)."""
+    return [
+        (("zw2016.ex",), "Zhou & Wang examples", "zhou_wang_examples.example_claims", {}),
+        (("zw2016.thm4.1",), "Zhou & Wang Theorem 4.1", "zhou_wang_examples.theorem_4_1_claims",
+         {"samples": z["thm41_samples"]}),
+        (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", "fig2.run", {"res": z["fig2_res"], "out_dir": out, "jobs": 1}),
+        (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements", "gao_section_3_4.run",
+         {"n": z["sec34_n"]}),
+        (("gao2003.thm3", "gao2003.thm4", "gao2003.thm5", "gao2003.thm6", "gao2003.eq13"), "Gao Theorems 3-6 and (13)",
+         "gao_criteria.run", {"n": z["criteria_n"]}),
+        (("gao2003.thm9", "gao2003.lemma8", "gao2003.sec5"), "Gao Section 5 (Lemma 8, Theorem 9, 5.1)", "geometric.run",
+         {"n": z["geometric_n"]}),
+        (("gao2003.fig3", "gao2003.S"), "Gao Fig. 3a, 3b and S1-S3", "fig3.run",
+         {"trials": z["fig3a_trials"], "per_trial": z["fig3a_sets"], "n3b": z["fig3b_n"], "out_dir": out}),
+        (("gao2003.residual", "gao2003.timing"), "Gao residual and timing", "residual_timing.run", {"n": z["residual_n"]}),
+        (("gao2003.cassc", "gao2003.S1.", "gao2003.S2.", "gao2003.S3."),
+         "Gao CASSC (Section 4): float rules, stable or critical", "cassc.run", {"n": z["cassc_n"]}),
+        (("p3p.margin",), "The certified stability margin", "stability_margin.run", {"n": z["margin_n"]}),
+    ]
+
+
+def run_step(function: str, kwargs: dict) -> tuple[list, dict, float]:
+    """One step in this process: (its claims, its details, its wall time)."""
+    import importlib
+
+    module, name = function.rsplit(".", 1)
+    t0 = time.perf_counter()
+    result = getattr(importlib.import_module(_EXPERIMENTS + module), name)(**kwargs)
+    claims, detail = result if isinstance(result, tuple) else (result, {})
+    return claims, detail, time.perf_counter() - t0
+
+
+def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=None, jobs: Optional[int] = None) -> list:
+    """Every claim of both papers judged, into ``out``; progress lines to ``log`` (default:
+    stderr). The steps run side by side over ``jobs`` processes (default: all cores; 1: in
+    this process, one after the other); the report is the same either way."""
     log = sys.stderr if log is None else log
     out.mkdir(parents=True, exist_ok=True)
-    z = SIZES[quick]
-    # (the id prefixes a step produces, its title, the step)
-    steps = [
-        (("zw2016.ex",), "Zhou & Wang examples", lambda: (zhou_wang_examples.example_claims(), {})),
-        (("zw2016.thm4.1",), "Zhou & Wang Theorem 4.1", lambda: (zhou_wang_examples.theorem_4_1_claims(z["thm41_samples"]), {})),
-        (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", lambda: fig2.run(z["fig2_res"], out)),
-        (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements",
-         lambda: gao_section_3_4.run(z["sec34_n"])),
-        (("gao2003.thm3", "gao2003.thm4", "gao2003.thm5", "gao2003.thm6", "gao2003.eq13"), "Gao Theorems 3-6 and (13)",
-         lambda: gao_criteria.run(z["criteria_n"])),
-        (("gao2003.thm9", "gao2003.lemma8", "gao2003.sec5"), "Gao Section 5 (Lemma 8, Theorem 9, 5.1)", lambda: geometric.run(z["geometric_n"])),
-        (("gao2003.fig3", "gao2003.S"), "Gao Fig. 3a, 3b and S1-S3",
-         lambda: fig3.run(z["fig3a_trials"], z["fig3a_sets"], z["fig3b_n"], out)),
-        (("gao2003.residual", "gao2003.timing"), "Gao residual and timing", lambda: residual_timing.run(z["residual_n"])),
-        (("gao2003.cassc", "gao2003.S1.", "gao2003.S2.", "gao2003.S3."), "Gao CASSC (Section 4): float rules, stable or critical",
-         lambda: cassc.run(z["cassc_n"])),
-        (("p3p.margin",), "The certified stability margin", lambda: stability_margin.run(z["margin_n"])),
-    ]
-    if only and not any(p.startswith(only) or only.startswith(p) for prefixes, _, _ in steps for p in prefixes):
-        known = ", ".join(p for prefixes, _, _ in steps for p in prefixes)
+    steps = _steps(SIZES[quick], out)
+    if only and not any(p.startswith(only) or only.startswith(p) for prefixes, *_ in steps for p in prefixes):
+        known = ", ".join(p for prefixes, *_ in steps for p in prefixes)
         raise ValueError(f"no claim id starts with {only!r} (the ids start with {known})")
+    chosen = [st for st in steps if not only or any(p.startswith(only) or only.startswith(p) for p in st[0])]
+    jobs = min(len(chosen), os.cpu_count() or 1) if jobs is None else jobs
+    results: dict[int, tuple] = {}
+
+    def finished(k: int, result: tuple) -> None:
+        results[k] = result
+        cs, _, seconds = result
+        print(f"{chosen[k][1]}: {len(cs)} claims, {sum(not c.agrees for c in cs)} disagree ({seconds:.1f} s)", file=log)
+
+    if jobs <= 1:
+        for k, (_, _, function, kwargs) in enumerate(chosen):
+            finished(k, run_step(function, kwargs))
+    else:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            order = sorted(range(len(chosen)), key=lambda k: _LONGEST_FIRST.index(chosen[k][2])
+                           if chosen[k][2] in _LONGEST_FIRST else len(_LONGEST_FIRST))
+            futures = {pool.submit(run_step, chosen[k][2], chosen[k][3]): k for k in order}
+            for future in as_completed(futures):
+                finished(futures[future], future.result())
     claims, details = [], {}
-    for prefixes, title, step in steps:
-        if only and not any(p.startswith(only) or only.startswith(p) for p in prefixes):
-            continue
-        t0 = time.perf_counter()
-        cs, detail = step()
-        print(f"{title}: {len(cs)} claims, {sum(not c.agrees for c in cs)} disagree ({time.perf_counter() - t0:.1f} s)", file=log)
+    for k, (_, title, _, _) in enumerate(chosen):
+        cs, detail, _ = results[k]
         claims += [c for c in cs if not only or c.id.startswith(only)]
         details[title] = detail
     (out / "claims.json").write_text(json.dumps([c.to_json() for c in claims], indent=1, default=str))

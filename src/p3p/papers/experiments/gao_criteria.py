@@ -24,7 +24,7 @@ from __future__ import annotations
 import random
 from collections import Counter
 
-from flint import fmpq, fmpq_poly
+from flint import fmpq, fmpq_poly, nmod_poly
 
 from p3p.exact import cgs, count_physical_solutions
 from p3p.papers.gao_printed_criteria import HYPOTHESES, in_hypothesis, printed_criteria, quantities
@@ -107,7 +107,7 @@ def _tangent_on_a0_point(rng: random.Random):
     det = m11 * m22 - m21 * m12
     bn = m22 * c1 - c2 * m12
     a0 = (det * a + bn - det) ** 2 - bn * det * R * R * a  # det² · a₀(r)
-    if a0.is_zero():
+    if a0.is_zero() or not _may_have_a_rational_root(a0):
         return None
     roots = [-fmpq(f.coeffs()[0]) / fmpq(f.coeffs()[1]) for f, _ in a0.factor()[1] if f.degree() == 1]
     rng.shuffle(roots)
@@ -118,6 +118,23 @@ def _tangent_on_a0_point(rng: random.Random):
             if pt is not None:
                 return pt
     return None
+
+
+# Primes for the root test below: a rational root of f is a root of f mod p for every p that
+# does not divide f's leading coefficient; most of the drawn a₀(r) have none mod one of these.
+_ROOT_TEST_PRIMES = (10007, 10009, 10037)
+
+
+def _may_have_a_rational_root(f: fmpq_poly) -> bool:
+    """False only if ``f`` has no rational root: one of the primes sees no root of f mod p.
+    A cheap test before factoring over Q, which most of the drawn polynomials fail."""
+    num = f.numer()
+    for prime in _ROOT_TEST_PRIMES:
+        if int(num.coeffs()[-1]) % prime == 0:
+            continue
+        if not any(g.degree() == 1 for g, _ in nmod_poly([int(c) for c in num.coeffs()], prime).factor()[1]):
+            return False
+    return True
 
 
 def axis_point(rng: random.Random):
