@@ -161,6 +161,24 @@ def python_speed(n_batch: int, n_calls: int) -> dict:
     # the certified count alone.
     row["p3p.solve_certified_us"] = per_call(p3p.solve_certified)
     row["p3p.certify_us"] = per_call(p3p.certify)
+    # Pixels in (the one-call equivalent of cv2.solveP3P): the same scenes seen by a pinhole
+    # camera, and through OpenCV's distortion model (their pixels from the model written out).
+    K = np.array([[800.0, 0, 320], [0, 800, 240], [0, 0, 1]])
+    dist = [0.1, 0.01, 0.001, -0.002]
+    x, y = Bs[..., 0] / Bs[..., 2], Bs[..., 1] / Bs[..., 2]
+    r2 = x * x + y * y
+    f = 1 + dist[0] * r2 + dist[1] * r2 * r2
+    pin = np.ascontiguousarray(np.stack([800 * x + 320, 800 * y + 240], axis=-1))
+    xd, yd = x * f + 2 * dist[2] * x * y + dist[3] * (r2 + 2 * x * x), y * f + dist[2] * (r2 + 2 * y * y) + 2 * dist[3] * x * y
+    warped = np.ascontiguousarray(np.stack([800 * xd + 320, 800 * yd + 240], axis=-1))
+    t0 = time.perf_counter()
+    for i in range(n_calls):
+        p3p.solve_pixels(pin[i], Xs[i], K)
+    row["p3p.solve_pixels_us"] = (time.perf_counter() - t0) / n_calls * 1e6
+    t0 = time.perf_counter()
+    for i in range(n_calls):
+        p3p.solve_pixels(warped[i], Xs[i], K, dist)
+    row["p3p.solve_pixels_dist_us"] = (time.perf_counter() - t0) / n_calls * 1e6
     if poselib is not None:
         row["poselib.p3p_us"] = per_call(lambda b, x: poselib.p3p(b, x))
     if cv2 is not None:
@@ -276,6 +294,10 @@ def main() -> None:
                  f"{py['p3p.solve_certified_us']:.2f} µs (`p3p.solve_certified`, "
                  f"{py['p3p.solve_certified_us'] / py['p3p.solve_us']:.2f}× `p3p.solve`); "
                  f"{py['p3p.certify_us']:.2f} µs (`p3p.certify`, {py['p3p.certify_us'] / py['p3p.solve_us']:.2f}×)", "—", "—"],
+                ["Python, pixels in, per call (same run)",
+                 f"{py['p3p.solve_pixels_us']:.2f} µs (`p3p.solve_pixels`, K; {py['p3p.solve_pixels_us'] / py['p3p.solve_us']:.2f}× "
+                 f"`p3p.solve`); {py['p3p.solve_pixels_dist_us']:.2f} µs (K and OpenCV's distortion, "
+                 f"{py['p3p.solve_pixels_dist_us'] / py['p3p.solve_us']:.2f}×)", "—", "—"],
                 [f"Python batch, N = {py['solve_batch_n']:,}, {py['threads']} cores",
                  f"{py['solve_batch_per_s'] / 1e6:.2f} M solves/s (`p3p.solve_batch`); "
                  f"{py['solve_batch_out_per_s'] / 1e6:.2f} M solves/s into reused outputs (`out=`)", "—", "—"],

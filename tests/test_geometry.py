@@ -183,3 +183,52 @@ def test_lemma_8_counterexample_and_the_exact_angle_comparisons():
     assert not geometric.exceeds_triangle_angle((1, 1, 1, 1, 1), "A")
     assert geometric.exceeds_triangle_angle((1, 1, "99/100", 1, 1), "A")
     assert not geometric.exceeds_triangle_angle((1, 1, "101/100", 1, 1), "A")
+
+
+def _distorted_pixels(x, y, K, d):
+    """OpenCV's forward model (k1 k2 p1 p2 k3), written out: the pixels of normalised (x, y)."""
+    k1, k2, p1, p2, k3 = d
+    r2 = x * x + y * y
+    f = 1 + r2 * (k1 + r2 * (k2 + r2 * k3))
+    xd, yd = x * f + 2 * p1 * x * y + p2 * (r2 + 2 * x * x), y * f + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
+    return np.stack([K[0, 0] * xd + K[0, 2], K[1, 1] * yd + K[1, 2]], axis=1)
+
+
+def test_undistortion_inverts_opencvs_model_or_says_it_cannot():
+    K = np.array([[700.0, 0, 330], [0, 690, 250], [0, 0, 1]])
+    d = [-0.2, 0.05, 0.001, -0.002, 0.01]
+    rng = np.random.default_rng(4)
+    x, y = rng.uniform(-0.6, 0.6, 500), rng.uniform(-0.5, 0.5, 500)
+    px = _distorted_pixels(x, y, K, d)
+    xy, ok = p3p.camera.undistorted_normalized(px, K, d)
+    assert ok.all() and np.abs(xy - np.stack([x, y], axis=1)).max() < 1e-12
+    b = p3p.bearings_from_pixels(px, K, d)
+    ray = np.stack([x, y, np.ones_like(x)], axis=1)
+    assert np.abs(b - ray / np.linalg.norm(ray, axis=1)[:, None]).max() < 1e-12
+    # Strong barrel distortion far out: the model folds over, and the pixel is reported.
+    far = _distorted_pixels(np.array([3.0]), np.array([0.0]), K, [-0.5, 0, 0, 0, 0])
+    assert not p3p.camera.undistorted_normalized(far, K, [-0.5, 0, 0, 0])[1][0]
+    with pytest.raises(ValueError, match="cannot be undistorted"):
+        p3p.bearings_from_pixels(far, K, [-0.5, 0, 0, 0])
+    with pytest.raises(ValueError, match="NaN"):
+        p3p.bearings_from_pixels(px[:2], K, [np.nan, 0, 0, 0])
+
+
+def test_solve_pixels_in_one_call_equals_bearings_then_solve():
+    K = np.array([[800.0, 0, 320], [0, 800, 240], [0, 0, 1]])
+    X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])
+    for d in (None, [0.1, 0.01, 0.001, -0.002], np.array([0.1, 0.01, 0.001, -0.002, 0, 0, 0, 0])):
+        px = _distorted_pixels(X[:, 0] / X[:, 2], X[:, 1] / X[:, 2], K, [0] * 5 if d is None else list(d[:4]) + [0])
+        fast = p3p.solve_pixels(px, X, K, d)
+        slow = p3p.solve(p3p.bearings_from_pixels(px.tolist(), K.tolist(), None if d is None else list(d)), X)
+        assert len(fast) == len(slow) == 2
+        for P, Q in zip(fast, slow):
+            assert np.array_equal(P.R, Q.R) and np.array_equal(P.t, Q.t)
+        assert any(np.allclose(P.R, np.eye(3), atol=1e-9) and np.allclose(P.t, 0, atol=1e-9) for P in fast)
+    skewed = K.copy()
+    skewed[1, 0] = 5.0  # not a pinhole matrix: numpy's K^-1, as before
+    assert len(p3p.solve_pixels(np.array([[320.0, 240], [480, 240], [320, 373.3]]), X, skewed)) >= 1
+    with pytest.raises(ValueError, match="upper triangular"):
+        p3p.solve_pixels(px, X, skewed, [0.1, 0, 0, 0])
+    with pytest.raises(ValueError, match="4, 5 or 8"):
+        p3p.solve_pixels(px, X, K, [0.1, 0.2])

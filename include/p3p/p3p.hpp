@@ -2,6 +2,7 @@
 #pragma once
 
 #include "p3p/batch.hpp"
+#include "p3p/camera.hpp"
 #include "p3p/certify.hpp"
 #include "p3p/input.hpp"
 #include "p3p/invariant.hpp"

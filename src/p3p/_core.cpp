@@ -289,12 +289,13 @@ void check_instance_status(p3p::Status st, const std::array<p3p::Vec3<double>, 3
     throw std::invalid_argument(status_message(st, b, X));
 }
 
-// All poses of one instance as p3p.Pose(R, t, multiplicity), or ValueError naming what is
-// wrong with the input (p3p::solve_checked's status).
-nb::list solve_one(Mat33 bearings, Mat33 points) {
+}  // namespace
+
+// All poses of one instance (bearings, points) as p3p.Pose objects, or ValueError naming what
+// is wrong with it: the body of solve_one, shared with the other binding files' per-call
+// paths (_camera.cpp's solve_pixels_one).
+nb::list solved_poses(const std::array<p3p::Vec3<double>, 3>& b, const std::array<p3p::Vec3<double>, 3>& X) {
   if (!pose_factory.pose_type) throw std::runtime_error("p3p._core.set_pose_type was not called");
-  const auto b = rows_of(bearings);
-  const auto X = rows_of(points);
   std::array<p3p::Pose<double>, 4> poses;
   std::array<bool, 4> tangent{};
   const auto solved = p3p::solve_checked(b, X, poses, &tangent);
@@ -303,6 +304,12 @@ nb::list solve_one(Mat33 bearings, Mat33 points) {
   for (int k = 0; k < solved.count; ++k) out.append(pose_object(poses[k], tangent[k], false, false));
   return out;
 }
+
+namespace {
+
+// All poses of one instance as p3p.Pose(R, t, multiplicity), or ValueError naming what is
+// wrong with the input (p3p::solve_checked's status).
+nb::list solve_one(Mat33 bearings, Mat33 points) { return solved_poses(rows_of(bearings), rows_of(points)); }
 
 // The enumerators' names, for the Python enums (p3p.Status, p3p.Critical): C++ has no
 // reflection, so they are spelled here once, beside the binding; a static_assert ties each
@@ -390,6 +397,7 @@ nb::tuple certify_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
 
 void bind_ransac(nb::module_& m);  // _ransac.cpp
 void bind_sweep(nb::module_& m);   // _sweep.cpp
+void bind_camera(nb::module_& m);  // _camera.cpp
 
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of p3p (header-only C++17 library bound with nanobind).";
@@ -459,4 +467,5 @@ NB_MODULE(_core, m) {
   m.def("critical_codes", &critical_codes, "The codes of p3p::Critical by name (UPPER_CASE): p3p.Critical is built from them.");
   bind_ransac(m);
   bind_sweep(m);
+  bind_camera(m);
 }

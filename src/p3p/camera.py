@@ -4,7 +4,9 @@ The model (OpenCV's, coefficients k1 k2 p1 p2 [k3 [k4 k5 k6]]) maps undistorted 
 coordinates (x, y) to distorted ones; pixels are ``(fx x_d + cx, fy y_d + cy)``. Its
 inverse has no closed form and is found by fixed-point iteration, as OpenCV does, and
 checked: a pixel the iteration does not invert (strong distortion far from the centre)
-is reported, not guessed.
+is reported, not guessed. The computation is the C++ core's (include/p3p/camera.hpp);
+this module checks the arguments and keeps numpy's general K^-1 for a camera matrix that is
+not a pinhole one (no distortion then).
 """
 
 from __future__ import annotations
@@ -13,7 +15,10 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["bearings_from_pixels", "intrinsics", "undistorted_normalized", "pixel_rows"]
+from p3p import _core
+
+__all__ = ["bearings_from_pixels", "distortion_coefficients", "intrinsics", "is_pinhole", "undistorted_normalized",
+           "pixel_rows"]
 
 
 def intrinsics(K: Any) -> tuple[float, float, float, float]:
@@ -28,48 +33,32 @@ def intrinsics(K: Any) -> tuple[float, float, float, float]:
     return float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2])
 
 
-def _distortion(dist: Any) -> np.ndarray:
-    d = np.zeros(8)
+def distortion_coefficients(dist: Any) -> np.ndarray:
+    """OpenCV's coefficients k1 k2 p1 p2 [k3 [k4 k5 k6]] as the 8 the core takes (None: all 0).
+    Their finiteness is the core's check (include/p3p/camera.hpp's callers in _camera.cpp)."""
     if dist is None:
-        return d
+        return _NO_DISTORTION
     v = np.asarray(dist, dtype=float).ravel()
-    if v.size not in (0, 4, 5, 8) or not np.all(np.isfinite(v)):
-        raise ValueError(f"dist must hold 4, 5 or 8 finite OpenCV coefficients (k1 k2 p1 p2 [k3 [k4 k5 k6]]), got {v.size}")
+    if v.size == 8:
+        return v
+    if v.size not in (0, 4, 5):
+        raise ValueError(f"dist must hold 4, 5 or 8 OpenCV coefficients (k1 k2 p1 p2 [k3 [k4 k5 k6]]), got {v.size}")
+    d = np.zeros(8)
     d[: v.size] = v
     return d
 
 
-def _distorted(x: np.ndarray, y: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    k1, k2, p1, p2, k3, k4, k5, k6 = d
-    r2 = x * x + y * y
-    radial = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)))
-    return (x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x), y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y)
+_NO_DISTORTION = np.zeros(8)
+_NO_DISTORTION.flags.writeable = False
 
 
 def undistorted_normalized(pixels: Any, K: Any, dist: Any = None) -> tuple[np.ndarray, np.ndarray]:
     """Undistorted normalised image coordinates (N,2) of pixels under K and OpenCV's
     distortion model, and a mask of the pixels for which the inversion converged (to
     1e-12 in normalised units; the model is not invertible everywhere for strong
-    distortion)."""
-    px = pixel_rows(pixels)
-    fx, fy, cx, cy = intrinsics(K)
-    d = _distortion(dist)
-    xd, yd = (px[:, 0] - cx) / fx, (px[:, 1] - cy) / fy
-    x, y = xd.copy(), yd.copy()
-    if np.any(d):
-        for _ in range(100):  # fixed point x <- (xd - tangential(x)) / radial(x), as OpenCV
-            k1, k2, p1, p2, k3, k4, k5, k6 = d
-            r2 = x * x + y * y
-            radial = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)))
-            with np.errstate(all="ignore"):
-                x = (xd - (2 * p1 * x * y + p2 * (r2 + 2 * x * x))) / radial
-                y = (yd - (p1 * (r2 + 2 * y * y) + 2 * p2 * x * y)) / radial
-        with np.errstate(all="ignore"):
-            ex, ey = _distorted(x, y, d)
-            ok = np.isfinite(x) & np.isfinite(y) & (np.hypot(ex - xd, ey - yd) <= 1e-12 * (1 + np.hypot(xd, yd)))
-    else:
-        ok = np.isfinite(x) & np.isfinite(y)
-    return np.stack([x, y], axis=1), ok
+    distortion). In C++ (include/p3p/camera.hpp); a masked-out row is zero."""
+    intrinsics(K)  # the checks and messages of the pinhole matrix
+    return _core.undistorted_normalized(np.ascontiguousarray(pixel_rows(pixels)), _camera_matrix(K), distortion_coefficients(dist))
 
 
 def pixel_rows(a: Any) -> np.ndarray:
@@ -80,6 +69,11 @@ def pixel_rows(a: Any) -> np.ndarray:
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"pixels must have shape (N, 2) or (N, 1, 2), got {np.shape(a)}")
     return arr
+
+
+def is_pinhole(K: np.ndarray) -> bool:
+    """K of the form [[fx, s, cx], [0, fy, cy], [0, 0, 1]], fx, fy > 0: what the C++ takes."""
+    return K[2, 0] == 0 and K[2, 1] == 0 and K[2, 2] == 1 and K[1, 0] == 0 and K[0, 0] > 0 and K[1, 1] > 0
 
 
 def _camera_matrix(K: Any) -> np.ndarray:
@@ -100,14 +94,15 @@ def bearings_from_pixels(pixels: Any, K: Any, dist: Any = None) -> np.ndarray:
     intrinsics K (3,3); with ``dist`` (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]]) the pixels are
     undistorted first (K then a pinhole matrix without skew). ValueError
     for NaN/inf pixels, a singular K, or a pixel the distortion model cannot invert."""
-    px = pixel_rows(pixels)
-    if dist is not None:
-        uv, ok = undistorted_normalized(px, K, dist)
-        if not ok.all():
-            raise ValueError(f"pixel row {int(np.flatnonzero(~ok)[0])} is not finite or cannot be undistorted")
-        rays = np.column_stack([uv, np.ones(len(uv))])
-        return rays / np.linalg.norm(rays, axis=1, keepdims=True)
+    px = np.ascontiguousarray(pixel_rows(pixels))
     Km = _camera_matrix(K)
+    if dist is not None or is_pinhole(Km):  # K's checks and the whole computation in C++
+        if dist is not None:
+            intrinsics(Km)
+        rays, first_bad = _core.bearings_from_pixels(px, Km, distortion_coefficients(dist))
+        if first_bad >= 0:
+            raise ValueError(f"pixel row {first_bad} is not finite or cannot be undistorted")
+        return rays
     if not np.all(np.isfinite(px)):
         raise ValueError("pixels contain NaN or inf")
     if abs(np.linalg.det(Km)) < 1e-300:
