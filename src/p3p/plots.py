@@ -10,7 +10,12 @@ import numpy as np
 
 __all__ = ["require_matplotlib", "saved", "plot_count_map", "plot_count_histogram", "plot_scene"]
 
-COUNT_COLOURS = {-1: "#000000", 0: "#f7f7f7", 1: "#9ecae1", 2: "#41ab5d", 3: "#fd8d3c", 4: "#cb181d"}
+# One colour per count, ordered light to dark along viridis (readable with every common colour
+# vision deficiency, and in grey): 0 near white, 4 darkest; infinitely many black.
+COUNT_COLOURS = {-1: "#000000", 0: "#f0f0f0", 1: "#fde725", 2: "#5ec962", 3: "#21918c", 4: "#3b528b"}
+# Where no real camera has the parameters a count is only the algebraic system's: its colour
+# is mixed with this much white.
+PALE = 0.7
 
 
 def require_matplotlib():
@@ -25,11 +30,12 @@ def require_matplotlib():
     return plt
 
 
-def saved(fig, path) -> Path:
-    """Lay out, write and close a figure; its path."""
+def saved(fig, path, bottom: float = 0.0) -> Path:
+    """Lay out, write and close a figure; its path. ``bottom``: the share of the height kept
+    free under the axes (for a caption written with ``fig.text``)."""
     import matplotlib.pyplot as plt
 
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, bottom, 1, 1))
     path = Path(path)
     fig.savefig(path)
     plt.close(fig)
@@ -37,45 +43,47 @@ def saved(fig, path) -> Path:
 
 
 def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = (),
-                   note: str = "") -> Path:
+                   note: str = "", marks: Sequence[tuple[float, float]] = (), marks_label: str = "") -> Path:
     """PNG of a :class:`p3p.scale.countmap.CountMap`: one colour per count (black: infinitely
-    many), hatched where no real camera has the angles; ``curves`` are (label, y = f(x))
-    drawn on top; ``note`` is printed under the axes."""
+    many), pale where no real camera has the parameters (the count there is the algebraic
+    system's); ``curves`` are (label, y = f(x)) drawn on top; ``marks`` (x, y) points drawn as
+    crosses, labelled ``marks_label``; ``note`` is printed under the axes. The legend stands
+    beside the map, not on it."""
     plt = require_matplotlib()
-    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.colors import to_rgb
+    from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
     s = cmap.slice
     x0, x1 = (float(v) for v in s.x_range)
     y0, y1 = (float(v) for v in s.y_range)
-    codes = sorted(COUNT_COLOURS)
-    colours = ListedColormap([COUNT_COLOURS[c] for c in codes])
-    norm = BoundaryNorm([c - 0.5 for c in codes] + [codes[-1] + 0.5], colours.N)
-    fig, ax = plt.subplots(figsize=(7, 6), dpi=120)
-    ax.imshow(cmap.counts, origin="lower", extent=(x0, x1, y0, y1), cmap=colours, norm=norm, aspect="auto",
-              interpolation="nearest")
-    unreal = np.ma.masked_where(cmap.realizable, np.ones_like(cmap.counts, dtype=float))
-    ax.contourf(np.linspace(x0, x1, s.res), np.linspace(y0, y1, s.res), unreal, levels=[0.5, 1.5], colors="none",
-                hatches=["///"], extend="neither")
+    rgb = np.array([[to_rgb(COUNT_COLOURS.get(int(c), "#777777")) for c in row] for row in cmap.counts])
+    rgb[~cmap.realizable] = PALE + (1 - PALE) * rgb[~cmap.realizable]
+    fig, ax = plt.subplots(figsize=(8.6, 6), dpi=120)
+    ax.imshow(rgb, origin="lower", extent=(x0, x1, y0, y1), aspect="auto", interpolation="nearest")
     xs = np.linspace(x0, x1, 800)
     for (label, f), style in zip(curves, ["-", "--", ":", "-."]):
         with np.errstate(all="ignore"):
             ys = f(xs)
-        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#333333", lw=1.2, label=label)
+        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#222222", lw=1.2, label=label)
+    if len(marks):
+        mx, my = zip(*marks)
+        ax.plot(mx, my, "x", color="#d62728", ms=5, mew=1.2, label=marks_label or "marked points")
     present = sorted(set(np.unique(cmap.counts).tolist()))
-    handles = [Patch(color=COUNT_COLOURS[c], label="infinite" if c == -1 else f"{c} solution{'s' if c != 1 else ''}")
+    handles = [Patch(color=COUNT_COLOURS.get(c, "#777777"), label="infinite" if c == -1 else f"{c} solution{'s' if c != 1 else ''}")
                for c in present]
-    handles.append(Patch(facecolor="white", hatch="///", edgecolor="#777777", label="no real camera"))
-    if curves:
-        handles += ax.get_legend_handles_labels()[0]
-    ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.9)
+    if not cmap.realizable.all():
+        handles.append(Patch(color=(PALE + (1 - PALE) * np.array(to_rgb(COUNT_COLOURS[1]))).tolist(),
+                             label="pale: no real camera\n(the algebraic count)"))
+    handles += [h for h in ax.get_legend_handles_labels()[0] if isinstance(h, Line2D)]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.95, borderaxespad=0)
     ax.set_xlabel(s.x)
     ax.set_ylabel(s.y)
     fixed = ", ".join([f"{k} = {v}" for k, v in s.fixed.items()] + [f"{k} = {v}" for k, v in s.tied.items()])
     ax.set_title(f"Exact number of physical P3P solutions ({fixed})", fontsize=10)
-    if note:
-        fig.text(0.01, 0.005, note, fontsize=8, color="#cb181d")
-    return saved(fig, path)
+    grid = f"Each cell: the exact count at its centre, {s.res}×{s.res} cells (the steps along the curves are the grid's)."
+    fig.text(0.01, 0.005, grid + ("\n" + note if note else ""), fontsize=8, color="#333333", va="bottom")
+    return saved(fig, path, bottom=0.06 if note else 0.035)
 
 
 def plot_count_histogram(counts: Sequence[int], path: Path, title: str, geometric: Optional[Sequence[bool]] = None) -> Path:

@@ -107,8 +107,11 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
 
         curves = [("L1: p = (4+q²)/4", lambda q: (4 + q * q) / 4), ("L2: p = q² − 2", lambda q: q * q - 2),
                   ("L3: p = 3 − 4/q²", lambda q: 3 - 4 / (q * q))]
-        note = f"{len(differ)} checked points differ from Section 3.4 (see report.md)" if differ else ""
-        path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves, note)
+        note = (f"{len(differ)} of {checked} checked points differ from Section 3.4's regions (crosses; report.md lists "
+                "them); p3p reproduce judges Section 3.4's statements one by one") if differ else ""
+        marks = [(float(Fraction(q)), float(Fraction(p))) for q, p, _, _ in differ]
+        path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves, note, marks,
+                              "exact count ≠ Section 3.4's")
         summary["figure"] = path.name
     statement = ("the count map of a = b = 1, q = r is the four-region classification of Section 3.4 "
                  "(bounded by L1: p = (4+q²)/4, L2: p = q² − 2, L3: p = 3 − 4/q²)")

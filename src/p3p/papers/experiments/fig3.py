@@ -93,7 +93,7 @@ def fig3b(n: int, seed: int = 4) -> dict:
                         break
                 changed += _count(w) != c
             shares[e] = changed / n
-        out[name] = {"count": c, "changed": shares}
+        out[name] = {"count": c, "changed": shares, "copies": n}
     return out
 
 
@@ -144,24 +144,42 @@ def run(trials: int, per_trial: int, n3b: int, out_dir: Optional[Path] = None) -
 def _plot(a: dict, b: dict, out_dir: Path) -> list[str]:
     from p3p.plots import require_matplotlib, saved
 
+    from p3p.scale.sweep import wilson_interval
+
     plt = require_matplotlib()
-    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    # Fig. 3a: the paper's error statistics, and beside them (another quantity, another
+    # axis) the share of noisy copies the certified margin of their set proves unchanged.
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4), dpi=120)
     es = list(a)
     for key, style in (("median", "o-"), ("mean", "s--"), ("std", "^:")):
         ax.plot(es, [a[e][key] for e in es], style, label=key)
-    ax.plot(es, [a[e]["certified"] for e in es], "d-.", color="grey", label="share the certified margin guarantees")
     ax.set_xscale("log")
     ax.set_xlabel("relative noise e")
-    ax.set_ylabel("relative sets error")
-    ax.set_title("Fig. 3a (exact counts): sets whose count changes under noise", fontsize=10)
-    ax.legend()
+    ax.set_ylabel("relative sets error |n_i − n| / n")
+    ax.set_title("the paper's statistic, over the trials", fontsize=9)
+    ax.legend(fontsize=8)
+    bx.plot(es, [a[e]["certified"] for e in es], "d-", color="#21918c")
+    bx.set_xscale("log")
+    bx.set_ylim(0, 1.02)
+    bx.set_xlabel("relative noise e")
+    bx.set_ylabel("share of noisy copies")
+    bx.set_title("copies the certified margin proves unchanged", fontsize=9)
+    fig.suptitle("Fig. 3a with exact counts: random parameter sets under relative noise", fontsize=10)
     saved(fig, out_dir / "gao2003_fig3a.png")
-    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
-    for name, v in b.items():
-        ax.plot(list(v["changed"]), list(v["changed"].values()), "o-", label=f"{name} ({v['count']} solutions)")
-    ax.set_xlabel("noise e")
+    # Fig. 3b: the share of changed copies with its 95% Wilson interval.
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
+    for k, (name, v) in enumerate(b.items()):
+        es = np.array(list(v["changed"]), dtype=float) + (k - 1) * 0.002  # side by side, not on top
+        shares = np.array(list(v["changed"].values()))
+        n = v["copies"]
+        lo, hi = np.array([wilson_interval(round(x * n), n) for x in shares]).T
+        solutions = f"{v['count']} solution" + ("" if v["count"] == 1 else "s")
+        ax.errorbar(es, shares, yerr=[shares - lo, hi - shares], fmt="o-", capsize=3, label=f"{name} ({solutions})")
+    ax.set_xlabel("noise e (each parameter moved by 0.9 e to 1.1 e, random sign)")
     ax.set_ylabel("share of noisy copies with another count")
-    ax.set_title("Fig. 3b (exact counts)", fontsize=10)
-    ax.legend()
+    ax.set_ylim(-0.02, 1.02)
+    n = next(iter(b.values()))["copies"]
+    ax.set_title(f"Fig. 3b with exact counts: {n} noisy copies per set and level, 95% intervals", fontsize=10)
+    ax.legend(fontsize=8)
     saved(fig, out_dir / "gao2003_fig3b.png")
     return ["gao2003_fig3a.png", "gao2003_fig3b.png"]
