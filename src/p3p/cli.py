@@ -221,17 +221,20 @@ def _sweep(args) -> int:
     if args.json:
         print(json.dumps([r.to_json() for r in results], indent=1))
     else:
-        what = "fov" if args.layout == "random" else f"{args.layout}, δ = {args.delta:g}, fov"
-        print(f"{what:>5} {'n':>12}  " + "  ".join(f"P({k} poses) [95% interval]".ljust(30) for k in range(5))
-              + "  critical share        samples/s")
+        if args.layout != "random":
+            print(f"{args.layout}, δ = {args.delta:g}")
+        # Each share with the larger half-width of its 95% Wilson interval: one line per field
+        # of view in under 120 columns (--json has the intervals themselves).
+        print(f"{'fov':>5} {'n':>12}  " + " ".join(f"{f'P({k})':<15}" for k in range(5)) + " critical")
         for r in results:
             cells = []
             for k in range(5):
                 p, lo, hi = r.share(k)
-                cells.append(f"{p:.6f} [{lo:.6f}, {hi:.6f}]".ljust(30))
+                cells.append(f"{p:.5f}±{max(p - lo, hi - p):.1e}".ljust(15))
             c, clo, chi = r.critical_share()
-            rate = r.n / r.seconds if r.seconds else float("nan")
-            print(f"{r.spec.fov:>5g} {r.n:>12,}  " + "  ".join(cells) + f"  {c:.2e} [{clo:.1e}, {chi:.1e}]  {rate:,.0f}")
+            print(f"{r.spec.fov:>5g} {r.n:>12,}  " + " ".join(cells) + f" {c:.1e}±{max(c - clo, chi - c):.0e}")
+        rates = ", ".join(f"{r.n / r.seconds:,.0f}" for r in results if r.seconds)
+        print(f"samples per second: {rates}; shares ± the half-width of their 95% interval", file=sys.stderr)
     if args.plot:
         from p3p.plots import plot_count_distribution
 

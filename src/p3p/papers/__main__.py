@@ -14,20 +14,25 @@ import json
 import sys
 import time
 
+from p3p.papers.claims import readable
+
 
 def _table(claims) -> str:
-    rows = ["| id | verdict | holds at | counts seen there | counterexample |", "| --- | --- | --- | --- | --- |"]
+    """One row per statement: its verdict, where it was exercised, and the evidence."""
+    rows = ["| id | verdict | statement or where it holds | evidence |", "| --- | --- | --- | --- |"]
     for c in claims:
-        o = c.ours
-        ce = o.get("counterexample")
-        ce_text = "" if not ce else " ".join(f"{k}={v}" for k, v in ce.items())
-        seen = o.get("counts_seen", "")
-        if isinstance(seen, dict):
-            seen = ", ".join(f"{k}: {v}" for k, v in seen.items())
+        o = c.ours if isinstance(c.ours, dict) else {"ours": c.ours}
         if "verdict" in o:
-            rows.append(f"| {c.id} | {o['verdict']} | {o['points_where_it_holds']}/{o.get('points', '')} | {seen} | {ce_text} |")
+            seen = o.get("counts_seen", "")
+            where = f"holds at {o['points_where_it_holds']}/{o.get('points', '')} points" + (
+                f"; counts there: {readable(seen)}" if seen else "")
+            ce = o.get("counterexample")
+            evidence = f"counterexample {readable(ce)}" if ce else ""
+            rows.append(f"| {c.id} | {o['verdict']} | {where} | {evidence} |")
         else:
-            rows.append(f"| {c.id} | {'agrees' if c.agrees else 'disagrees'} | {c.statement} | | {json.dumps(o, default=str)[:400]} |")
+            evidence = readable(c.ours)
+            evidence = evidence if len(evidence) <= 300 else evidence[:300].rsplit(" ", 1)[0] + " … (--json has all)"
+            rows.append(f"| {c.id} | {'agrees' if c.agrees else 'disagrees'} | {c.statement} | {evidence} |")
     return "\n".join(rows)
 
 

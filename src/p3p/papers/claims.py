@@ -39,3 +39,15 @@ def verdict(holds: Sequence[bool], counts: Sequence, stated: int, covered: Seque
         if not cov and c[1] == stated:
             return "incomplete", c
     return "correct", None
+
+
+def readable(value: Any) -> str:
+    """A claim's value as a reader reads it: mappings as 'key: value' lists, numbers short,
+    not Python's repr (the reports' and tables' cells; claims.json keeps the value itself)."""
+    if isinstance(value, dict):
+        return "; ".join(f"{k}: {'(' + readable(v) + ')' if isinstance(v, dict) else readable(v)}" for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return ", ".join(readable(v) for v in value)
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)

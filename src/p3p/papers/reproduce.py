@@ -15,6 +15,8 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Optional
 
+from p3p.papers.claims import readable
+
 
 __all__ = ["reproduce"]
 
@@ -102,8 +104,27 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
     return claims
 
 
+_CELL_LIMIT = 400  # characters of a report cell; claims.json holds every value whole
+
+CAPTIONS = {
+    "gao2003_fig2.png": "Gao et al.'s Fig. 2 slice (a = b = 1, r = q) with exact counts; pale where no real camera has "
+                        "the parameters; crosses where Section 3.4's regions give another count.",
+    "gao2003_fig3a.png": "Fig. 3a with exact counts: the paper's relative sets error over the trials (left) and the share "
+                         "of noisy copies the certified margin proves unchanged (right).",
+    "gao2003_fig3b.png": "Fig. 3b with exact counts: the share of noisy copies of S1, S2, S3 whose count changes, with "
+                         "95% Wilson intervals.",
+    "gao2003_counts.png": "The exact counts of Fig. 3a's random parameter sets, split by whether a real camera has the "
+                          "parameters (log scale).",
+}
+
+
 def _cell(v) -> str:
-    return "—" if v is None else str(v).replace("|", "\\|")
+    if v is None:
+        return "—"
+    text = readable(v)
+    if len(text) > _CELL_LIMIT:
+        text = text[:_CELL_LIMIT].rsplit(" ", 1)[0] + " … (whole in claims.json)"
+    return text.replace("|", "\\|").replace("\n", " ")
 
 
 def _report(claims, details, quick: bool) -> str:
@@ -123,5 +144,7 @@ def _report(claims, details, quick: bool) -> str:
         lines.append(f"| {c.id} | {c.source} | {_cell(c.statement)} | {_cell(c.paper)} | {_cell(c.ours)} | {verdict} | `{c.command}` |")
     figures = [f for d in details.values() for f in ([d["figure"]] if "figure" in d else []) + d.get("figures", [])]
     if figures:
-        lines += ["", "## Figures", ""] + [f"![{f}]({f})" for f in figures]
+        lines += ["", "## Figures", ""]
+        for f in figures:
+            lines += [f"![{f}]({f})", "", f"*{CAPTIONS.get(f, f)}*", ""]
     return "\n".join(lines) + "\n"

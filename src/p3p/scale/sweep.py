@@ -152,7 +152,12 @@ class SweepResult:
                 "reasons": list(self.reasons), "infinite": self.infinite, "invalid": self.invalid}
 
     def to_json(self) -> dict:
+        """:meth:`aggregates`, with the critical reasons by name, the shares with their 95%
+        intervals and the timing."""
+        from p3p.certify import Critical
+
         out = self.aggregates()
+        out["reasons"] = {Critical(k).label: n for k, n in enumerate(self.reasons)}
         out["shares"] = {str(k): self.share(k) for k in range(MAX_COUNT + 1)}
         out["critical_share"] = self.critical_share()
         out["seconds"] = self.seconds
