@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import inspect
 import os
 import re
 import sys
@@ -53,7 +54,46 @@ autodoc_default_options = {
     "undoc-members": True,
     "show-inheritance": True,
     "member-order": "bysource",
+    "ignore-module-all": True,
 }
+# autodoc leaves out module-level data without a ``#:`` comment, even with undoc-members;
+# the module template documents those of its module's public names (autodata) itself.
+def _undocumented_data() -> dict[str, list[tuple[str, bool]]]:
+    import ast
+    import pkgutil
+
+    from sphinx.pycode import ModuleAnalyzer
+
+    out = {}
+    for info in pkgutil.walk_packages(p3p.__path__, "p3p."):
+        if any(part.startswith("_") for part in info.name.split(".")):
+            continue
+        try:
+            module = importlib.import_module(info.name)
+            with open(module.__file__, encoding="utf-8") as f:
+                tree = ast.parse(f.read())
+            commented = {name for (ns, name) in ModuleAnalyzer.for_module(info.name).find_attr_docs() if not ns}
+        except Exception:  # noqa: BLE001 - autodoc reports what does not import
+            continue
+        names = []
+        for node in tree.body:
+            targets = node.targets if isinstance(node, ast.Assign) else [getattr(node, "target", None)]
+            names += [t.id for t in targets if isinstance(t, ast.Name)]
+        public = getattr(module, "__all__", None)
+        found = []
+        for name in dict.fromkeys(names):
+            value = getattr(module, name, None)
+            if name.startswith("_") or name in commented or (public is not None and name not in public):
+                continue
+            if callable(value) or inspect.ismodule(value):
+                continue
+            found.append((name, len(repr(value)) <= 60))
+        if found:
+            out[info.name] = found
+    return out
+
+
+autosummary_context = {"undocumented_data": _undocumented_data()}
 autodoc_typehints = "signature"
 autodoc_typehints_format = "short"
 autodoc_preserve_defaults = True
@@ -65,28 +105,48 @@ html_title = f"p3p {release}"
 html_theme_options = {"navigation_with_keys": True}
 
 
+def _lookup(dotted: str) -> list[str]:
+    """The names the object a dotted name of p3p's stands for may be documented under."""
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        home = obj.__name__
+        for name in parts[cut:]:
+            parent, obj = obj, getattr(obj, name)
+            qual = getattr(obj, "__qualname__", None) if not inspect.ismodule(obj) else None
+            mod = getattr(obj, "__module__", None) if qual else None
+            home = f"{mod}.{qual}" if isinstance(mod, str) and isinstance(qual, str) else f"{home}.{name}"
+        return [c for c in (_TOP_LEVEL.get(id(obj)), home) if c]
+    return []
+
+
+# The float API is documented at its top-level names (p3p.certify, not p3p.certify.certify).
+_TOP_LEVEL = {id(getattr(p3p, name)): f"p3p.{name}" for name in p3p.__all__}
+
+
 def _resolve_reexport(app, env, node, contnode):
-    """A reference to a re-exported name (``p3p.classify``, ``p3p.exact.classify``) resolves
-    to where it is documented (``p3p.exact.classification.classify``)."""
+    """A reference to a re-exported name (``p3p.classify``, ``p3p.exact.classify``, or
+    ``Params.of`` where Params is imported) resolves to where it is documented
+    (``p3p.exact.classification.classify``, ``p3p.exact.system.Params.of``)."""
     if node.get("refdomain") != "py":
         return None
     target = node.get("reftarget", "")
-    modname, _, attr = target.rpartition(".")
-    if not modname:
-        modname, attr = node.get("py:module") or "", target
-    if not modname.startswith("p3p"):
-        return None
-    try:
-        obj = getattr(importlib.import_module(modname), attr)
-    except Exception:  # noqa: BLE001 - not a name of ours
-        return None
-    home, qual = getattr(obj, "__module__", None), getattr(obj, "__qualname__", None)
-    if not home or not qual:
-        return None
+    context = [c for c in (node.get("py:module"), node.get("py:class")) if c]
+    scopes = [target] + [f"{'.'.join(context[:i])}.{target}" for i in range(len(context), 0, -1)]
     domain = env.get_domain("py")
-    for candidate in (f"{home}.{qual}", f"p3p.{qual}"):
-        if candidate != target and candidate in domain.objects:
-            return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], candidate, node, contnode)
+    for dotted in scopes:
+        if not dotted.startswith("p3p"):
+            continue
+        try:
+            homes = _lookup(dotted)
+        except Exception:  # noqa: BLE001 - not a name of ours
+            continue
+        for home in homes:
+            if home != target and home in domain.objects:
+                return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], home, node, contnode)
     return None
 
 
@@ -157,6 +217,11 @@ def _docstring_as_rest(lines: list[str]) -> list[str]:
 
 
 def _process_docstring(app, what, name, obj, options, lines):
+    if what in ("data", "attribute") and lines and inspect.getdoc(type(obj)) and (
+        "\n".join(lines).strip() == inspect.getdoc(type(obj)).strip()
+    ):
+        lines[:] = []  # a value without a doc comment: not its type's docstring
+        return
     if len(lines) <= 2 and lines and _FIELD_ALIAS.match(lines[0].strip()):
         lines[:] = []  # a named tuple's field: its class docstring says what it holds
         return
