@@ -100,6 +100,13 @@ autodoc_preserve_defaults = True
 add_module_names = False
 python_use_unqualified_type_names = True
 
+# A docstring's displays are formulas and commands, not Python: shown plain (doctests and
+# the quick start's fenced blocks are highlighted by their own language).
+highlight_language = "none"
+
+# Quotes and ellipses made typographic, dashes left alone (``--json`` in prose stays two).
+smartquotes_action = "qe"
+
 html_theme = "furo"
 html_title = f"p3p {release}"
 html_theme_options = {"navigation_with_keys": True}
@@ -152,8 +159,9 @@ def _resolve_reexport(app, env, node, contnode):
 
 # The docstrings are written for help() and the doctests as much as for Sphinx: |AB| is an
 # absolute value (not a substitution), "V(E) \ V(N)" a set difference (not an escaped
-# space), and a bullet list may follow its paragraph without a blank line. Prose lines are
-# read that way; inline literals, roles, literal blocks and doctests as they are.
+# space), a bullet list may follow its paragraph without a blank line, and an indented
+# display (a formula, commands) is shown as it is written. Prose lines are read that way;
+# inline literals, roles, literal blocks and doctests as they are.
 _LITERAL = re.compile(r"``.+?``|:[\w:.-]+:`[^`]*`|`[^`]*`_?")
 _BULLET = re.compile(r"^(\s*)([*-]) (?=\S)")
 _FIELD_ALIAS = re.compile(r"^Alias for field number \d+$")
@@ -181,6 +189,7 @@ def _docstring_as_rest(lines: list[str]) -> list[str]:
     literal_from = None  # the indent of the paragraph that opened a literal block (::)
     doctest = False
     bullet_text = None  # the indent of the current bullet item's text
+    paragraph = ""  # the first line of the current paragraph
     for line in lines:
         blank = not line.strip()
         if literal_from is not None:
@@ -202,6 +211,15 @@ def _docstring_as_rest(lines: list[str]) -> list[str]:
             continue
         m = _BULLET.match(line)
         prev_blank = not out or not out[-1].strip()
+        base = bullet_text if bullet_text is not None else 0
+        if prev_blank and not m and _indent(line) > base and not paragraph.startswith(".. "):
+            # An indented display after a paragraph (a formula, commands): literal, as in help().
+            out += [" " * base + "::", ""]
+            out.append(line)
+            literal_from = base
+            continue
+        if prev_blank:
+            paragraph = line.strip()
         if m:
             if not prev_blank and bullet_text is None:
                 out.append("")  # a list right after its paragraph
@@ -229,14 +247,16 @@ def _process_docstring(app, what, name, obj, options, lines):
 
 
 def _whole_markup(extract_summary):
-    """Autosummary's one-line summary, extended until its inline markup is whole (the
-    ``...`` inside a literal is not the end of a sentence)."""
+    """Autosummary's one-line summary, extended until its inline markup and parentheses are
+    whole (the ``...`` inside a literal, or "Secs." inside parentheses, ends no sentence)."""
     from docutils import nodes
     from sphinx.ext import autosummary
 
     parse = getattr(autosummary, "_parse_summary", None)
 
     def broken(text, settings):
+        if text.count("(") != text.count(")"):  # cut after "Secs." inside parentheses
+            return True
         return any(parse([text], settings).findall(nodes.system_message))
 
     def extract(doc, settings):
