@@ -1,6 +1,7 @@
 """The API reference site builds without a warning (``python -m sphinx -W``, the ``docs``
 extra) and its pages say what they document."""
 
+import doctest
 import re
 import subprocess
 import sys
@@ -53,6 +54,12 @@ def test_the_quick_start_makes_the_first_calls(site):
     for name in ("solve", "certify", "solve_certified", "count_physical_solutions", "classify",
                  "estimate_absolute_pose"):
         assert f"p3p.{name}" in quick, name
+
+
+def test_the_quick_start_examples_run_as_written():
+    result = doctest.testfile(str(ROOT / "docs" / "quickstart.md"), module_relative=False,
+                              optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted >= 20 and result.failed == 0
 
 
 def test_the_page_of_certify_gives_its_signature_and_certificate(site):
