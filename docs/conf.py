@@ -250,18 +250,21 @@ def _whole_markup(extract_summary):
     """Autosummary's one-line summary, extended until its inline markup and parentheses are
     whole (the ``...`` inside a literal, or "Secs." inside parentheses, ends no sentence)."""
     from docutils import nodes
-    from sphinx.ext import autosummary
-
-    parse = getattr(autosummary, "_parse_summary", None)
+    from docutils.parsers.rst import states
+    from docutils.utils import Reporter, new_document
 
     def broken(text, settings):
-        if text.count("(") != text.count(")"):  # cut after "Secs." inside parentheses
+        if text.count("(") != text.count(")"):
             return True
-        return any(parse([text], settings).findall(nodes.system_message))
+        document = new_document("", settings)
+        document.reporter = Reporter("", 5, 5, stream=False)  # collects, prints nothing
+        states.RSTStateMachine(states.state_classes, "Body").run([text], document)
+        return any(document.findall(nodes.system_message))
 
-    def extract(doc, settings):
-        summary = extract_summary(doc, settings)
-        if parse is None or not summary or not broken(summary, settings):
+    def extract(doc, context):
+        summary = extract_summary(doc, context)
+        settings = getattr(context, "settings", context)  # a document before Sphinx 8.2
+        if not summary or not broken(summary, settings):
             return summary
         stanza = []
         for line in doc:
