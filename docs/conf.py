@@ -54,8 +54,10 @@ autodoc_default_options = {
     "undoc-members": True,
     "show-inheritance": True,
     "member-order": "bysource",
-    "ignore-module-all": True,
+    "ignore-module-all": True,  # every public name a module defines, not only its __all__
 }
+
+
 # autodoc leaves out module-level data without a ``#:`` comment, even with undoc-members;
 # the module template documents those of its module's public names (autodata) itself.
 def _undocumented_data() -> dict[str, list[tuple[str, bool]]]:
@@ -122,7 +124,7 @@ def _lookup(dotted: str) -> list[str]:
             continue
         home = obj.__name__
         for name in parts[cut:]:
-            parent, obj = obj, getattr(obj, name)
+            obj = getattr(obj, name)
             qual = getattr(obj, "__qualname__", None) if not inspect.ismodule(obj) else None
             mod = getattr(obj, "__module__", None) if qual else None
             home = f"{mod}.{qual}" if isinstance(mod, str) and isinstance(qual, str) else f"{home}.{name}"
