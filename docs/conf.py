@@ -95,7 +95,11 @@ def _undocumented_data() -> dict[str, list[tuple[str, bool]]]:
     return out
 
 
-autosummary_context = {"undocumented_data": _undocumented_data()}
+autosummary_context = {
+    "undocumented_data": _undocumented_data(),
+    # the module behind each top-level name, whose section of api/p3p has the overview
+    "defined_in": {name: getattr(getattr(p3p, name), "__module__", "") for name in p3p.__all__},
+}
 autodoc_typehints = "signature"
 autodoc_typehints_format = "short"
 autodoc_preserve_defaults = True
