@@ -5,6 +5,7 @@ Commands (each prints a table, or JSON with ``--json``):
   geometric [--n N] [--only ID]      Gao et al. 2003, Section 5: Lemma 8, Theorem 9 and the points of 5.1
   cassc [--n N]                      Gao et al. 2003, Section 4: CASSC's float rules against the exact truth
   margin [--n N]                     the certified stability margin: soundness and tightness
+  zw-criteria [--n N] [--only ID]    Zhou & Wang 2016, Section 5, statement by statement
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import time
 def _table(claims) -> str:
     rows = ["| id | verdict | holds at | counts seen there | counterexample |", "| --- | --- | --- | --- | --- |"]
     for c in claims:
-        o = c.ours
+        o = c.ours if isinstance(c.ours, dict) else {"value": c.ours}
         ce = o.get("counterexample")
         ce_text = "" if not ce else " ".join(f"{k}={v}" for k, v in ce.items())
         seen = o.get("counts_seen", "")
@@ -35,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m p3p.papers", description=__doc__.split("\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n", 2)[2])
     sub = parser.add_subparsers(dest="command", required=True)
-    for name, default in (("gao-criteria", 2000), ("geometric", 50_000), ("cassc", 2000), ("margin", 10_000)):
+    for name, default in (("gao-criteria", 2000), ("geometric", 50_000), ("cassc", 2000), ("margin", 10_000), ("zw-criteria", 300)):
         p = sub.add_parser(name)
         p.add_argument("--n", type=int, default=default, help=f"points per theorem (default {default})")
         p.add_argument("--only", default=None, help="only the ids starting with this")
@@ -52,9 +53,13 @@ def main(argv: list[str] | None = None) -> int:
         from p3p.papers.experiments import geometric as module
     elif args.command == "cassc":
         from p3p.papers.experiments import cassc as module
+    elif args.command == "zw-criteria":
+        from p3p.papers.experiments import zw_criteria as module
     else:
         from p3p.papers.experiments import stability_margin as module
     kwargs = {} if args.seed is None else {"seed": args.seed}
+    if args.command == "zw-criteria":
+        kwargs["only"] = args.only
     claims, _ = module.run(args.n, **kwargs)
     if args.command == "gao-criteria":  # and Section 3.4's statements, on their own slice
         from p3p.papers.experiments import gao_section_3_4
