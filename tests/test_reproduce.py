@@ -31,6 +31,13 @@ def test_every_claim_has_its_fields(claims):
             "gao2003.residual", "gao2003.timing", "gao2003.eq16.one", "gao2003.eq16.two", "gao2003.eq17"} <= ids
     assert {f"gao2003.sec3.4.{k}" for k in ("one", "two", "three", "four")} <= ids
     assert {"gao2003.thm9", "gao2003.thm9.unique", "gao2003.lemma8", "gao2003.lemma8.A"} <= ids
+    # Zhou & Wang's Section 5, statement by statement (python -m p3p.papers zw-criteria)
+    assert {"zw2016.case1.branch1", "zw2016.case1.branch2", "zw2016.case1.branch10", "zw2016.cor5.1.i", "zw2016.cor5.1.ii.4",
+            "zw2016.cor5.1.ii.complete", "zw2016.cor5.2.1.2.b", "zw2016.thm5.3", "zw2016.thm5.4.1", "zw2016.thm5.4.2",
+            "zw2016.cor5.6.iii.10", "zw2016.cor5.7.3.1.a", "zw2016.cor5.9.iv.17", "zw2016.cor5.9.iv.complete",
+            "zw2016.cor5.9.iv.corrected", "zw2016.cor5.10.4.1.b", "zw2016.thm5.12.i", "zw2016.thm5.12.ii.6",
+            "zw2016.thm5.12.iii.11", "zw2016.thm5.12.ii.1.corrected", "zw2016.sec5.5.F2", "zw2016.sec5.5.y3.inverse_p",
+            "zw2016.sec5.6.factor", "zw2016.ex5.13.P3.x2", "zw2016.thm5.4.vs.gao2003.thm3.2.6-7"} <= ids
 
 
 def test_the_verdicts_are_the_exact_ones(claims):
@@ -50,6 +57,12 @@ def test_the_verdicts_are_the_exact_ones(claims):
     assert {i for i in wrong if i.endswith(".signs")} == {
         "zw2016.ex5.5.P1.signs", "zw2016.ex5.8.P1.signs", "zw2016.ex5.8.P2.signs", "zw2016.ex5.11.P2.signs"}
     assert claims["zw2016.ex5.8.P1"]["ours"] == 0 and claims["zw2016.ex5.11.P4"]["ours"] == 4
+    assert {"zw2016.cor5.7.3.1.a", "zw2016.cor5.9.iv.4", "zw2016.cor5.10.3.2.a", "zw2016.cor5.9.iv.complete",
+            "zw2016.thm5.12.ii.complete", "zw2016.ex5.13.P3.x2"} <= wrong
+    assert not wrong & {"zw2016.cor5.1.ii.complete", "zw2016.cor5.6.iii.complete", "zw2016.thm5.12.i", "zw2016.thm5.3",
+                        "zw2016.cor5.9.iv.corrected", "zw2016.thm5.12.ii.corrected.complete", "zw2016.sec5.5.y3"}
+    assert claims["zw2016.cor5.9.iv.4"]["ours"]["counterexample"]["count"] == 0
+    assert claims["zw2016.thm5.12.ii.1"]["ours"]["verdict"] == "empty"
     assert "(q, p) = (1," in claims["gao2003.fig2"]["ours"]
     assert [claims[f"gao2003.S{k}"]["ours"] for k in (1, 2, 3)] == [1, 4, 1]
     assert claims["gao2003.residual"]["agrees"] and claims["gao2003.fig3a"]["agrees"]

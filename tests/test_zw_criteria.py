@@ -62,7 +62,7 @@ def test_the_verdicts(claims):
     for cid in ("zw2016.cor5.9.iv.3", "zw2016.cor5.9.ii.4", "zw2016.thm5.12.ii.1", "zw2016.thm5.12.ii.2",
                 "zw2016.thm5.12.iii.6", "zw2016.cor5.10.1.4"):
         assert v[cid] == "empty", cid
-    assert {i for i, x in v.items() if x == "wrong"} == {
+    assert {i for i, x in v.items() if x == "wrong" and ".vs." not in i} == {
         "zw2016.cor5.7.3.1.a", "zw2016.cor5.10.3.2.a", "zw2016.cor5.10.3.2.b",
         "zw2016.cor5.9.iv.4", "zw2016.cor5.9.iv.7", "zw2016.cor5.9.iv.14", "zw2016.cor5.9.iv.15", "zw2016.cor5.9.iv.16"}
     assert {i for i, x in v.items() if x == "incomplete"} >= {
@@ -114,3 +114,11 @@ def test_the_command_line(capsys):
     assert out and all(c["id"].startswith("zw2016.cor5.2") for c in out)
     assert main(["zw-criteria", "--n", "10", "--only", "zw2016.thm5.3"]) == 0
     assert "| zw2016.thm5.3 | sound |" in capsys.readouterr().out
+
+
+def test_beside_gao_on_the_same_slice(claims):
+    assert claims["zw2016.thm5.3.vs.gao2003.thm3.2.3"].ours["verdict"] == "sound"
+    c = claims["zw2016.thm5.4.vs.gao2003.thm3.2.6-7"]
+    assert c.ours["verdict"] == "wrong" and c.ours["right"] == "Zhou & Wang"
+    ce = c.ours["counterexample"]
+    assert count_physical_solutions(Params.of(_point(ce))).count == ce["count"] and (ce["count"] == 1) == ce["zw_says_one"]

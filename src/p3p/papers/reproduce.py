@@ -23,13 +23,14 @@ from p3p.papers.experiments import (
     residual_timing,
     stability_margin,
     zhou_wang_examples,
+    zw_criteria,
 )
 
 __all__ = ["reproduce"]
 
 SIZES = {  # quick: under a minute on 2 cores; full: a few minutes
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=500),
-    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000),
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=500, zw_n=20),
+    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000, zw_n=300),
 }
 
 
@@ -42,6 +43,8 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
     steps = [
         (("zw2016.ex",), "Zhou & Wang examples", lambda: (zhou_wang_examples.example_claims(), {})),
         (("zw2016.thm4.1",), "Zhou & Wang Theorem 4.1", lambda: (zhou_wang_examples.theorem_4_1_claims(z["thm41_samples"]), {})),
+        (("zw2016.case1", "zw2016.cor5", "zw2016.thm5", "zw2016.sec5", "zw2016.ex5.13.P"), "Zhou & Wang Section 5, statement by statement",
+         lambda: zw_criteria.run(z["zw_n"])),
         (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", lambda: fig2.run(z["fig2_res"], out)),
         (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements",
          lambda: gao_section_3_4.run(z["sec34_n"])),

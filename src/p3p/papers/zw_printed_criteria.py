@@ -256,6 +256,8 @@ CORRECTED_ROWS: list[Row] = [
         "from Lemma 3.5: 4 + l2 − 2v2 − 1 = 2·1"),
     Row("zw2016.cor5.10.2.corrected", 4, 3, None, (_L1(4, 0),), "Card_R(f) = 3 iff l1 = 4, v1 = 0",
         "the row the text lacks (its condition is printed under 1.4)"),
+    Row("zw2016.cor5.10.3.corrected", 4, 2, None, (_L1(5, 1), _L1(3, 0)), "Card_R(f) = 2 iff l1 = 5, v1 = 1, or l1 = 3, v1 = 0",
+        "v1 for the printed v2"),
     Row("zw2016.cor5.10.3.2.corrected", 4, 2, 1, (_L2(5, 2), _L2(3, 1), _L2(1, 0)),
         "C_f^(2,1)(g > 0) iff l2 = 5, v2 = 2, or l2 = 3, v2 = 1, or l2 = 1, v2 = 0", "from Lemma 3.5: 2 + l2 − 2v2 − 1 = 2·1"),
 ]

@@ -611,7 +611,7 @@ def run(n: int = 300, seed: int = 2016, only: str | None = None) -> tuple[list[C
         ours = judge_group(group, members, pts[members[0].domain])
         text = f"{members[0].asserts} only if one of {', '.join(m.id for m in members)} holds"
         add(group + ".complete", text, members[0].asserts, ours, f"python -m p3p.papers zw-criteria --only {group}")
-    claims += quantity_claims(max(20, n // 3), seed, only)
+    claims += quantity_claims(max(20, n // 3), seed, only) + gao_cross_claims(n, seed, only)
     order = {s.id: i for i, s in enumerate(stmts)}
     for group, members in _groups(stmts).items():  # a list's completeness after its last member
         order[group + ".complete"] = max(order[m.id] for m in members) + 0.5
@@ -795,4 +795,43 @@ def quantity_claims(n: int = 100, seed: int = 2016, only: str | None = None) -> 
                 continue
             out.append(Claim(cid, "Zhou & Wang 2016, Example 5.13", f"at {name} = {params}: {key} = {val} as quoted",
                              val, ours_all[key], ours_all[key] == val, "p3p classify " + " ".join(map(str, params))))
+    return out
+
+
+# ---------------------------------------------------------------- the same slice in Gao et al. 2003 (Theorem 3, p = r = 0)
+
+def gao_cross_claims(n: int = 100, seed: int = 2016, only: str | None = None) -> list[Claim]:
+    """Zhou & Wang's Theorems 5.3 and 5.4 beside Gao et al.'s Theorem 3, which treats the same
+    slice p = r = 0: 5.3 (a = b + 1) against Gao's 2.3 (a − b − 1 = 0, q > 0, q²a < 4), 5.4
+    (Res(f₁₁, g̃₁₁) = 0, Gao's Δ₂ = 0) against Gao's 2.6 and 2.7. Each claim: "both say one
+    solution at the same points"; where they differ, the oracle's count says who is right."""
+    from p3p.papers.gao_printed_criteria import printed_criteria, quantities
+
+    gao = {s.id: s for s in printed_criteria()}
+    out = []
+    pairs = [
+        ("zw2016.thm5.3.vs.gao2003.thm3.2.3", ["thm5.3"], lambda Q: Q["q"] > 0 and (Q["b"] + 1) * Q["q"] ** 2 < 4,
+         ["gao2003.thm3.2.3"], "Theorem 5.3 (a = b + 1: q > 0, (b + 1)q² < 4) and Gao's Theorem 3, 2.3"),
+        ("zw2016.thm5.4.vs.gao2003.thm3.2.6-7", ["thm5.4.1", "thm5.4.2"],
+         lambda Q: Q["a-b+1"] != 0 and Q["x2"] > 0 and Q["g(x2)"] > 0, ["gao2003.thm3.2.6", "gao2003.thm3.2.7"],
+         "Theorem 5.4 (Res(f11, g̃11) = 0, Gao's Δ2 = 0) and Gao's Theorem 3, 2.6 and 2.7"),
+    ]
+    for cid, domains, zw_says, gao_ids, text in pairs:
+        if only is not None and not (cid.startswith(only) or only.startswith(cid)):
+            continue
+        pts = [pq for d in domains for pq in sample(d, n, seed)]
+        differ = []
+        for pt, Q in pts:
+            g = any(gao[i].holds(quantities("thm3", pt)) for i in gao_ids)
+            if g != zw_says(Q):
+                differ.append((pt, Q, g))
+        ours = {"verdict": "wrong" if differ else "sound", "points": len(pts), "points_where_it_holds": len(pts) - len(differ)}
+        if differ:
+            pt, Q, g = min(differ, key=lambda c: _height(c[0]))
+            ours["counterexample"] = {**_fmt_point(pt, Q), "gao_says_one": g, "zw_says_one": not g}
+            ours["right"] = "Zhou & Wang" if (Q["count"] == 1) != g else "Gao et al."
+        out.append(Claim(cid, SOURCE + " and Gao et al. 2003, Theorem 3",
+                         f"{text} say one solution at the same points", None, ours, not differ,
+                         "p3p classify " + " ".join(map(str, min(differ, key=lambda c: _height(c[0]))[0])) if differ
+                         else f"python -m p3p.papers zw-criteria --only {cid}"))
     return out
