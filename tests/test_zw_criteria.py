@@ -60,7 +60,7 @@ def test_the_verdicts(claims):
                 "zw2016.thm5.12.iii.corrected.complete", "zw2016.cor5.10.3.2.corrected.complete"):
         assert v[cid] == "complete", cid
     for cid in ("zw2016.cor5.9.iv.3", "zw2016.cor5.9.ii.4", "zw2016.thm5.12.ii.1", "zw2016.thm5.12.ii.2",
-                "zw2016.thm5.12.iii.6", "zw2016.cor5.10.1.4"):
+                "zw2016.thm5.12.iii.6", "zw2016.cor5.10.1.4", "zw2016.cor5.10.1.2.b", "zw2016.thm5.12.iii.8"):
         assert v[cid] == "empty", cid
     assert {i for i, x in v.items() if x == "wrong" and ".vs." not in i} == {
         "zw2016.cor5.7.3.1.a", "zw2016.cor5.10.3.2.a", "zw2016.cor5.10.3.2.b",

@@ -252,8 +252,8 @@ ROWS: list[Row] = (
 CORRECTED_ROWS: list[Row] = [
     Row("zw2016.cor5.7.3.1.corrected", 3, 1, 1, (_L2(4, 1), _L2(2, 0)), "C_f^(1,1)(g > 0) iff l2 = 4, v2 = 1 or l2 = 2, v2 = 0",
         "the first alternative on RSGDL(f, g)"),
-    Row("zw2016.cor5.10.1.4.corrected", 4, 4, 1, (_L2(5, 3), _L2(3, 2)), "C_f^(4,1)(g > 0) iff l2 = 5, v2 = 3 or l2 = 3, v2 = 2",
-        "from Lemma 3.5: 4 + l2 − 2v2 − 1 = 2·1"),
+    Row("zw2016.cor5.10.1.4.corrected", 4, 4, 1, (_L2(5, 3),), "C_f^(4,1)(g > 0) iff l2 = 5, v2 = 3",
+        "from Lemma 3.5: 4 + l2 − 2v2 − 1 = 2·1, and l2 = 5 when f has 4 simple real roots"),
     Row("zw2016.cor5.10.2.corrected", 4, 3, None, (_L1(4, 0),), "Card_R(f) = 3 iff l1 = 4, v1 = 0",
         "the row the text lacks (its condition is printed under 1.4)"),
     Row("zw2016.cor5.10.3.corrected", 4, 2, None, (_L1(5, 1), _L1(3, 0)), "Card_R(f) = 2 iff l1 = 5, v1 = 1, or l1 = 3, v1 = 0",
@@ -281,6 +281,9 @@ def row_analysis(row: Row, alt: dict) -> dict:
             return {"empty": f"Lemma 3.5 with g = 1: l1 = {alt['l1']}, v1 = {alt['v1']} means Card_R(f) = {m}, not {n}"}
         return {}
     t = n + alt["l2"] - 2 * alt["v2"] - 1
+    if n == row.degree and alt["l2"] < n + 1:
+        return {"empty": f"with Card_R(f) = deg f = {n} (simple real roots) and no common zero, C{n} is a positive multiple "
+                         "of ∏ g(xᵢ)·∏ (xᵢ − xⱼ)² ≠ 0, so the revised list has no zero: l2 = " f"{n + 1}, not {alt['l2']}"}
     if t == 2 * j:
         return {"proof": f"Lemma 3.5: with Card_R(f) = {n} and no common zero, #{{g > 0}} = ({n} + l2 − 2v2 − 1)/2 = {j}"}
     if t % 2 or not 0 <= t // 2 <= n:
@@ -290,7 +293,6 @@ def row_analysis(row: Row, alt: dict) -> dict:
 
 def _row_statements() -> list[Statement]:
     out = []
-    replaced = {r.id[: -len(".corrected")] for r in CORRECTED_ROWS}
     for row in ROWS + CORRECTED_ROWS:
         corrected = row.id.endswith(".corrected")
         base = row.id[: -len(".corrected")] if corrected else row.id
@@ -299,20 +301,16 @@ def _row_statements() -> list[Statement]:
         truth = (lambda Q, n=row.n: Q["card"] == n) if row.j is None else (lambda Q, j=row.j: Q["jg"] == j)
         alts = row.alternatives
         for k, alt in enumerate(alts):
-            sid = row.id if len(alts) == 1 else (f"{base}.{'abc'[k]}.corrected" if corrected else f"{row.id}.{'abc'[k]}")
-            if corrected and len(alts) > 1:
-                sid = f"{base}.corrected.{'abc'[k]}"
+            sid = row.id if len(alts) == 1 else (f"{base}.corrected.{'abc'[k]}" if corrected else f"{row.id}.{'abc'[k]}")
             ana = row_analysis(row, alt)
             proof = ana.get("proof", "")
             if row.id == "zw2016.cor5.10.3" and k == 1:
                 proof = ("l1 = 3 means Card_R(f) = 2 (v1 = 0) or 0 (v1 = 1, f the square of an irreducible quadratic); "
                          "with Card_R(f) = 0 Lemma 3.5 forces l2 = 2v2 + 1, so v2 = 0 forces l2 = 1, i.e. f′g ≡ 0 mod f, "
                          "a common zero of f and g")
-            out.append(Statement(sid, row.id if not corrected else base + ".corrected", domain, asserts,
-                                 row.printed if not corrected else row.printed, row.note,
+            out.append(Statement(sid, base + ".corrected" if corrected else row.id, domain, asserts, row.printed, row.note,
                                  lambda Q, alt=alt: all(Q[key] == val for key, val in alt.items()), truth,
-                                 replaces=(base if corrected and base in replaced else (base if corrected else None)),
-                                 empty=ana.get("empty", ""), proof=proof))
+                                 replaces=base if corrected else None, empty=ana.get("empty", ""), proof=proof))
     return out
 
 

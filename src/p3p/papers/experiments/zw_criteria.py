@@ -116,8 +116,6 @@ def _thm54_point(rng, kind, sign):
         return _valid((a, a + 1, 0, 0, 0), 11)
     s = _rat(rng, 1 / 12, 2, 12)
     b = _box(rng, "b")
-    if kind == 2:  # a + b − 1 = 0 too (x2 = x2')
-        b = 1 - s * s
     return _valid((s * s, b, 0, sign * (s * s - b + 1) / s, 0), 11)
 
 
@@ -132,13 +130,6 @@ def _q54(pt, sign) -> dict:
     else:
         Q["x2"] = Q["g(x2)"] = fmpq(0)
     return Q
-
-
-def _in_thm54(pt, sign) -> bool:
-    a, b, _, q, _ = pt
-    if q * q * a != (a - b + 1) ** 2:
-        return False
-    return a - b + 1 == 0 or (q > 0) == ((a - b + 1) > 0) if sign > 0 else a - b + 1 == 0 or (q > 0) != ((a - b + 1) > 0)
 
 
 # ---------------------------------------------------------------- branches 7 and 8 (y linear)
@@ -425,8 +416,8 @@ DOMAINS = {
     "branch10": (_strata(_branch10_point, [1.0]), _q10, lambda Q: True),
     "cor5.1": (_strata(_cor51_point, [0.5, 0.25, 0.25]), _q11, lambda Q: Q["res_x"] != 0 and Q["coprime"]),
     "thm5.3": (_strata(_thm53_point, [1.0]), _q11, lambda Q: True),
-    "thm5.4.1": (_strata(lambda rng, k: _thm54_point(rng, k, 1), [0.8, 0.1, 0.1]), lambda pt: _q54(pt, 1), lambda Q: True),
-    "thm5.4.2": (_strata(lambda rng, k: _thm54_point(rng, k, -1), [0.8, 0.1, 0.1]), lambda pt: _q54(pt, -1), lambda Q: True),
+    "thm5.4.1": (_strata(lambda rng, k: _thm54_point(rng, k, 1), [0.9, 0.1]), lambda pt: _q54(pt, 1), lambda Q: True),
+    "thm5.4.2": (_strata(lambda rng, k: _thm54_point(rng, k, -1), [0.9, 0.1]), lambda pt: _q54(pt, -1), lambda Q: True),
     "cor5.6": (_strata(_branch7_point, [0.3, 0.3, 0.4]), lambda pt: _qlin(pt, 7), lambda Q: Q["hyp"]),
     "cor5.9": (_strata(_branch8_point, [0.25, 0.25, 0.2, 0.3]), lambda pt: _qlin(pt, 8), lambda Q: Q["hyp"]),
     "thm5.12": (_strata(_branch12_point, [0.35, 0.15, 0.3, 0.2]), _q12, lambda Q: True),
