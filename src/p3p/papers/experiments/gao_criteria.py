@@ -89,7 +89,7 @@ def tangent_point(rng: random.Random):
     return _valid((a, b, p, q, r))
 
 
-def _tangent_on_a0_point(rng: random.Random):
+def tangent_on_a0_point(rng: random.Random):
     """A double solution on a₀ = (a + b − 1)² − a b r² = 0 (a double root of TS₂'s cubic).
 
     As :func:`tangent_point` with r left free: p, b and q are rational functions of r, and
@@ -145,7 +145,7 @@ def _branch_7_point(rng: random.Random):
 # Per theorem: (share of the sample, how a point is drawn).
 STRATA = {
     "thm3": [(1 / 7, lambda rng, k=k: _thm3_point(rng, k)) for k in range(7)],
-    "thm4": [(0.3, _tangent_on_a0_point), (0.7, _branch_7_point)],
+    "thm4": [(0.3, tangent_on_a0_point), (0.7, _branch_7_point)],
     "thm5": [(1.0, _random_point)],
     "eq13": [(0.2, axis_point), (0.8, _random_point)],
     "thm6": [(1.0, tangent_point)],

@@ -156,9 +156,9 @@ def _qlin(pt, zw) -> dict:
 def _branch7_point(rng, kind):
     """a b r² = (a + b − 1)² with ab a square: b = a t², r = ±(a + b − 1)/(a|t|)."""
     if kind == 1:
-        from p3p.papers.experiments.gao_criteria import _tangent_on_a0_point  # a double root on a₀ = 0
+        from p3p.papers.experiments.gao_criteria import tangent_on_a0_point  # a double root on a₀ = 0
 
-        pt = _tangent_on_a0_point(rng)
+        pt = tangent_on_a0_point(rng)
         return None if pt is None else _valid(pt, 7)
     a, t = _box(rng, "a"), _rat(rng, 1 / 6, 2, 6)
     b = a * t * t
@@ -638,9 +638,11 @@ def y3_identity() -> dict:
     aa, ba = rel["a"].derivative("a"), rel["b"].derivative("b")
     an, ad = -(rel["a"] - a * aa), aa
     bn, bd = -(rel["b"] - b * ba), ba
-    members = cgs._grouped(12)
-    fx = next(m for m in members if all(k[0] == 0 for k, _ in m))
-    coeff = {k[1]: c for k, c in fx}
+    fx = next(g for g in cgs.branches()[11].G if int(g.degrees()[0]) == 0)  # f12, in Q[a, b, p, q, r][y, x]
+    parts: dict[int, dict] = {}
+    for exps, c in zip(fx.monoms(), fx.coeffs()):
+        parts.setdefault(int(exps[1]), {})[tuple(exps[2:])] = c
+    coeff = {k: R.from_dict(v) for k, v in parts.items()}
     X, Y = coeff[0] * r, coeff[2] * p
     T = p * ((1 - a - b) * X * X + (a - 1) * q * X * Y + (1 - a + b) * Y * Y) + b * (r * X - p * Y) * Y
     on_branch = all(_substitute_ab(e, an, ad, bn, bd).is_zero() for e in cgs.branches()[11].E)
