@@ -53,14 +53,16 @@ def test_the_verdicts(claims):
     for cid in ("zw2016.cor5.1.i", "zw2016.cor5.1.ii.4", "zw2016.thm5.3", "zw2016.thm5.4.1", "zw2016.thm5.4.2",
                 "zw2016.cor5.6.i", "zw2016.cor5.9.iv.1", "zw2016.thm5.12.i", "zw2016.case1.branch10", "zw2016.case1.branch2",
                 "zw2016.cor5.9.iv.corrected", "zw2016.cor5.10.3.2.corrected.a", "zw2016.cor5.7.3.1.corrected.a",
-                "zw2016.thm5.12.ii.1.corrected", "zw2016.sec5.5.F2", "zw2016.sec5.5.y3", "zw2016.sec5.6.factor"):
+                "zw2016.thm5.12.ii.1.corrected", "zw2016.sec5.5.F2", "zw2016.sec5.5.two", "zw2016.sec5.5.one.3", "zw2016.sec5.5.y3", "zw2016.sec5.6.factor"):
         assert v[cid] == "sound", cid
     for cid in ("zw2016.cor5.1.ii.complete", "zw2016.cor5.6.iii.complete", "zw2016.thm5.3.complete",
                 "zw2016.cor5.9.iv.corrected.complete", "zw2016.thm5.12.ii.corrected.complete",
-                "zw2016.thm5.12.iii.corrected.complete", "zw2016.cor5.10.3.2.corrected.complete"):
+                "zw2016.thm5.12.iii.corrected.complete", "zw2016.cor5.10.3.2.corrected.complete",
+                "zw2016.sec5.5.two.complete", "zw2016.sec5.5.one.complete"):
         assert v[cid] == "complete", cid
     for cid in ("zw2016.cor5.9.iv.3", "zw2016.cor5.9.ii.4", "zw2016.thm5.12.ii.1", "zw2016.thm5.12.ii.2",
-                "zw2016.thm5.12.iii.6", "zw2016.cor5.10.1.4", "zw2016.cor5.10.1.2.b", "zw2016.thm5.12.iii.8"):
+                "zw2016.thm5.12.iii.6", "zw2016.cor5.10.1.4", "zw2016.cor5.10.1.2.b", "zw2016.thm5.12.iii.8",
+                "zw2016.sec5.5.one.2"):
         assert v[cid] == "empty", cid
     assert {i for i, x in v.items() if x == "wrong" and ".vs." not in i} == {
         "zw2016.cor5.7.3.1.a", "zw2016.cor5.10.3.2.a", "zw2016.cor5.10.3.2.b",

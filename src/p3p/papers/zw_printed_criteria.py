@@ -424,6 +424,25 @@ def _theorem_5_12() -> list[Statement]:
     return out
 
 
+# ---------------------------------------------------------------- Section 5.5: the positive roots of g̃12
+
+def _section_5_5() -> list[Statement]:
+    two = lambda Q: Q["npos"] == 2  # noqa: E731
+    one = lambda Q: Q["npos"] == 1  # noqa: E731
+    hyp = "[A12, Res(g̃12, y, y) = apqr − ap² − ar² + br² ≠ 0] "
+    return [
+        Statement("zw2016.sec5.5.two", "zw2016.sec5.5.two", "sec5.5", "g̃12 has 2 distinct positive roots",
+                  hyp + "D1 > 0, D2 > 0, F1 > 0, F2 > 0", "", lambda Q: Q["D1"] > 0 and Q["D2"] > 0 and Q["F1"] > 0 and Q["F2"] > 0, two),
+        Statement("zw2016.sec5.5.one.1", "zw2016.sec5.5.one", "sec5.5", "g̃12 has 1 distinct positive root",
+                  hyp + "D1 > 0, D2 = 0, F1 > 0, F2 = 0", "", lambda Q: Q["D1"] > 0 and Q["D2"] == 0 and Q["F1"] > 0 and Q["F2"] == 0, one),
+        Statement("zw2016.sec5.5.one.2", "zw2016.sec5.5.one", "sec5.5", "g̃12 has 1 distinct positive root",
+                  hyp + "D1 > 0, D2 > 0, F1 = F2 = 0", "", lambda Q: Q["D1"] > 0 and Q["D2"] > 0 and Q["F1"] == 0 and Q["F2"] == 0, one,
+                  empty=_F1_EMPTY),
+        Statement("zw2016.sec5.5.one.3", "zw2016.sec5.5.one", "sec5.5", "g̃12 has 1 distinct positive root",
+                  hyp + "D1 > 0, D2 > 0, F2 < 0", "", lambda Q: Q["D1"] > 0 and Q["D2"] > 0 and Q["F2"] < 0, one),
+    ]
+
+
 # ---------------------------------------------------------------- Section 5.1: Case 1
 
 def _case_1() -> list[Statement]:
@@ -453,4 +472,4 @@ def statements() -> tuple[Statement, ...]:
     return tuple(_case_1() + _case_statements("cor5.1") + [s for s in _row_statements() if s.id.startswith("zw2016.cor5.2")]
                  + _theorems_5_3_5_4() + _case_statements("cor5.6") + [s for s in _row_statements() if s.id.startswith("zw2016.cor5.7")]
                  + _case_statements("cor5.9") + [s for s in _row_statements() if s.id.startswith("zw2016.cor5.10")]
-                 + _theorem_5_12())
+                 + _section_5_5() + _theorem_5_12())

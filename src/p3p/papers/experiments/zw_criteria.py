@@ -306,7 +306,7 @@ def _q12(pt) -> dict:
     D = [fmpq(v) for v in _gdl(gy, _ONE)]
     F = [fmpq(v) for v in _gdl(gy, _X)]
     return {"x1": x1, "x2": x2, "y3": y3, "C": C, "p": p, "D1": D[1], "D2": D[2], "F1": F[1], "F2": F[2],
-            "count": _count(pt), "f": f}
+            "count": _count(pt), "f": f, "npos": card_signs(gy, [(_X, 1)])}
 
 
 def _gdl(f, g):
@@ -421,6 +421,7 @@ DOMAINS = {
     "cor5.6": (_strata(_branch7_point, [0.3, 0.3, 0.4]), lambda pt: _qlin(pt, 7), lambda Q: Q["hyp"]),
     "cor5.9": (_strata(_branch8_point, [0.25, 0.25, 0.2, 0.3]), lambda pt: _qlin(pt, 8), lambda Q: Q["hyp"]),
     "thm5.12": (_strata(_branch12_point, [0.35, 0.15, 0.3, 0.2]), _q12, lambda Q: True),
+    "sec5.5": (_strata(_branch12_point, [0.5, 0.0, 0.3, 0.2]), _q12, lambda Q: Q["C"] != 0),
 }
 for _deg in (2, 3, 4):
     DOMAINS[f"poly{_deg}"] = ([(1.0, lambda rng, d=_deg: _poly_pair(rng, d))], _qpoly, lambda Q: True)
@@ -468,10 +469,14 @@ def _fmt_point(pt, Q) -> dict:
                 "Card(f)": Q["card"], "Card(f, g>0)": Q["jg"]}
     out = dict(zip("abpqr", (str(v) for v in pt)))
     out["count"] = Q["count"]
+    if "npos" in Q:
+        out["positive roots of g̃12"] = Q["npos"]
     return out
 
 
-def _seen(Q) -> str:
+def _seen(Q, domain: str = "") -> str:
+    if domain == "sec5.5":
+        return str(Q["npos"])
     if "count" in Q:
         return str(Q["count"])
     return f"Card={Q['card']},Card(g>0)={Q['jg']}"
@@ -488,7 +493,7 @@ def judge(s: Statement, pts: list) -> dict:
     hold = [(pt, Q) for pt, Q in pts if s.holds(Q)]
     bad = sorted(((pt, Q) for pt, Q in hold if not s.truth(Q)), key=lambda c: _height(c[0]))
     out = {"points": len(pts), "points_where_it_holds": len(hold),
-           "counts_seen": dict(sorted(Counter(_seen(Q) for _, Q in hold).items()))}
+           "counts_seen": dict(sorted(Counter(_seen(Q, s.domain) for _, Q in hold).items()))}
     if bad:
         out["verdict"] = "wrong"
         out["counterexample"] = _fmt_point(*bad[0])
@@ -515,7 +520,8 @@ def judge_group(group: str, members: list[Statement], pts: list) -> dict:
     having = [(pt, Q) for pt, Q in pts if truth(Q)]
     gaps = sorted(((pt, Q) for pt, Q in having if not any(m.holds(Q) for m in members)), key=lambda c: _height(c[0]))
     out = {"points": len(pts), "points_where_it_holds": len(having),
-           "counts_seen": dict(sorted(Counter(_seen(Q) for _, Q in having).items())), "members": [m.id for m in members]}
+           "counts_seen": dict(sorted(Counter(_seen(Q, members[0].domain) for _, Q in having).items())),
+           "members": [m.id for m in members]}
     if gaps:
         out["verdict"] = "incomplete"
         out["counterexample"] = _fmt_point(*gaps[0])
