@@ -37,7 +37,7 @@ def test_readme_command(command, tmp_path, monkeypatch, capsys):
         return
     if argv[:3] == ["python", "-m", "p3p.papers"]:
         run = subprocess.run([sys.executable, *argv[1:], "--n", "100"], capture_output=True, text=True, cwd=tmp_path)
-        assert run.returncode == 0 and ("gao2003." in run.stdout or "p3p.margin." in run.stdout), run.stderr
+        assert run.returncode == 0 and any(p in run.stdout for p in ("gao2003.", "zw2016.", "p3p.margin.")), run.stderr
         return
     assert argv[:3] == ["python", "-m", "p3p.derive"], command
     if argv[3] == "gao-map":  # flint only

@@ -21,8 +21,8 @@ from p3p.papers.claims import readable
 __all__ = ["reproduce"]
 
 SIZES = {  # quick: a first look; full: a few minutes (both timed in docs/benchmarks.md)
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150),
-    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000),
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150, zw_n=20),
+    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000, zw_n=300),
 }
 _EXPERIMENTS = "p3p.papers.experiments."
 # The longest steps start first, so that the side-by-side run ends soonest (their order in
@@ -37,6 +37,8 @@ def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
         (("zw2016.ex",), "Zhou & Wang examples", "zhou_wang_examples.example_claims", {}),
         (("zw2016.thm4.1",), "Zhou & Wang Theorem 4.1", "zhou_wang_examples.theorem_4_1_claims",
          {"samples": z["thm41_samples"]}),
+        (("zw2016.case1", "zw2016.cor5", "zw2016.thm5", "zw2016.sec5", "zw2016.ex5.13.P"),
+         "Zhou & Wang Section 5, statement by statement", "zw_criteria.run", {"n": z["zw_n"]}),
         (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", "fig2.run", {"res": z["fig2_res"], "out_dir": out, "jobs": 1}),
         (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements", "gao_section_3_4.run",
          {"n": z["sec34_n"]}),
