@@ -26,6 +26,7 @@ COMMANDS = [
     ["python", "-m", "p3p.papers", "geometric"],
     ["python", "-m", "p3p.papers", "cassc"],
     ["python", "-m", "p3p.papers", "margin"],
+    ["python", "-m", "p3p.papers", "zw-criteria"],
 ]
 
 

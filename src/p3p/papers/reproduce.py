@@ -27,7 +27,8 @@ SIZES = {  # quick: a first look; full: a few minutes (both timed in docs/benchm
 _EXPERIMENTS = "p3p.papers.experiments."
 # The longest steps start first, so that the side-by-side run ends soonest (their order in
 # the report does not change).
-_LONGEST_FIRST = ("gao_criteria.run", "stability_margin.run", "fig3.run", "geometric.run", "cassc.run")
+_LONGEST_FIRST = ("gao_criteria.run", "stability_margin.run", "fig3.run", "geometric.run", "cassc.run",
+                  "zw_criteria.run")
 
 
 def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
