@@ -8,6 +8,8 @@ import random
 import numpy as np
 import pytest
 
+import p3p
+
 from p3p.scenes import random_scene
 from p3p.papers import cassc
 from p3p.exact import count_physical_solutions
@@ -95,3 +97,16 @@ def test_parameters_of_any_size():
     assert by_sturm.count == by_flint.count == len(by_sturm.solutions) == 4
     for (x, y), (u, v) in zip(by_sturm.solutions, by_flint.solutions):
         assert x.overlaps(u) and y.overlaps(v)
+
+
+def test_a_critical_instance_is_critical_and_counted_exactly():
+    # The danger cylinder with integer bearings: their cosines are irrational, so CASSC runs on
+    # a rational point inside their enclosures, which has another count; the instance's own
+    # margin is 0, and the count is then the exact oracle's on the data.
+    D = np.array([[5.0, 0, 0], [0, 5, 0], [-3, 4, 0]])
+    b = D - [3, -4, 7]
+    res = cassc.solve((b, D))
+    assert not res.stable and res.margin == 0
+    assert res.count == len(res.poses) == p3p.exact_pose_count(b, D) == 3
+    with pytest.raises(p3p.InfiniteSolutions):
+        cassc.solve((D - [4, 3, 0], D))  # on the circumcircle, in the plane

@@ -252,3 +252,56 @@ def test_counts_and_seeds_out_of_range_are_refused(capsys):
         p3p.estimate_absolute_pose(X, X, threshold=1e-3, seed=2**70)
     with pytest.raises(ValueError, match="min_iterations must be in"):
         p3p.estimate_absolute_pose(X, X, threshold=1e-3, min_iterations=200, max_iterations=100)
+
+
+def test_options_that_do_not_apply_are_refused(tmp_path, capsys):
+    (tmp_path / "folder.png").mkdir()
+    for argv, message in [
+        (["classify", "1", "1", "1", "1", "1", "--jsn"], "unrecognized arguments: --jsn"),
+        (["classify", "1", "1", "1", "1", "1", "--K", "1", "1", "1", "1"], "--K gives the intrinsics"),
+        (["sweep", "--n", "1000", "--layout", "danger_cylinder", "--fov", "10"], "--fov and --depth draw random scenes"),
+        (["sweep", "--n", "1000", "--delta", "1e-3"], "--delta moves a degenerate layout"),
+        (["sweep", "--n", "1000", "--layout", "danger_cylinder", "--delta", "1e300"], "relative perturbation in [0, 1)"),
+        (["map", "--res", "3", "--out", str(tmp_path / "no" / "x.png")], "no folder"),
+        (["demo", "--plot", str(tmp_path / "folder.png")], "a folder"),
+        (["reproduce", "--quick", "--only", "", "--out", str(tmp_path / "r")], "takes a claim id prefix"),
+    ]:
+        code = None
+        try:
+            code = main(argv)
+        except SystemExit as usage:
+            code = usage.code
+        assert code == 2, argv
+        assert message in capsys.readouterr().err, argv
+    assert not (tmp_path / "r").exists()  # refused before anything was written
+
+
+def test_written_paths_are_the_ones_reported(tmp_path, capsys):
+    assert main(["map", "--res", "3", "--jobs", "1", "--npy", str(tmp_path / "counts")]) == 0
+    assert (tmp_path / "counts.npy").is_file() and str(tmp_path / "counts.npy") in capsys.readouterr().err
+    assert main(["map", "--res", "3", "--jobs", "1", "--x", "a", "1", "2", "--y", "b", "1", "2",
+                 "--fix", "p=1", "--fix", "q=1", "r=1", "--json"]) == 0  # --fix given twice adds up
+    assert json.loads(capsys.readouterr().out)["fixed"] == {"p": "1", "q": "1", "r": "1"}
+
+
+def test_parallel_bearings_and_impossible_triangles_have_no_camera():
+    assert not p3p.count_physical_solutions((1, 1, 2, 2, 2)).geometric
+    assert "one line" in p3p.Params.of(1, 1, 2, 2, 2).not_geometric_because
+    from p3p.scale import Slice, count_map
+
+    s = Slice.parse("a", ("5", "6"), "b", ("1", "2"), {"p": "1", "q": "1", "r": "1"}, {}, 2)
+    cmap = count_map(s, jobs=1)
+    assert not cmap.realizable[0, 0]  # a = 21/4, b = 5/4: no triangle has these sides
+    for j in range(2):
+        for i in range(2):
+            assert cmap.realizable[j, i] == p3p.Params.of(s.point(i, j)).is_geometric
+
+
+def test_arguments_of_the_wrong_kind_are_refused():
+    X = np.array([[0.0, 0, 4], [1, 0, 5], [0, 1, 6]])
+    with pytest.raises(TypeError, match="exact_fallback"):
+        p3p.certify(X, X, exact_fallback="no")
+    with pytest.raises(TypeError, match="exact_fallback"):
+        p3p.certify_batch(X[None], X[None], exact_fallback="no")
+    with pytest.raises(ValueError, match="threads must be in"):
+        p3p.solve_batch(X[None], X[None], threads=2**70)

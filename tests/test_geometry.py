@@ -121,8 +121,12 @@ def test_bearings_from_pixels():
     assert np.allclose(b, [[0, 0, 1], [np.sqrt(0.5), 0, np.sqrt(0.5)]])
     with pytest.raises(ValueError, match="shape"):
         p3p.bearings_from_pixels([[1, 2, 3]], K)
-    with pytest.raises(ValueError, match="singular"):
+    with pytest.raises(ValueError, match="upper triangular"):
         p3p.bearings_from_pixels([[1, 2]], np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="upper triangular"):
+        p3p.bearings_from_pixels([[1, 2]], K.T)  # a transposed K is no camera matrix
+    with pytest.raises(ValueError, match="focal lengths"):
+        p3p.bearings_from_pixels([[1, 2]], np.diag([-500.0, 500, 1]))
     # OpenCV's (N, 1, 2) shape; zero distortion coefficients change nothing.
     px = np.array([[[320.0, 240]], [[820, 240]]])
     assert np.allclose(p3p.bearings_from_pixels(px, K, dist=[0, 0, 0, 0]), b)
@@ -226,9 +230,11 @@ def test_solve_pixels_in_one_call_equals_bearings_then_solve():
             assert np.array_equal(P.R, Q.R) and np.array_equal(P.t, Q.t)
         assert any(np.allclose(P.R, np.eye(3), atol=1e-9) and np.allclose(P.t, 0, atol=1e-9) for P in fast)
     skewed = K.copy()
-    skewed[1, 0] = 5.0  # not a pinhole matrix: numpy's K^-1, as before
-    assert len(p3p.solve_pixels(np.array([[320.0, 240], [480, 240], [320, 373.3]]), X, skewed)) >= 1
-    with pytest.raises(ValueError, match="upper triangular"):
+    skewed[0, 1] = 5.0  # skew: a pinhole matrix, without distortion
+    assert len(p3p.solve_pixels(px, X, skewed)) >= 1
+    with pytest.raises(ValueError, match="skew"):
         p3p.solve_pixels(px, X, skewed, [0.1, 0, 0, 0])
+    with pytest.raises(ValueError, match="upper triangular"):
+        p3p.solve_pixels(px, X, K.T)
     with pytest.raises(ValueError, match="4, 5 or 8"):
         p3p.solve_pixels(px, X, K, [0.1, 0.2])

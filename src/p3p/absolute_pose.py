@@ -116,7 +116,7 @@ def estimate_absolute_pose(
     their status), MSAC scoring, local optimisation of each new best model, the adaptive
     stopping rule for ``success_probability`` within [``min_iterations``,
     ``max_iterations``], then (``refine``) Levenberg–Marquardt on the inliers with the
-    ``loss`` ("cauchy", "huber" or "squared", scale ``threshold``). Deterministic for a
+    ``loss`` ("cauchy", "huber", "truncated" or "squared", scale ``threshold``). Deterministic for a
     given ``seed``; the GIL is released. ``min_inliers``: fewer inliers than that is "no
     model" (default 5 below N = 50, else ``max(6, ⌈N/20⌉)``: two or three points beyond
     the sample agreeing by chance with a wrong pose is rare at these sizes, so all-outlier

@@ -4,9 +4,9 @@ The model (OpenCV's, coefficients k1 k2 p1 p2 [k3 [k4 k5 k6]]) maps undistorted 
 coordinates (x, y) to distorted ones; pixels are ``(fx x_d + cx, fy y_d + cy)``. Its
 inverse has no closed form and is found by fixed-point iteration, as OpenCV does, and
 checked: a pixel the iteration does not invert (strong distortion far from the centre)
-is reported, not guessed. The computation is the C++ core's (include/p3p/camera.hpp);
-this module checks the arguments and keeps numpy's general K^-1 for a camera matrix that is
-not a pinhole one (no distortion then).
+is reported, not guessed. The computation is the C++ core's (include/p3p/camera.hpp), which
+also checks K (a pinhole matrix, the same everywhere: solve_pixels, problem files, absolute
+pose); this module shapes the arguments.
 """
 
 from __future__ import annotations
@@ -17,8 +17,7 @@ import numpy as np
 
 from p3p import _core
 
-__all__ = ["bearings_from_pixels", "distortion_coefficients", "intrinsics", "is_pinhole", "undistorted_normalized",
-           "pixel_rows"]
+__all__ = ["bearings_from_pixels", "distortion_coefficients", "intrinsics", "undistorted_normalized", "pixel_rows"]
 
 
 def intrinsics(K: Any) -> tuple[float, float, float, float]:
@@ -71,11 +70,6 @@ def pixel_rows(a: Any) -> np.ndarray:
     return arr
 
 
-def is_pinhole(K: np.ndarray) -> bool:
-    """K of the form [[fx, s, cx], [0, fy, cy], [0, 0, 1]], fx, fy > 0: what the C++ takes."""
-    return K[2, 0] == 0 and K[2, 1] == 0 and K[2, 2] == 1 and K[1, 0] == 0 and K[0, 0] > 0 and K[1, 1] > 0
-
-
 def _camera_matrix(K: Any) -> np.ndarray:
     """K as a finite (3, 3) float array (any invertible matrix when there is no distortion)."""
     try:
@@ -90,22 +84,13 @@ def _camera_matrix(K: Any) -> np.ndarray:
 
 
 def bearings_from_pixels(pixels: Any, K: Any, dist: Any = None) -> np.ndarray:
-    """Unit bearings of pixels (N,2), or OpenCV's (N,1,2): ``K^-1 [u, v, 1]`` normalised for
-    intrinsics K (3,3); with ``dist`` (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]]) the pixels are
-    undistorted first (K then a pinhole matrix without skew). ValueError
-    for NaN/inf pixels, a singular K, or a pixel the distortion model cannot invert."""
+    """Unit bearings of pixels (N,2), or OpenCV's (N,1,2): ``K^-1 [u, v, 1]`` normalised for a
+    pinhole camera matrix K = [[fx, s, cx], [0, fy, cy], [0, 0, 1]] (fx, fy > 0); with ``dist``
+    (OpenCV's k1 k2 p1 p2 [k3 [k4 k5 k6]]) the pixels are undistorted first (then no skew,
+    s = 0). In C++ (include/p3p/camera.hpp). ValueError for NaN/inf pixels, a K of another
+    form, or a pixel the distortion model cannot invert."""
     px = np.ascontiguousarray(pixel_rows(pixels))
-    Km = _camera_matrix(K)
-    if dist is not None or is_pinhole(Km):  # K's checks and the whole computation in C++
-        if dist is not None:
-            intrinsics(Km)
-        rays, first_bad = _core.bearings_from_pixels(px, Km, distortion_coefficients(dist))
-        if first_bad >= 0:
-            raise ValueError(f"pixel row {first_bad} is not finite or cannot be undistorted")
-        return rays
-    if not np.all(np.isfinite(px)):
-        raise ValueError("pixels contain NaN or inf")
-    if abs(np.linalg.det(Km)) < 1e-300:
-        raise ValueError("K is singular")
-    rays = np.linalg.solve(Km, np.column_stack([px, np.ones(len(px))]).T).T
-    return rays / np.linalg.norm(rays, axis=1, keepdims=True)
+    rays, first_bad = _core.bearings_from_pixels(px, _camera_matrix(K), distortion_coefficients(dist))
+    if first_bad >= 0:
+        raise ValueError(f"pixel row {first_bad} is not finite or cannot be undistorted")
+    return rays

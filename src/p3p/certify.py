@@ -113,6 +113,8 @@ _FLOAT_CERTIFICATES: dict[tuple[int, int, int], Certificate] = {}  # immutable: 
 def _certificate(count: int, reason: int, status: int, b, X, exact_fallback: bool) -> Certificate:
     """The certificate of the float proof's (count, reason, status); with ``exact_fallback``
     a critical one decided by the exact oracle on the same data."""
+    if exact_fallback is not False and exact_fallback is not True:
+        raise TypeError(f"exact_fallback must be True or False, got {type(exact_fallback).__name__}")
     if exact_fallback and count < 0 and status != Status.INFINITE_SOLUTIONS:
         return _exact_certificate(b, X, _CRITICAL[reason])
     key = (count, reason, status)
@@ -160,7 +162,7 @@ def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False)
     except TypeError:
         bearings, points = instance_arrays(bearings, points)
         poses, count, reason, status = _core.solve_certified_one(bearings, points)
-    cert = _FLOAT_CERTIFICATES.get((count, reason, status)) if count >= 0 else None
+    cert = _FLOAT_CERTIFICATES.get((count, reason, status)) if count >= 0 and exact_fallback in _BOOLS else None
     if cert is None:
         if status == _INFINITE:
             raise InfiniteSolutions(Status.INFINITE_SOLUTIONS.description)
@@ -169,6 +171,7 @@ def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False)
 
 
 _INFINITE = int(Status.INFINITE_SOLUTIONS)
+_BOOLS = (False, True)
 _new_tuple = tuple.__new__  # a named tuple from its fields without its __new__'s argument parsing
 
 
@@ -192,6 +195,8 @@ def certify_batch(bearings: Any, points: Any, *, exact_fallback: bool = False, t
     """Certificates of N instances (arrays (N,3,3), float32 or float64): all cores, GIL
     released. With ``exact_fallback`` the critical rows (only those) are decided by the
     exact oracle, in parallel over ``threads`` processes (default: all cores)."""
+    if exact_fallback is not False and exact_fallback is not True:
+        raise TypeError(f"exact_fallback must be True or False, got {type(exact_fallback).__name__}")
     b, X, nthreads = batch_arguments(bearings, points, threads)
     counts, reasons, status = _core.certify_batch(b, X, nthreads)
     exact = np.zeros(len(counts), dtype=bool)

@@ -273,8 +273,9 @@ def _map(args) -> int:
     if args.json:
         print(json.dumps(cmap.to_json()))
     if args.npy:
-        np.save(args.npy, cmap.counts)
-        print(f"counts written to {args.npy}", file=sys.stderr)
+        npy = Path(args.npy) if Path(args.npy).suffix else Path(args.npy).with_suffix(".npy")
+        np.save(npy, cmap.counts)
+        print(f"counts written to {npy}", file=sys.stderr)
     if args.out:
         from p3p.plots import plot_count_map
 
@@ -380,8 +381,8 @@ def _parser() -> argparse.ArgumentParser:
                         formatter_class=fmt)
     mp.add_argument("--x", nargs=3, metavar=("NAME", "LOW", "HIGH"), help="horizontal parameter and range")
     mp.add_argument("--y", nargs=3, metavar=("NAME", "LOW", "HIGH"), help="vertical parameter and range")
-    mp.add_argument("--fix", nargs="*", metavar="NAME=VALUE", help="fixed parameters, e.g. a=1 b=1")
-    mp.add_argument("--tie", nargs="*", metavar="NAME=OTHER", help="tied parameters, e.g. r=q")
+    mp.add_argument("--fix", nargs="*", action="extend", metavar="NAME=VALUE", help="fixed parameters, e.g. a=1 b=1")
+    mp.add_argument("--tie", nargs="*", action="extend", metavar="NAME=OTHER", help="tied parameters, e.g. r=q")
     mp.add_argument("--res", type=int, default=200, help="grid points per axis (default 200)")
     mp.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
     mp.add_argument("--out", help="write the map as PNG (needs matplotlib: pip install \"p3p[plot]\")")
@@ -434,6 +435,27 @@ def _classify(args) -> int:
     return 0
 
 
+def _written_files(args) -> list[Path]:
+    """The files a verb is told to write (PNG, .npy), with the suffix they will be given."""
+    out = []
+    for name, suffix in (("out", ".png"), ("npy", ".npy"), ("plot", ".png")):
+        value = getattr(args, name, None) if args.command != "reproduce" else None
+        if value:
+            path = Path(value)
+            out.append(path if path.suffix else path.with_suffix(suffix))
+    return out
+
+
+def _check_sweep_options(parser, args) -> None:
+    """The options that mean something only for random scenes, or only for a layout."""
+    if args.layout == "random" and args.delta != 0:
+        parser.error("--delta moves a degenerate layout's camera: give --layout too")
+    if args.layout != "random" and (args.fov != [60.0] or args.depth != [1.0, 10.0]):
+        parser.error(f"--fov and --depth draw random scenes; the layout {args.layout} has its own geometry")
+    if not 0 <= args.delta < 1:
+        parser.error(f"--delta is a relative perturbation in [0, 1), got {args.delta:g}")
+
+
 VERBS = {"classify": _classify, "solve": _solve, "map": _map, "sweep": _sweep, "reproduce": _reproduce,
          "demo": lambda args: demo(getattr(args, "plot", None)) or 0}
 
@@ -442,15 +464,23 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if (argv[:1] == ["classify"] and "--" not in argv and not any(a in ("-h", "--help") for a in argv[1:])
             and not any(a.startswith("--file") or a == "--K" for a in argv[1:])):
-        # "--" so that negative values like -7/4 are not read as options; --json before it.
-        flags = [a for a in argv[1:] if a == "--json"]
-        argv = ["classify", *flags, "--", *(a for a in argv[1:] if a != "--json")]
+        # "--" so that negative values like -7/4 are not read as options: the options (they
+        # start with "--"; a negative number with one "-") go before it.
+        flags = [a for a in argv[1:] if a.startswith("--")]
+        argv = ["classify", *flags, "--", *(a for a in argv[1:] if not a.startswith("--"))]
     parser = _parser()
     args = parser.parse_args(argv)
     if args.command == "classify" and (args.file is None) == (len(args.params) != 5):
         parser.error("classify takes five parameters a b p q r, or --file with instances")
     if args.command == "solve" and args.exact_fallback and not args.certify:
         parser.error("--exact-fallback decides critical certificates: give --certify too")
+    if args.command == "classify" and args.K is not None and args.file is None:
+        parser.error("--K gives the intrinsics of pixels in a --file: five parameters take none")
+    if args.command == "sweep":
+        _check_sweep_options(parser, args)
+    for path in _written_files(args):  # where the results go, checked before the work
+        if path.is_dir() or not path.parent.is_dir():
+            parser.error(f"cannot write {path}: " + ("a folder" if path.is_dir() else f"no folder {path.parent}"))
     try:
         return VERBS[args.command or "demo"](args)
     except BrokenPipeError:  # the reader went away (p3p ... | head): stop quietly

@@ -255,8 +255,11 @@ def batch_arguments(bearings: Any, points: Any, threads: int | None) -> tuple[np
         raise ValueError(f"bearings has {b.shape[0]} instances but points has {X.shape[0]}")
     if b.dtype != X.dtype:
         b, X = b.astype(np.float64), X.astype(np.float64)
-    n_threads = 0 if threads is None else int_argument("threads", threads, 1)
+    n_threads = 0 if threads is None else int_argument("threads", threads, 1, MAX_THREADS)
     return np.ascontiguousarray(b), np.ascontiguousarray(X), n_threads
+
+
+MAX_THREADS = 4096  #: the most threads a batch call takes (the core's thread count is an int)
 
 
 def int_argument(name: str, value: Any, low: int, high: int | None = None) -> int:

@@ -37,6 +37,8 @@ def saved(fig, path, bottom: float = 0.0) -> Path:
 
     fig.tight_layout(rect=(0, bottom, 1, 1))
     path = Path(path)
+    if not path.suffix:  # what matplotlib would write: the path with the format's suffix
+        path = path.with_suffix(".png")
     fig.savefig(path)
     plt.close(fig)
     return path

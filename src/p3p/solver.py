@@ -15,7 +15,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from p3p import _core
-from p3p.camera import bearings_from_pixels, is_pinhole
+from p3p.camera import bearings_from_pixels
 from p3p.geometry import Pose, batch_arguments, instance_arrays, int_argument
 
 __all__ = ["BatchSolution", "Status", "empty_batch_solution", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
@@ -48,16 +48,12 @@ def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pos
     equivalent of ``cv2.solveP3P``. Argument order: p3p takes the observations first,
     ``solve_pixels(pixels, points, K, dist)``; OpenCV takes the world points first,
     ``cv2.solveP3P(objectPoints, imagePoints, K, dist, flags)``."""
-    # float64 arrays (and dist as 4, 5 or 8 numbers) go to the core as they are, in one call.
-    # Anything else (another dtype or shape, a K that is not a pinhole one) is converted and
-    # checked here.
+    # float64 arrays (and dist as 4, 5 or 8 numbers) go to the core as they are, in one call;
+    # anything else (lists, another dtype or shape) is converted and checked here.
     try:
         return _core.solve_pixels_one(pixels, K, _NO_DISTORTION if dist is None else dist, points)
     except TypeError:
         pass
-    except ValueError:
-        if dist is not None or not isinstance(K, np.ndarray) or is_pinhole(K):
-            raise  # what is wrong, said by the core
     b = bearings_from_pixels(pixels, K, dist)
     if b.shape != (3, 3):
         raise ValueError(f"pixels must hold 3 points, got {b.shape[0]}")

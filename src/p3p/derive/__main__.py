@@ -44,6 +44,13 @@ def main(argv: list[str] | None = None) -> int:
     z = sub.add_parser("zw-map", help="which of our branches meet (equal) which of Zhou & Wang's")
     z.add_argument("--out", type=Path, default=None, help="write the Markdown table here (default: print it)")
     args = parser.parse_args(argv)
+    for folder in [getattr(args, "out", None)] if args.command in ("cgs", "gao", "gao-map") else []:
+        if folder.exists() and not folder.is_dir():  # checked before the work, not after it
+            parser.error(f"--out {folder}: a file, not a folder")
+        folder.mkdir(parents=True, exist_ok=True)
+    for target in [args.doc] if args.command == "gao-map" else ([args.out] if args.command == "zw-map" and args.out else []):
+        if not target.parent.is_dir():
+            parser.error(f"{target}: no folder {target.parent}")
 
     from p3p.derive.singular import SingularError
 

@@ -209,6 +209,10 @@ class Params:
             return "no real triangle has these sides (|BC|² = a, |AC|² = b, |AB|² = 1)"
         if self.coplanarity > 0:
             return "no real camera has these angles (p² + q² + r² − pqr − 4 > 0)"
+        if abs(self.p) == 2 and abs(self.q) == 2 and abs(self.r) == 2:
+            # The Gram matrix of rank 1: the three bearings on one line, which no triangle
+            # looks like from any camera.
+            return "the three bearings lie on one line (|p| = |q| = |r| = 2): no triangle looks so"
         return None
 
     def as_tuple(self) -> tuple[fmpq, ...]:

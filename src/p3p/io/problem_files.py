@@ -9,8 +9,11 @@
   arrays ``bearings`` and ``points`` ((N,3,3) or (3,3)), or ``pixels`` (N,3,2) with ``K``
   (and ``dist``).
 
-Every problem becomes unit bearings and points, (N,3,3) float64 each; anything malformed
-raises ValueError naming the file, the problem and what is wrong.
+Every problem becomes bearings (pixels: unit bearings through K; given bearings: as given,
+the solvers normalise them) and points, (N,3,3) float64 each. A file that is malformed (not
+readable, wrong shapes, cells that are not numbers) raises ValueError naming the file, the
+problem and what is wrong; a problem that is no P3P instance (a zero or NaN bearing, collinear
+points) is read, and the solvers give it its status row by row.
 """
 
 from __future__ import annotations
@@ -35,8 +38,8 @@ POINT_COLUMNS = [f"X{r}{c}" for r in _ROWS for c in "xyz"]
 def _array(value: Any, shape: tuple, what: str) -> np.ndarray:
     try:
         arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{what} is not numeric") from None
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"{what} is not numeric (or a number beyond float64)") from None
     if arr.shape == (3, 1, 2) and shape == (3, 2):
         arr = arr[:, 0, :]
     if arr.shape != shape:
@@ -45,8 +48,9 @@ def _array(value: Any, shape: tuple, what: str) -> np.ndarray:
 
 
 def _from_pixels(pixels, K, dist, what: str) -> np.ndarray:
+    px = _array(pixels, (3, 2), f"{what}: pixels")
     try:
-        return bearings_from_pixels(_array(pixels, (3, 2), f"{what}: pixels"), K, dist)
+        return bearings_from_pixels(px, K, dist)
     except ValueError as err:
         raise ValueError(f"{what}: {err}") from None
 
@@ -69,7 +73,7 @@ def _problem(obj: Any, what: str, K_default) -> tuple[np.ndarray, np.ndarray]:
 
 def _read_json(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
     try:
-        data = json.loads(path.read_text())
+        data = json.loads(_text_of(path))
     except json.JSONDecodeError as err:
         raise ValueError(f"{path}: not valid JSON ({err.msg} at line {err.lineno})") from None
     if isinstance(data, dict) and "problems" in data:
@@ -78,8 +82,18 @@ def _read_json(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
     return [_problem(item, f"{path}: problem {k}", K) for k, item in enumerate(items)]
 
 
+def _text_of(path: Path) -> str:
+    """The file as UTF-8 text (a byte-order mark dropped), or ValueError naming it."""
+    try:
+        return path.read_text(encoding="utf-8-sig")
+    except UnicodeDecodeError as err:
+        raise ValueError(f"{path}: not UTF-8 text (byte {err.start}); JSON and CSV problem files are text") from None
+
+
 def _read_csv(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
-    with path.open(newline="") as fh:
+    import io
+
+    with io.StringIO(_text_of(path), newline="") as fh:
         reader = csv.DictReader(fh)
         header = reader.fieldnames or []
         missing = [c for c in POINT_COLUMNS if c not in header]
@@ -96,30 +110,36 @@ def _read_csv(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
             empty = [c for c in header if row.get(c) in (None, "")]
             if empty:
                 raise ValueError(f"{what}: no value in column(s) {' '.join(empty[:6])}{' ...' if len(empty) > 6 else ''}")
+            if None in row:  # DictReader's key for cells beyond the header
+                raise ValueError(f"{what}: {len(row[None])} more cell(s) than the header has columns")
             try:
                 X = np.array([float(row[c]) for c in POINT_COLUMNS]).reshape(3, 3)
-                if use_pixels:
-                    b = _from_pixels(np.array([float(row[c]) for c in PIXEL_COLUMNS]).reshape(3, 2), K, None, what)
-                else:
-                    b = np.array([float(row[c]) for c in BEARING_COLUMNS]).reshape(3, 3)
-            except (TypeError, ValueError) as err:
+                px = np.array([float(row[c]) for c in PIXEL_COLUMNS]).reshape(3, 2) if use_pixels else None
+                b = None if use_pixels else np.array([float(row[c]) for c in BEARING_COLUMNS]).reshape(3, 3)
+            except (TypeError, ValueError, OverflowError) as err:
                 raise ValueError(f"{what}: {err}") from None
+            if use_pixels:
+                b = _from_pixels(px, K, None, what)  # its errors name the row already
             out.append((b, X))
         return out
 
 
 def _read_numpy(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
+    import zipfile
+
     try:
         data = np.load(path, allow_pickle=False)
     except EOFError:
         raise ValueError(f"{path}: the file is empty") from None
+    except zipfile.BadZipFile:
+        raise ValueError(f"{path}: not in NumPy's .npz format (a damaged or foreign zip file)") from None
     except (ValueError, OSError) as err:
         # numpy's own message may suggest loading pickles, which p3p never does: say what
         # the file is not, and what a problem file must hold.
         what = "an array of Python objects" if "Object arrays" in str(err) else "not in NumPy's .npy/.npz format"
         raise ValueError(f"{path}: {what}; a problem file holds float arrays (see 'p3p solve --help')") from None
     if isinstance(data, np.ndarray):
-        arr = data.astype(float)
+        arr = _floats(lambda: data, path, "its array")
         if arr.shape == (2, 3, 3):
             arr = arr[None]
         if arr.ndim != 4 or arr.shape[1:] != (2, 3, 3):
@@ -128,25 +148,41 @@ def _read_numpy(path: Path, K) -> list[tuple[np.ndarray, np.ndarray]]:
     with data:
         if "points" not in data.files:
             raise ValueError(f"{path}: missing array 'points'")
-        X = np.asarray(data["points"], float)
+        X = _floats(lambda: data["points"], path, "array 'points'")
         X = X[None] if X.shape == (3, 3) else X
+        if X.ndim != 3 or X.shape[1:] != (3, 3):
+            raise ValueError(f"{path}: points must be (N, 3, 3) or (3, 3), got {X.shape}")
         if "bearings" in data.files:
-            b = np.asarray(data["bearings"], float)
+            b = _floats(lambda: data["bearings"], path, "array 'bearings'")
             b = b[None] if b.shape == (3, 3) else b
-            if b.shape != X.shape or b.shape[1:] != (3, 3):
+            if b.shape != X.shape:
                 raise ValueError(f"{path}: bearings {b.shape} and points {X.shape} must both be (N, 3, 3)")
             return list(zip(b, X))
         if "pixels" in data.files:
-            Kf = data["K"] if "K" in data.files else K
+            Kf = _floats(lambda: data["K"], path, "array 'K'") if "K" in data.files else K
             if Kf is None:
                 raise ValueError(f"{path}: pixels need an array 'K' (or --K fx fy cx cy)")
-            dist = data["dist"] if "dist" in data.files else None
-            px = np.asarray(data["pixels"], float)
+            dist = _floats(lambda: data["dist"], path, "array 'dist'") if "dist" in data.files else None
+            px = _floats(lambda: data["pixels"], path, "array 'pixels'")
             px = px[None] if px.shape == (3, 2) else px
             if px.shape[0] != X.shape[0]:
                 raise ValueError(f"{path}: {px.shape[0]} pixel triples but {X.shape[0]} point triples")
             return [(_from_pixels(p, Kf, dist, f"{path}: problem {k}"), x) for k, (p, x) in enumerate(zip(px, X))]
         raise ValueError(f"{path}: needs an array 'bearings' or 'pixels'")
+
+
+def _floats(load, path: Path, what: str) -> np.ndarray:
+    """An array of the file as float64, or ValueError naming the file and the array."""
+    try:
+        arr = load()
+    except ValueError as err:  # an object array: numpy's message would suggest unpickling
+        raise ValueError(f"{path}: {what} is an array of Python objects; a problem file holds float arrays") from None
+    if np.iscomplexobj(arr):
+        raise ValueError(f"{path}: {what} is complex; a problem file holds real numbers")
+    try:
+        return np.asarray(arr, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{path}: {what} is not numeric ({arr.dtype})") from None
 
 
 def read_problems(path: Any, K: Optional[Any] = None) -> tuple[np.ndarray, np.ndarray]:

@@ -51,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.n < 1:
         print("error: --n must be at least 1", file=sys.stderr)
         return 2
+    if args.seed is not None and args.seed < 0:
+        print("error: --seed must be >= 0", file=sys.stderr)
+        return 2
     start = time.perf_counter()
     if args.command == "gao-criteria":
         from p3p.papers.experiments import gao_criteria as module
@@ -71,6 +74,9 @@ def main(argv: list[str] | None = None) -> int:
 
         claims += gao_section_3_4.run(max(args.n, 2000))[0]
     claims = [c for c in claims if args.only is None or c.id.startswith(args.only)]
+    if not claims:
+        print(f"error: no statement id starts with {args.only!r}", file=sys.stderr)
+        return 2
     if args.json:
         print(json.dumps([c.to_json() for c in claims], indent=1, default=str, ensure_ascii=False))
     else:

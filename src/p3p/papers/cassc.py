@@ -411,9 +411,31 @@ def solve(params_or_instance: Any, *, stability: str = "certified", digits: int 
     else:
         result = _certified(pt, prm, steps, digits)
     if instance:
-        from p3p.geometry import poses_from_solutions
+        if stability == "certified":
+            _certify_the_instance(result, *params_or_instance)
+        if result.poses is None:
+            from p3p.geometry import poses_from_solutions
 
-        sols = [(float(x.mid()) if isinstance(x, arb) else x, float(y.mid()) if isinstance(y, arb) else y)
-                for x, y in result.solutions]
-        result.poses = poses_from_solutions(*params_or_instance, sols)
+            sols = [(float(x.mid()) if isinstance(x, arb) else x, float(y.mid()) if isinstance(y, arb) else y)
+                    for x, y in result.solutions]
+            result.poses = poses_from_solutions(*params_or_instance, sols)
     return result
+
+
+def _certify_the_instance(result: CASSCResult, bearings, points) -> None:
+    """S3 for the instance itself, not the rational point CASSC ran on: where its cosines are
+    irrational that point only lies within their enclosures, so its count is the instance's
+    only if the instance's own margin (a box around the enclosures,
+    :func:`p3p.exact.margin.stability_margin` of bearings and points) is positive. Where it is
+    0 the instance is critical, and its count and poses are the exact oracle's on its data.
+    Raises :class:`p3p.InfiniteSolutions` for infinitely many solutions."""
+    from p3p.geometry import exact_poses
+
+    margin = stability_margin(bearings, points)
+    result.steps.append(Step("S3 (instance)", {"margin": str(margin.rho), "reason": margin.reason}, 0.0))
+    if margin.rho > 0:
+        return
+    poses = exact_poses(bearings, points)
+    result.count, result.stable, result.margin = len(poses), False, margin.rho
+    result.solutions, result.poses = [], poses
+    result.criterion = "critical instance: the exact count of its data (the oracle), not the nearby rational point's"

@@ -72,11 +72,15 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
     stderr). The steps run side by side over ``jobs`` processes (default: all cores; 1: in
     this process, one after the other); the report is the same either way."""
     log = sys.stderr if log is None else log
-    out.mkdir(parents=True, exist_ok=True)
     steps = _steps(SIZES[quick], out)
+    if only is not None and not only:
+        raise ValueError("--only takes a claim id prefix, e.g. gao2003.thm3 (leave it out for every claim)")
     if only and not any(p.startswith(only) or only.startswith(p) for prefixes, *_ in steps for p in prefixes):
         known = ", ".join(p for prefixes, *_ in steps for p in prefixes)
         raise ValueError(f"no claim id starts with {only!r} (the ids start with {known})")
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {out}: a file, not a folder")
+    out.mkdir(parents=True, exist_ok=True)
     chosen = [st for st in steps if not only or any(p.startswith(only) or only.startswith(p) for p in st[0])]
     jobs = min(len(chosen), os.cpu_count() or 1) if jobs is None else jobs
     results: dict[int, tuple] = {}
@@ -101,6 +105,8 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
         cs, detail, _ = results[k]
         claims += [c for c in cs if not only or c.id.startswith(only)]
         details[title] = detail
+    if not claims:
+        raise ValueError(f"no claim id starts with {only!r}")
     (out / "claims.json").write_text(json.dumps([c.to_json() for c in claims], indent=1, default=str))
     (out / "details.json").write_text(json.dumps(details, indent=1, default=str))
     (out / "report.md").write_text(_report(claims, details, quick))

@@ -113,7 +113,7 @@ FIG2_SLICE = Slice.parse("q", ("-2", "2"), "p", ("-2", "2"), {"a": "1", "b": "1"
 @dataclass(frozen=True)
 class CountMap:
     """``counts[j, i]``: physical solutions at row j (y) and column i (x), ``INFINITE``
-    for infinitely many; ``realizable[j, i]``: some real camera has these angles."""
+    for infinitely many; ``realizable[j, i]``: a real camera and triangle have these parameters."""
 
     slice: Slice
     counts: np.ndarray
@@ -133,14 +133,13 @@ class CountMap:
 
 def count_row(s: "Slice", j: int) -> tuple[list[int], list[bool]]:
     """Row ``j`` of the map of ``s``: the exact count at each of its points (INFINITE for
-    infinitely many) and whether a real camera has those angles."""
+    infinitely many) and whether a real camera and triangle have those parameters."""
     counts, real = [], []
     for i in range(s.res):
         v = s.point(i, j)
         res = count_physical_solutions(v)
         counts.append(INFINITE if res.count is None else res.count)
-        p, q, r = v["p"], v["q"], v["r"]
-        real.append(p * p + q * q + r * r - p * q * r - 4 <= 0)
+        real.append(res.geometric)  # a real camera and triangle have the parameters
     return counts, real
 
 
