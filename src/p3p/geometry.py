@@ -218,15 +218,22 @@ def exact_poses(bearings: Any, points: Any, bits: int = 120) -> list[Pose]:
     in interval arithmetic at ``bits`` bits before rounding to float64. Raises
     :class:`p3p.exact.InfiniteSolutions` (a ValueError) for infinitely many solutions.
     """
+    bits = int_argument("bits", bits, 64, 1 << 20)  # below ~64 bits the rounding to float64 is no longer the error
     return [Pose(np.array(R), np.array(t), m) for R, t, m in exact.poses(*_checked_rows(bearings, points), bits)]
 
 
 def instance_arrays(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
     """bearings and points of one instance as float64 (3,3) arrays, or ValueError."""
     try:
+        if np.iscomplexobj(bearings) or np.iscomplexobj(points):
+            raise ValueError("bearings and points must be real, not complex")
         b = np.asarray(bearings, dtype=np.float64)
         X = np.asarray(points, dtype=np.float64)
-    except (TypeError, ValueError):
+    except TypeError:
+        raise ValueError("bearings and points must be numeric arrays of shape (3, 3)") from None
+    except ValueError as err:
+        if "complex" in str(err):
+            raise
         raise ValueError("bearings and points must be numeric arrays of shape (3, 3)") from None
     for name, arr in (("bearings", b), ("points", X)):
         if arr.shape != (3, 3):

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Mapping
@@ -40,6 +41,8 @@ P1_TEXT = "(1-a)*y^2-a*x^2-p*y+a*r*x*y+1"
 P2_TEXT = "(1-b)*x^2-b*y^2-q*x+b*r*x*y+1"
 
 _NAMES = ("a", "b", "p", "q", "r")
+# A decimal string's exponent, at most: 1e100000 is already an exact integer of 100,001 digits.
+MAX_DECIMAL_EXPONENT = 100_000
 
 
 class InfiniteSolutions(ValueError):
@@ -71,6 +74,10 @@ def to_rational(value: Any, name: str = "value") -> fmpq:
     if isinstance(value, Fraction):
         return fmpq(value.numerator, value.denominator)
     if isinstance(value, str):
+        exponent = re.search(r"[eE]([+-]?\d+)\s*$", value)
+        if exponent and abs(int(exponent.group(1))) > MAX_DECIMAL_EXPONENT:
+            raise ValueError(f"{name}: the exponent of {value.strip()!r} is beyond ±{MAX_DECIMAL_EXPONENT:,} "
+                             "(an exact rational of that many digits); give it as a fraction if it is meant")
         try:
             frac = Fraction(value.strip())
         except (ValueError, ZeroDivisionError):

@@ -61,6 +61,8 @@ def _problem(obj: Any, what: str, K_default) -> tuple[np.ndarray, np.ndarray]:
     if "points" not in obj:
         raise ValueError(f"{what}: missing 'points'")
     X = _array(obj["points"], (3, 3), f"{what}: points")
+    if "bearings" in obj and "pixels" in obj:
+        raise ValueError(f"{what}: give 'bearings' or 'pixels' (with 'K'), not both")
     if "bearings" in obj:
         return _array(obj["bearings"], (3, 3), f"{what}: bearings"), X
     if "pixels" in obj:
@@ -187,9 +189,13 @@ def _floats(load, path: Path, what: str) -> np.ndarray:
 
 def read_problems(path: Any, K: Optional[Any] = None) -> tuple[np.ndarray, np.ndarray]:
     """(bearings, points), each (N,3,3) float64, from a .json, .csv, .npy or .npz file."""
+    if str(path) == "":
+        raise ValueError("no problem file named")
     path = Path(path)
     if path.is_dir():
         raise ValueError(f"{path}: a directory, not a problem file")
+    if path.exists() and not path.is_file():
+        raise ValueError(f"{path}: not a regular file (a device or a pipe)")
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
     suffix = path.suffix.lower()

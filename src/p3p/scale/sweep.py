@@ -61,29 +61,31 @@ class SweepSpec:
     chunk: int = 1_000_000
 
     def __post_init__(self):
+        from p3p.geometry import int_argument
         from p3p.scenes import DEGENERATE_LAYOUTS
 
-        if isinstance(self.n, bool) or not isinstance(self.n, (int, np.integer)) or self.n < 1:
-            raise ValueError(f"n must be a positive int, got {self.n!r}")
-        if isinstance(self.chunk, bool) or not isinstance(self.chunk, (int, np.integer)) or self.chunk < 1:
-            raise ValueError(f"chunk must be a positive int, got {self.chunk!r}")
-        if self.n > MAX_SAMPLES:
+        if isinstance(self.n, (int, np.integer)) and self.n > MAX_SAMPLES:
             raise ValueError(f"n = {self.n:.3g}: a sweep draws at most 2^63 - 1 samples (their index is a 64-bit int)")
+        for name, low in (("n", 1), ("chunk", 1), ("seed", 0)):  # ints, np.int64 included, as ints
+            object.__setattr__(self, name, int_argument(name, getattr(self, name), low, MAX_SAMPLES))
         if self.chunks > MAX_CHUNKS:
             raise ValueError(f"n = {self.n:.3g} in chunks of {self.chunk:,} is {self.chunks:.3g} tasks: at most "
                              f"{MAX_CHUNKS:,} (each a line of the resume file and a task); raise chunk")
-        if not 0 < float(self.fov) < 180:
+        object.__setattr__(self, "fov", _real("fov", self.fov))
+        if not 0 < self.fov < 180:
             raise ValueError(f"fov must be in (0, 180) degrees, got {self.fov!r}")
-        d0, d1 = (float(v) for v in self.depth)
+        depth = tuple(self.depth) if isinstance(self.depth, (tuple, list)) else None
+        if depth is None or len(depth) != 2:
+            raise ValueError(f"depth must be (min, max), got {self.depth!r}")
+        d0, d1 = (_real("depth", v) for v in depth)
         if not 0 < d0 <= d1 < math.inf:
             raise ValueError(f"depth must be (min, max) with 0 < min <= max, got {self.depth!r}")
         object.__setattr__(self, "depth", (d0, d1))
         if self.layout != "random" and self.layout not in DEGENERATE_LAYOUTS:
             raise ValueError(f"layout must be 'random' or one of {sorted(DEGENERATE_LAYOUTS)}, got {self.layout!r}")
-        if not (self.delta >= 0 and math.isfinite(self.delta)):
-            raise ValueError(f"delta must be a finite number >= 0, got {self.delta!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or not 0 <= self.seed < 2**63:
-            raise ValueError(f"seed must be an int in [0, 2^63), got {self.seed!r}")
+        object.__setattr__(self, "delta", _real("delta", self.delta))
+        if not 0 <= self.delta < 1:
+            raise ValueError(f"delta must be a relative perturbation in [0, 1), got {self.delta!r}")
 
     @property
     def chunks(self) -> int:
@@ -92,6 +94,17 @@ class SweepSpec:
     def key(self) -> dict:
         """The spec as JSON (what a resume file is tied to)."""
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+
+
+def _real(name: str, value: Any) -> float:
+    """A finite real number as a float, or TypeError / ValueError naming it."""
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return float(value)
 
 
 def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
@@ -274,6 +287,11 @@ def run_sweep(spec: SweepSpec, *, scheduler: Optional[str] = None, cluster: Opti
     or on a ``LocalCluster`` of ``cluster`` worker processes. ``resume``: a JSON-lines file
     of finished chunks, read first and appended to (the sweep continues where it stopped).
     """
+    from p3p.geometry import MAX_THREADS, int_argument
+
+    if not isinstance(spec, SweepSpec):
+        raise TypeError(f"spec must be a SweepSpec, got {type(spec).__name__}")
+    threads = int_argument("threads", threads, 0, MAX_THREADS)  # 0: all cores
     if scheduler is not None and cluster is not None:
         raise ValueError("give scheduler or cluster, not both")
     path = Path(resume) if resume is not None else None
