@@ -27,8 +27,9 @@ SIZES = {  # quick: a first look; full: a few minutes (both timed in docs/benchm
 _EXPERIMENTS = "p3p.papers.experiments."
 # The longest steps start first, so that the side-by-side run ends soonest (their order in
 # the report does not change).
-_LONGEST_FIRST = ("gao_criteria.run", "stability_margin.run", "fig3.run", "geometric.run", "cassc.run",
-                  "zw_criteria.run")
+_LONGEST_FIRST = ("Gao Theorem 4", "The certified stability margin", "Gao Section 5 (Lemma 8, Theorem 9, 5.1)",
+                  "Gao Fig. 3a, 3b and S1-S3", "Gao Theorem 3", "Gao Theorems 5, 6 and (13)",
+                  "Gao CASSC (Section 4): float rules, stable or critical", "Gao Fig. 2 / Section 3.4")  # by title
 
 
 def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
@@ -43,8 +44,11 @@ def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
         (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", "fig2.run", {"res": z["fig2_res"], "out_dir": out, "jobs": 1}),
         (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements", "gao_section_3_4.run",
          {"n": z["sec34_n"]}),
-        (("gao2003.thm3", "gao2003.thm4", "gao2003.thm5", "gao2003.thm6", "gao2003.eq13"), "Gao Theorems 3-6 and (13)",
-         "gao_criteria.run", {"n": z["criteria_n"]}),
+        # Theorem 4's hypothesis is the slowest to sample: its own step, beside the others.
+        (("gao2003.thm3",), "Gao Theorem 3", "gao_criteria.run", {"n": z["criteria_n"], "theorems": ("thm3",)}),
+        (("gao2003.thm4",), "Gao Theorem 4", "gao_criteria.run", {"n": z["criteria_n"], "theorems": ("thm4",)}),
+        (("gao2003.thm5", "gao2003.thm6", "gao2003.eq13"), "Gao Theorems 5, 6 and (13)", "gao_criteria.run",
+         {"n": z["criteria_n"], "theorems": ("thm5", "thm6", "eq13")}),
         (("gao2003.thm9", "gao2003.lemma8", "gao2003.sec5"), "Gao Section 5 (Lemma 8, Theorem 9, 5.1)", "geometric.run",
          {"n": z["geometric_n"]}),
         (("gao2003.fig3", "gao2003.S"), "Gao Fig. 3a, 3b and S1-S3", "fig3.run",
@@ -95,8 +99,8 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
             finished(k, run_step(function, kwargs))
     else:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            order = sorted(range(len(chosen)), key=lambda k: _LONGEST_FIRST.index(chosen[k][2])
-                           if chosen[k][2] in _LONGEST_FIRST else len(_LONGEST_FIRST))
+            order = sorted(range(len(chosen)), key=lambda k: _LONGEST_FIRST.index(chosen[k][1])
+                           if chosen[k][1] in _LONGEST_FIRST else len(_LONGEST_FIRST))
             futures = {pool.submit(run_step, chosen[k][2], chosen[k][3]): k for k in order}
             for future in as_completed(futures):
                 finished(futures[future], future.result())

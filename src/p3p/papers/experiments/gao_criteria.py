@@ -126,13 +126,17 @@ _ROOT_TEST_PRIMES = (10007, 10009, 10037)
 
 
 def _may_have_a_rational_root(f: fmpq_poly) -> bool:
-    """False only if ``f`` has no rational root: one of the primes sees no root of f mod p.
-    A cheap test before factoring over Q, which most of the drawn polynomials fail."""
+    """False only if ``f`` has no rational root: one of the primes sees no root of f mod p
+    (gcd(f, x^p − x) = 1 over F_p). A cheap test before factoring over Q, which most of the
+    drawn polynomials fail."""
     num = f.numer()
+    lead = int(num.coeffs()[-1])
     for prime in _ROOT_TEST_PRIMES:
-        if int(num.coeffs()[-1]) % prime == 0:
+        if lead % prime == 0:
             continue
-        if not any(g.degree() == 1 for g, _ in nmod_poly([int(c) for c in num.coeffs()], prime).factor()[1]):
+        g = nmod_poly(num, prime)
+        x = nmod_poly([0, 1], prime)
+        if g.gcd(x.pow_mod(prime, g) - x).degree() < 1:
             return False
     return True
 
@@ -215,13 +219,18 @@ def _fmt(pt) -> dict:
     return dict(zip("abpqr", (str(v) for v in pt)))
 
 
-def run(n: int = 2000, seed: int = 2003) -> tuple[list[Claim], dict]:
+def run(n: int = 2000, seed: int = 2003, theorems: tuple[str, ...] | None = None) -> tuple[list[Claim], dict]:
+    """Every printed statement of the theorems (all, or ``theorems``: e.g. ``("thm4",)``),
+    judged on n points of each theorem's hypothesis. A theorem's points depend on ``seed`` and
+    its place among all theorems only, so a run of some gives their claims as a run of all."""
     statements = [s for s in printed_criteria() if s.holds is not None]
     by_theorem: dict[str, list] = {}
     for s in statements:
         by_theorem.setdefault(s.id.split(".")[1], []).append(s)
     claims, detail = [], {}
     for k, (theorem, group) in enumerate(by_theorem.items()):
+        if theorems is not None and theorem not in theorems:
+            continue
         pts = sample(theorem, n, seed + k)
         Qs = [quantities(theorem, pt) for pt in pts]
         counts = [(pt, _truth(theorem, pt, Q)) for pt, Q in zip(pts, Qs)]
