@@ -74,6 +74,14 @@ def _thm3_point(rng: random.Random, kind: int):
 def tangent_point(rng: random.Random):
     """A double solution at (x₀, y₀): p1 = p2 = det J = 0 there (p, then b and q, solved)."""
     x0, y0, r, a = _rat(rng, -3, 3), _rat(rng, -3, 3), _rat(rng, -2, 2), _rat(rng, 0, 3)
+    pt = tangent_parameters(x0, y0, r, a)
+    return None if pt is None else _valid(pt)
+
+
+def tangent_parameters(x0: fmpq, y0: fmpq, r: fmpq, a: fmpq) -> tuple | None:
+    """(a, b, p, q, r) with a double solution of p1 = p2 = 0 at (x₀, y₀), given r and a: p
+    from p1 = 0, then b and q from p2 = 0 and det J = 0 (linear in them); None where that
+    system is singular or x₀ y₀ = 0. Not checked against the parameters' range."""
     if x0 == 0 or y0 == 0:
         return None
     k = r * x0 * y0 - x0 * x0 - y0 * y0
@@ -85,8 +93,7 @@ def tangent_point(rng: random.Random):
     det = m11 * m22 - m12 * m21
     if det == 0:
         return None
-    b, q = (c1 * m22 - m12 * c2) / det, (m11 * c2 - c1 * m21) / det
-    return _valid((a, b, p, q, r))
+    return a, (c1 * m22 - m12 * c2) / det, p, (m11 * c2 - c1 * m21) / det, r
 
 
 def tangent_on_a0_point(rng: random.Random):

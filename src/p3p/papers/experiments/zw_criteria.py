@@ -31,6 +31,7 @@ from p3p.exact.polytext import parse
 from p3p.exact.sequences import card_signs, rsgdl, sign_changes, tarski_query
 from p3p.exact.system import Params
 from p3p.papers.claims import Claim
+from p3p.papers.experiments.gao_criteria import tangent_parameters
 from p3p.papers.zw_printed_criteria import TRUNCATED, Statement, missing_patterns, statements
 
 SOURCE = "Zhou & Wang 2016, Section 5"
@@ -196,23 +197,12 @@ def _quadrant_point(rng, signs=None):
 
 
 def _tangent_point(rng, first_quadrant: bool):
-    """A double solution at (x₀, y₀): p1 = p2 = det J = 0 there (p, then b and q, solved),
-    as p3p.papers.experiments.gao_criteria.tangent_point, with (x₀, y₀) in the first quadrant
-    when asked."""
+    """A double solution at (x₀, y₀) (p3p.papers.experiments.gao_criteria.tangent_parameters),
+    with (x₀, y₀) in the first quadrant when asked."""
     x0, y0, r, a = _rat(rng, -3, 3), _rat(rng, -3, 3), _box(rng, "r"), _box(rng, "a")
     if first_quadrant:
         x0, y0 = abs(x0), abs(y0)
-    if x0 == 0 or y0 == 0:
-        return None
-    k = r * x0 * y0 - x0 * x0 - y0 * y0
-    p = (y0 * y0 + 1 + a * k) / y0
-    p1x, p1y = -2 * a * x0 + a * r * y0, 2 * (1 - a) * y0 - p + a * r * x0
-    m11, m12, c1 = k, -x0, -(x0 * x0 + 1)
-    m21, m22, c2 = p1x * (r * x0 - 2 * y0) - p1y * (r * y0 - 2 * x0), p1y, p1y * 2 * x0
-    det = m11 * m22 - m12 * m21
-    if det == 0:
-        return None
-    return a, (c1 * m22 - m12 * c2) / det, p, (m11 * c2 - c1 * m21) / det, r
+    return tangent_parameters(x0, y0, r, a)
 
 
 _QUADRANTS = ((1, 1), (1, -1), (-1, 1), (-1, -1))
