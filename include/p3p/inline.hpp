@@ -3,8 +3,8 @@
 //
 // The lean path (generic.hpp) is one straight run through pencil.hpp and roots.hpp; GCC's
 // heuristics otherwise call several of those steps out of line, passing the Pencil and
-// Depths structs by value: measured with callgrind on bench/solve_bench.cpp, 1,724
-// instead of ~1,410 instructions per solve.
+// Depths structs by value (a fifth more instructions per solve by callgrind's count of
+// bench/solve_bench.cpp).
 #pragma once
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -15,8 +15,9 @@
 #define P3P_INLINE inline
 #endif
 
-// The careful path runs for ~0.2% of random instances; inlined into solve(), its code
-// (the double-double re-solve) costs the lean path ~20 instructions per solve (measured).
+// The careful path runs for a small share of random instances (docs/benchmarks.md);
+// inlined into solve(), its code (the double-double re-solve) would cost the lean path
+// instructions on every solve.
 #if defined(__GNUC__) || defined(__clang__)
 #define P3P_COLD __attribute__((noinline, cold))
 #elif defined(_MSC_VER)

@@ -12,7 +12,7 @@
 //     p2 = (1-b) x^2 - b y^2 - q x + b r x y + 1 = 0.
 // Also returns coplanarity = p^2 + q^2 + r^2 - pqr - 4, which is -4 times the Gram
 // determinant of the unit bearings: zero iff the camera centre lies in the plane ABC.
-// Erratum: Gao et al. print this term with "-1"; it is "-4" (shared/ERRATA.md).
+// Erratum: Gao et al. print this term with "-1"; it is "-4" (docs/errata.md).
 //
 // Preconditions: bearings non-zero and finite, A != B (checked by the callers at the
 // API boundary, not here, so the function stays branch-free).
