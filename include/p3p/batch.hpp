@@ -128,6 +128,7 @@ inline void solve_group(std::size_t first, const std::array<Vec3<double>, 3>* be
     }
     solutions[i].count = counts[l];
     solutions[i].status = counts[l] > 0 ? Status::ok : Status::no_solution;
+    solutions[i].boundary = {};
     if (tangent) tangent[i].fill(false);
   }
 }
@@ -158,16 +159,19 @@ inline void solve_group(std::size_t first, const std::array<Vec3<float>, 3>* bea
     }
     int n = 0;
     bool dropped = false;
+    solutions[i].boundary = {};
     for (int k = 0; k < counts[l]; ++k) {
       Pose<float> pose;
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<float>(wide[4 * l + k].R.m[r][c]);
         pose.t[r] = static_cast<float>(wide[4 * l + k].t[r]);
       }
-      if (!satisfies_pose_invariant(pose, bearings[i], points[i])) {
+      const PoseFit fit = pose_fit(pose, bearings[i], points[i]);
+      if (fit == PoseFit::fails) {
         dropped = true;
         continue;
       }
+      solutions[i].boundary[n] = fit == PoseFit::boundary;
       cam_from_world[i][n++] = pose;
     }
     solutions[i].count = n;

@@ -607,7 +607,8 @@ int poses_matched_to_boxes(const Verified<T>& found, const NormalizedInstance<T>
 // (infinite_solutions) before any solving.
 template <class T>
 P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                           std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, Status& status) {
+                           std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent,
+                           std::array<bool, 4>* boundary, Status& status) {
   const NormalizedInstance<T> N = normalized_instance(bearings, points);
   if (camera_on_circumcircle(N.bearings, N.points)) {
     status = Status::infinite_solutions;
@@ -617,11 +618,6 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
   std::array<Pose<T>, 4> poses;
   std::array<bool, 4> tan{};
   int m = solve_complete(N.bearings, N.points, poses, &tan);
-  bool passes[4] = {}, all_pass = true;
-  for (int k = 0; k < m; ++k) {
-    passes[k] = satisfies_pose_invariant(pose_of_given(N, poses[k]), bearings, points);
-    all_pass = all_pass && passes[k];
-  }
   // The certificate of the instance (certify.hpp): a complete solver that finds fewer
   // poses than it proves has lost a solution to rounding (a far camera with nearly parallel
   // bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings), and is rerun in
@@ -637,10 +633,25 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     fill_pencil(P, N.bearings, N.points);
     if (pencil_in_range(N.bearings, P)) certified = certify_pencil<true>(P, found).count;
     if (certified < 0) certified = certified_poses_in_double_double(N, wide_boxed, wide_found);
-    int passing = 0;
-    for (int k = 0; k < m; ++k) passing += passes[k];
-    all_pass = all_pass && passing >= certified;
   }
+  // A boundary pose (a depth below depth_tolerance of the largest, invariant.hpp) passes
+  // where the count is proved: it is returned, flagged, never dropped (a camera 1e-12 of
+  // the scene from a world point: tests/cpp/test_boundary.cpp); otherwise its depth's sign
+  // is unproved and it fails, as for a camera exactly on a world point (no physical pose).
+  const bool proved = certified >= 0;
+  bool passes[4] = {}, near_zero[4] = {}, all_pass = true;
+  const auto accepts = [&](PoseFit fit) { return fit == PoseFit::holds || (proved && fit == PoseFit::boundary); };
+  const auto check = [&](int k, const Pose<T>& pose) {
+    const PoseFit fit = pose_fit(pose_of_given(N, pose), bearings, points);
+    passes[k] = accepts(fit);
+    near_zero[k] = fit == PoseFit::boundary;
+  };
+  int passing = 0;
+  for (int k = 0; k < m; ++k) {
+    check(k, poses[k]);
+    passing += passes[k];
+  }
+  all_pass = passing == m && passing >= certified;
   if constexpr (!std::is_same<T, ddouble>::value) {
     if (!all_pass) {
       // A pose the working precision could not make accurate enough (an ill-conditioned
@@ -657,7 +668,7 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
           poses[k].t[r] = convert<T>(wide[k].t[r]);
         }
         tan[k] = wide_tan[k];
-        passes[k] = satisfies_pose_invariant(pose_of_given(N, poses[k]), bearings, points);
+        check(k, poses[k]);
       }
     }
   }
@@ -666,7 +677,8 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     // (a spurious or repeated one; a camera in the plane of the points, found by the
     // fuzzer: tests/fuzz/regressions/more_poses_than_the_certificate): the certificate's
     // verified solutions, refined and checked, are the poses.
-    int passing = 0, passing_tangents = 0;
+    passing = 0;
+    int passing_tangents = 0;
     for (int k = 0; k < m; ++k) passing += passes[k], passing_tangents += passes[k] && tan[k];
     std::array<Pose<T>, 4> boxed;
     const bool from_wide = wide_found >= 0;
@@ -674,12 +686,17 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
     const bool short_of_it = certified > passing, beyond_it = certified >= 0 && certified < passing && passing_tangents == 0;
     if ((short_of_it || beyond_it) &&
         (from_wide ? wide_found : poses_of_boxes(P, found, N.bearings, N.points, boxed)) == certified) {
-      bool all = true;
-      for (int k = 0; k < certified; ++k) all = all && satisfies_pose_invariant(pose_of_given(N, boxed[k]), bearings, points);
+      bool all = true, boxed_near_zero[4] = {};
+      for (int k = 0; k < certified; ++k) {
+        const PoseFit fit = pose_fit(pose_of_given(N, boxed[k]), bearings, points);
+        all = all && accepts(fit);
+        boxed_near_zero[k] = fit == PoseFit::boundary;
+      }
       if (all) {
         for (int k = 0; k < certified; ++k) {
           cam_from_world[k] = pose_of_given(N, boxed[k]);
           if (tangent) (*tangent)[k] = false;
+          if (boundary) (*boundary)[k] = boxed_near_zero[k];
         }
         status = certified > 0 ? Status::ok : Status::no_solution;
         return certified;
@@ -689,6 +706,7 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
       for (int k = 0; k < certified; ++k) {
         cam_from_world[k] = pose_of_given(N, boxed[k]);
         if (tangent) (*tangent)[k] = false;
+        if (boundary) (*boundary)[k] = pose_fit(cam_from_world[k], bearings, points) == PoseFit::boundary;
       }
       status = certified > 0 ? Status::ok : Status::no_solution;
       return certified;
@@ -701,12 +719,15 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
       const Vec3<T> camera_A = pose.cam_from_world(points[0]);
       pose.R = orthonormalized(pose.R);
       pose.t = camera_A - pose.R * points[0];
-      if (!satisfies_pose_invariant(pose, bearings, points)) {
+      const PoseFit fit = pose_fit(pose, bearings, points);
+      if (!accepts(fit)) {
         rejected = true;
         continue;
       }
+      near_zero[k] = fit == PoseFit::boundary;
     }
     if (tangent) (*tangent)[n] = tan[k];
+    if (boundary) (*boundary)[n] = near_zero[k];
     tangents += tan[k];
     cam_from_world[n++] = pose;
   }
@@ -769,7 +790,8 @@ P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::a
 // was dropped by the invariant.
 template <class T>
 int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
-                      std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent, Status& status) {
+                      std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent,
+                      std::array<bool, 4>* boundary, Status& status) {
   if constexpr (std::is_same<T, float>::value) {
     // float input is solved in double (the lean path's certificates need more than float's
     // 24 bits, and the complete solver is more accurate there) and the poses, exact to
@@ -781,8 +803,8 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
       X[i] = {points_in_world[i].x, points_in_world[i].y, points_in_world[i].z};
     }
     std::array<Pose<double>, 4> wide;
-    std::array<bool, 4> wide_tangent{};
-    const int m = solve_with_status(b, X, wide, &wide_tangent, status);
+    std::array<bool, 4> wide_tangent{}, wide_boundary{};
+    const int m = solve_with_status(b, X, wide, &wide_tangent, &wide_boundary, status);
     bool rejected = status == Status::unresolved;
     int n = 0;
     for (int k = 0; k < m; ++k) {
@@ -791,11 +813,13 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
         for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<float>(wide[k].R.m[r][c]);
         pose.t[r] = static_cast<float>(wide[k].t[r]);
       }
-      if (!satisfies_pose_invariant(pose, bearings_in_cam, points_in_world)) {
+      const PoseFit fit = pose_fit(pose, bearings_in_cam, points_in_world);
+      if (fit == PoseFit::fails) {
         rejected = true;
         continue;
       }
       if (tangent) (*tangent)[n] = wide_tangent[k];
+      if (boundary) (*boundary)[n] = wide_boundary[k] || fit == PoseFit::boundary;
       cam_from_world[n++] = pose;
     }
     if (rejected) status = Status::unresolved;
@@ -818,7 +842,7 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     }
     status = input_status(bearings_in_cam, points_in_world);
     if (status != Status::ok) return 0;
-    return solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, status);
+    return solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, boundary, status);
   }
 }
 
@@ -832,13 +856,16 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
 struct Solutions {
   int count = 0;
   Status status = Status::no_solution;
+  // boundary[k]: pose k has a depth below depth_tolerance of the largest (invariant.hpp's
+  // PoseFit::boundary), the camera within ~1e-12 of a world point; returned, not dropped.
+  std::array<bool, 4> boundary{};
 };
 
 template <class T>
 inline Solutions solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                                   std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Solutions out;
-  out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, out.status);
+  out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, &out.boundary, out.status);
   return out;
 }
 
@@ -846,7 +873,7 @@ template <class T>
 inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Status status;
-  return detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, status);
+  return detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, nullptr, status);
 }
 
 }  // namespace p3p

@@ -12,8 +12,10 @@
 // there too), or, should one fail, is certified here when solve_checked returns that many
 // poses. On a critical one the poses are solve_checked's, and each pose is flagged
 // `boundary` (a depth within its proved error bound of 0) or `near_double` (no unique
-// solution could be proved near it: another is within its error). Preconditions: none
-// (invalid input gets its Status, as from solve_checked).
+// solution could be proved near it: another is within its error). On either, a pose with a
+// depth below depth_tolerance of the largest (solve_checked's boundary, invariant.hpp) is
+// returned and flagged `boundary`; on a certified instance it is one of the proved poses,
+// never dropped. Preconditions: none (invalid input gets its Status, as from solve_checked).
 #pragma once
 
 #include <array>
@@ -26,7 +28,8 @@
 namespace p3p {
 
 // Per pose of solve_certified: whether its error bound reaches a depth of 0 or another
-// solution. Both false on a certified instance.
+// solution (near_double false on a certified instance), or a depth is below
+// depth_tolerance of the largest (boundary: then also on a certified instance).
 struct PoseFlags {
   bool boundary = false;
   bool near_double = false;
@@ -96,6 +99,7 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
   const Solutions s = solve_checked(bearings, points, cam_from_world, tangent);
   out.count = s.count;
   out.status = s.status;
+  for (int k = 0; flags && k < s.count; ++k) (*flags)[k].boundary = s.boundary[k];
   if (!out.certificate.certified() && s.status != Status::unresolved) {
     // certify()'s double-double retry; its count stands with these poses only if it is
     // their number (a certificate never disagrees with the poses it comes with).
@@ -106,7 +110,10 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
     // The pencil is the rescaled instance's when the input was rescaled: depths scale with
     // the points, by 2^-exponent.
     const T point_scale = rescaled ? std::ldexp(T(1), -normalized_instance(bearings, points).exponent) : T(1);
-    for (int k = 0; k < out.count; ++k) (*flags)[k] = flags_of_pose(P, cam_from_world[k], points, point_scale);
+    for (int k = 0; k < out.count; ++k) {
+      (*flags)[k] = flags_of_pose(P, cam_from_world[k], points, point_scale);
+      (*flags)[k].boundary = (*flags)[k].boundary || s.boundary[k];
+    }
   }
   return out;
 }
@@ -143,6 +150,7 @@ inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings
         for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - wide[j].t[r]);
         if (dist < best) best = dist, (*flags)[k] = wide_flags[j];
       }
+      (*flags)[k].boundary = (*flags)[k].boundary || s.boundary[k];
     }
     return out;
   } else {

@@ -293,7 +293,7 @@ nb::list solve_one(Mat33 bearings, Mat33 points) {
   const auto solved = p3p::solve_checked(b, X, poses, &tangent);
   check_instance_status(solved.status, b, X);
   nb::list out;
-  for (int k = 0; k < solved.count; ++k) out.append(pose_object(poses[k], tangent[k], false, false));
+  for (int k = 0; k < solved.count; ++k) out.append(pose_object(poses[k], tangent[k], solved.boundary[k], false));
   return out;
 }
 

@@ -70,6 +70,12 @@ void check(const std::array<p3p::Vec3<T>, 3>& b, const std::array<p3p::Vec3<T>, 
     fail("solve_certified disagrees with certify", cs.count);
   for (int k = 0; k < solved.count; ++k) {
     const auto& R = poses[k].R.m;
+    // A boundary pose (a camera point below 1e-12 of the largest, returned where the count
+    // is proved) shows no sign for that depth: only its direction is checked.
+    LD deepest = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int r = 0; r < 3; ++r)
+        deepest = std::fmax(deepest, std::fabs(LD(R[r][0]) * X[i].x + LD(R[r][1]) * X[i].y + LD(R[r][2]) * X[i].z + LD(poses[k].t[r])));
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(LD(poses[k].t[i]))) fail("t not finite", k);
       for (int j = 0; j < 3; ++j) {
@@ -86,14 +92,16 @@ void check(const std::array<p3p::Vec3<T>, 3>& b, const std::array<p3p::Vec3<T>, 
       LD c[3];
       for (int r = 0; r < 3; ++r) c[r] = LD(R[r][0]) * X[i].x + LD(R[r][1]) * X[i].y + LD(R[r][2]) * X[i].z + LD(poses[k].t[r]);
       if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]))) fail("camera point not finite", k);
+      const LD size = std::fmax(std::fabs(c[0]), std::fmax(std::fabs(c[1]), std::fabs(c[2])));
+      const bool near_zero = solved.boundary[k] && size <= 2e-12L * deepest;
+      if (near_zero && size == 0) continue;
       if (c[0] == 0 && c[1] == 0 && c[2] == 0) fail("a point on the camera centre", k);
       const V uc = unit(c[0], c[1], c[2]), ub = unit(b[i].x, b[i].y, b[i].z);
       const LD along = uc.x * ub.x + uc.y * ub.y + uc.z * ub.z;
       const LD cx = uc.y * ub.z - uc.z * ub.y, cy = uc.z * ub.x - uc.x * ub.z, cz = uc.x * ub.y - uc.y * ub.x;
-      if (!(along > 0)) fail("a depth not positive", k);
+      if (!(along > 0) && !near_zero) fail("a depth not positive", k);
       // As in the invariant's contract: beyond a fixed bound, a direction is only as fine as
       // the rounding of R X + t in T relative to |c| (coordinates far larger than depths).
-      const LD size = std::fmax(std::fabs(c[0]), std::fmax(std::fabs(c[1]), std::fabs(c[2])));
       const LD xsize = std::fmax(std::fabs(LD(X[i].x)), std::fmax(std::fabs(LD(X[i].y)), std::fabs(LD(X[i].z))));
       const LD tsize = std::fmax(std::fabs(LD(poses[k].t.x)), std::fmax(std::fabs(LD(poses[k].t.y)), std::fabs(LD(poses[k].t.z))));
       const LD representable =
