@@ -79,16 +79,8 @@ P3P_LANE_INLINE V3 sel(M m, const V3& a, const V3& b) { return {sel(m, a.x, b.x)
 // a^(-1/3). Lanes outside its range give values that the caller replaces.
 P3P_LANE_INLINE D inverse_cube_root(D a) {
   D r;
-  for (int l = 0; l < W; ++l) {
-    double al = a[l];
-    std::uint64_t bits;
-    std::memcpy(&bits, &al, sizeof bits);
-    bits = 0x553EF10000000000ull - bits / 3;
-    double rl;
-    std::memcpy(&rl, &bits, sizeof rl);
-    r[l] = rl;
-  }
-  for (int k = 0; k < 4; ++k) r = r * (4.0 / 3.0) - (r * (1.0 / 3.0)) * ((a * r) * (r * r));
+  for (int l = 0; l < W; ++l) r[l] = inverse_cube_root_guess(a[l]);
+  refine_inverse_cube_root(a, r);
   return r;
 }
 
@@ -112,7 +104,7 @@ P3P_LANE_INLINE V3 squared_distances(const Lanes& P, const V3& L) {
 // only matter. Returns the lanes refused (among the active ones); writes each active
 // lane's pose into R[k], t[k].
 P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[2], D rotation_residual, D R[2][9], V3 t[2]) {
-  constexpr double eps = 2.220446049250313e-16;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   V3 u[2], r[2];
   D size[2], err[2];
   M stepping[2], refuse = M{};
@@ -150,9 +142,9 @@ P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[
     }
   }
   for (int k = 0; k < 2; ++k) {
-    refuse |= active[k] & ~(err[k] <= 1e4 * eps * size[k]);  // solves_distance_equations
+    refuse |= active[k] & ~(err[k] <= distance_residual_eps * eps * size[k]);  // solves_distance_equations
     const D u_min = vmin(u[k].x, vmin(u[k].y, u[k].z)), u_max = vmax(u[k].x, vmax(u[k].y, u[k].z));
-    refuse |= active[k] & ~(u_min > 1e-3 * u_max);
+    refuse |= active[k] & ~(u_min > lean::depth_near_zero * u_max);
     refuse |= active[k] & ~(err[k] + (4.0 * eps) * size[k] <= rotation_residual);
     // pose_from_depths
     const V3 c0 = (P.unit * u[k].x) * P.x[0];
@@ -181,9 +173,9 @@ P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[
 
 // `bearings` and `points`: W instances of 9 doubles each (rows A, B, C).
 inline void solve_lanes(const double* bearings, const double* points, Pose<double>* out, int* counts) {
-  constexpr double eps = 2.220446049250313e-16;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   constexpr double huge = 1.7976931348623157e308;
-  constexpr double safe_min = 2.2250738585072014e-308 / eps;
+  constexpr double safe_min = std::numeric_limits<double>::min() / eps;
   V3 b[3], X[3];
   for (int i = 0; i < 3; ++i) {
     for (int l = 0; l < W; ++l) {
@@ -216,7 +208,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   P.world_inverse[2] = inn * normal;
   P.X0 = X[0];
 
-  const double collinear_sin2 = 1e4 * eps;
+  const double collinear_sin2 = lean::collinear_sin2_eps * eps;
   refuse |= ~((P.normal_sq > collinear_sin2 * a12 * a13) & (P.normal_sq >= safe_min) & (P.scale <= huge));
   // pencil_cubic
   const D c0 = p0 * p3 * p4 - p1 * p1 * p4 - p2 * p2 * p3;
@@ -225,8 +217,8 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D c3 = q0 * (q3 * q4 - q5 * q5) - q2 * q2 * q3;
   const M in_g = vabs(c3) >= vabs(c0);
   const D lead = sel(in_g, c3, c0);
-  const double c_error = 512 * eps;
-  refuse |= ~(vabs(lead) > 1e4 * c_error);
+  const double c_error = lean::cubic_error_eps * eps;
+  refuse |= ~(vabs(lead) > lean::lead_margin * c_error);
   const D il = 1.0 / lead;
   const D coef_error = c_error * vabs(il);
   // separated_root_monic_cubic(A, B, C, coef_error, 1e3 eps)
@@ -239,7 +231,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D r_size = vabs(a3) * q_size + vabs(C) / 2.0;
   const D size = q_size * q_size * q_size + r_size * r_size;
   const D moved = coef_error * (2.0 * vabs(Rc) * vabs(a3 * a3 - B / 6.0) + 2.0 * Q * Q * vabs(a3) + vabs(a3 * Rc) + Q * Q + vabs(Rc));
-  const D noise = (1e3 * eps) * size + 64.0 * moved;
+  const D noise = (lean::discriminant_rounding_eps * eps) * size + 64.0 * moved;
   refuse |= ~(vabs(Dc) > noise);
   // Each branch (one real root: Cardano; three: a fit and a Halley step) only where some lane
   // still needs it (vector divisions and square roots are dear).
@@ -284,12 +276,12 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const M use_d1 = vabs(g2) >= vabs(g1);
   const D A00 = m11 * m22 - m12 * m12, A11 = m00 * m22 - m02 * m02, A22 = m00 * m11 - m01 * m01, A01 = m02 * m12 - m01 * m22,
           A02 = m01 * m12 - m02 * m11, A12 = m01 * m02 - m00 * m12;
-  refuse |= ~(vabs(m00 * A00 + m01 * A01 + m02 * A02) <= 100.0 * c_error * scale2 * scale);
+  refuse |= ~(vabs(m00 * A00 + m01 * A01 + m02 * A02) <= lean::member_det_margin * c_error * scale2 * scale);
   const M ax1 = A11 < A00;
   const M ax2 = A22 < sel(ax1, A11, A00);
   const M is2 = ax2, is1 = ax1 & ~ax2, is0 = ~ax1 & ~ax2;
   const D diag = sel(is2, A22, sel(is1, A11, A00));
-  refuse |= ~(diag < -(1e8 * eps) * scale2);
+  refuse |= ~(diag < -(lean::separate_lines_eps * eps) * scale2);
   // split_line_pair
   const V3 w = {sel(is0, A00, sel(is1, A01, A02)), sel(is0, A01, sel(is1, A11, A12)), sel(is0, A02, sel(is1, A12, A22))};
   const D mjj = sel(is0, m11, m00), mkk = sel(is2, m11, m22), mjk = sel(is0, m12, sel(is1, m02, m01));
@@ -305,17 +297,18 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const V3 kw2 = {q0 * w.x + q2 * w.z, q3 * w.y + q5 * w.z, q2 * w.x + q5 * w.y + q4 * w.z};   // D2_times
   const V3 kw = sel(use_d1, kw1, kw2);
   const D qa = dot(kw, w);
-  refuse |= ~(vabs(qa) > 1e-8 * dot(w, w));
+  refuse |= ~(vabs(qa) > lean::vertex_off_conic * dot(w, w));
   // diagonal_j, off_diagonal_jk, diagonal_k of D1 (a12 = 0) and D2 (a01 = 0) at the axis.
   const D kjj = sel(use_d1, sel(is0, p3, p0), sel(is0, q3, q0));
   const D kjk = sel(use_d1, sel(is0, splat(0.0), sel(is1, p2, p1)), sel(is0, q5, sel(is1, q2, splat(0.0))));
   const D kkk = sel(use_d1, sel(is2, p3, p4), sel(is2, q3, q4));
   const D kwj = sel(is0, kw.y, kw.x), kwk = sel(is2, kw.y, kw.z);
-  // residual_for_rotation with rotation_tolerance<double>() = 1e-9
+  // residual_for_rotation (pencil.hpp) with rotation_tolerance<double>()
   const D flatness = P.normal_sq / (P.scale * P.scale);
-  const D rotation_residual = flatness * (1e-9 / 24.0) - (64.0 / 12.0) * eps;
+  const D rotation_residual = flatness * (rotation_tolerance<double>() / (2 * rotation_deviation_per_residual)) -
+                              (rotation_rounding_eps / rotation_deviation_per_residual) * eps;
   P.unit = vsqrt(P.scale);
-  refuse |= ~(max_abs3(X[0]) <= 1e8 * P.unit);
+  refuse |= ~(max_abs3(X[0]) <= lean::far_coordinates * P.unit);
 
   D R[4][9];
   V3 t[4];
@@ -325,7 +318,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
     const D qb = kwj * pj[which] + kwk * pk[which];
     const D qc = (kjj * pj[which] + 2.0 * kjk * pk[which]) * pj[which] + kkk * pk[which] * pk[which];
     const D disc = qb * qb - qa * qc;
-    refuse |= line_active & ~(vabs(disc) > (1e10 * eps) * (qb * qb + vabs(qa * qc)));
+    refuse |= line_active & ~(vabs(disc) > (lean::line_discriminant_margin_eps * eps) * (qb * qb + vabs(qa * qc)));
     const M complex_pair = disc < 0.0;
     const M real_line = line_active & ~refuse & ~complex_pair;
     const D sd = vsqrt(disc);
@@ -338,7 +331,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
       L[k] = ab[k][0] * w + ab[k][1] * Pl[which];
       const D a0 = vabs(L[k].x), a1 = vabs(L[k].y), a2 = vabs(L[k].z);
       const M candidate = real_line & ~refuse;
-      refuse |= candidate & ~(vmin(a0, vmin(a1, a2)) > 1e-3 * vmax(a0, vmax(a1, a2)));
+      refuse |= candidate & ~(vmin(a0, vmin(a1, a2)) > lean::depth_near_zero * vmax(a0, vmax(a1, a2)));
       physical[c] = candidate & ~refuse & (L[k].x * L[k].y > 0.0) & (L[k].x * L[k].z > 0.0);
     }
     // (A refusal of the second candidate's depth check refuses the lane outright, so the

@@ -91,6 +91,14 @@ enum class Critical : std::uint8_t {
 };
 constexpr int critical_count = 7;
 
+// The enumerator's name as spelled above (the Python enum is built from these).
+inline const char* name(Critical c) {
+  static const char* const names[critical_count] = {"none",           "near_double", "depth_near_zero", "near_infinity",
+                                                    "near_circumcircle", "unverified", "invalid_input"};
+  const int k = static_cast<int>(c);
+  return k < critical_count ? names[k] : "unknown";
+}
+
 inline const char* describe(Critical c) {
   switch (c) {
     case Critical::none: return "certified";

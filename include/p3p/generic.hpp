@@ -77,15 +77,81 @@
 namespace p3p {
 namespace detail {
 
+// The lean path's thresholds, each with its reason, defined once: solve_generic_body below
+// and the SIMD lanes (batch_lanes.hpp) read them (values in units of eps where named _eps).
+namespace lean {
+
+// Error bound of the c_k. Every entry of D1, D2 lies in [-1, 1] (distances are scaled
+// to at most 1 and |b_ij| <= 1) and is off by at most ~8 eps absolute (the rounding of
+// the squared distances, their scaling and one subtraction); a c_k is a sum of products
+// of three entries with coefficients summing to at most 9, so |error c_k| is below
+// 9 (3 * 8 + 2) eps + 9 eps ~ 250 eps: c_error = 512 eps. The larger of |det D1|, |det D2|
+// must stand clear of it: both (nearly) zero is the pencil with a (nearly) shared line,
+// where the cubic is rounding noise.
+constexpr double cubic_error_eps = 512;
+
+// The monic cubic's coefficients are c_k / lead: with |lead| > 1e4 c_error their
+// relative error stays below 1e-4, so coef_error below is a first-order bound.
+constexpr double lead_margin = 1e4;
+
+// The discriminant's own rounding: a few products of terms of size `size`, ~1e3 eps.
+constexpr double discriminant_rounding_eps = 1e3;
+
+// det M = 0 to working precision certifies the root (M is evaluated from the conics'
+// entries directly, so this does not trust the cubic): M's entries carry at most twice
+// the D's error, so det M's error is below ~4 c_error; 100 c_error is that with a margin
+// wide enough for the root's own error.
+constexpr double member_det_margin = 100;
+
+// A separate real pair: -adj(M)_ii = |w_i|^2 / 4 is the squared sine of the lines' angle
+// (times O(1) norms); below 1e8 eps (angle < ~1.5e-4) the two lines, and the points on
+// them, are decided by rounding, and the complete solver's careful split takes over.
+constexpr double separate_lines_eps = 1e8;
+
+// Points of the line w + P with K: qa al^2 + 2 qb al be + qc be^2 = 0 for L = al w + be P,
+// with qb = (K w).P and qc = K(P) over P's two non-zero coordinates j, k. qa = K(w) is
+// shared; it is not small, or the vertex would be a (double) intersection point: |K(w)|
+// above 1e-8 |w|^2 keeps the vertex at least ~1e-8 (relative) off the conic, where the
+// line quadratics below are still far from degenerate.
+constexpr double vertex_off_conic = 1e-8;
+
+// The line quadratic's discriminant has rounding ~4 eps (qb^2 + |qa qc|) from its own
+// products, plus the member's error amplified by the pair's conditioning (up to ~1e4
+// from separate_lines): 1e10 eps relative (~2e-6) keeps its sign certain with a wide
+// margin; nearer pairs (the danger cylinder) go to the complete solver's pair fit.
+constexpr double line_discriminant_margin_eps = 1e10;
+
+// A depth below 1e-3 of the largest puts the solution near the physical boundary x = 0
+// or y = 0 (the camera near a world point). Its sign, and whether the solution exists at
+// all, rest there on the conditioning of the instance, which the checks above do not
+// bound: a flat scene with the camera within 1e-7 of the points' circumcircle gave a pose
+// with a depth of 5e-9 of the largest that the exact instance does not have (found by the
+// fuzzer: tests/fuzz/regressions/spurious_pose_near_the_circumcircle*). Such a candidate
+// is refined and its signs proved (certified_depth_error), or the instance goes to the
+// complete solver, whose certificate (certify.hpp) decides.
+constexpr double depth_near_zero = 1e-3;
+
+// The invariant wants every depth above the rounding of R X + t, 8 eps (|X_i| + |t|).
+// With |X_i| <= sqrt(3) max|X0| + sqrt(scale) and |t| <= |c0| + sqrt(3) max|X0|, in scaled
+// depths (units of sqrt(scale)) that is below 8 eps (4 max|X0| / sqrt(scale) + 1 + max u).
+// For world coordinates within 1e8 scene sizes, a depth of at least 1e-3 of the largest
+// stands far above it (smaller depths are refused); beyond 1e8, every
+// instance goes to the complete solver, which checks the whole invariant.
+constexpr double far_coordinates = 1e8;
+
+// The world matrix's inverse grows like 1 / sin(angle at A), and R inherits the depths'
+// error (<= 1e4 eps, solves_distance_equations) times that. With sin^2 > 1e4 eps (angle
+// > ~1.5e-6 rad) the factor stays below ~7e5 and R's error below ~1.5e-6; flatter
+// triangles go to the complete solver, whose poses are more accurate there.
+constexpr double collinear_sin2_eps = 1e4;
+
+}  // namespace lean
+
 // Whether the world triangle is far enough from collinear for the pose from depths
-// (pencil.hpp's pose_from_depths) to be accurate: the world matrix's inverse grows like
-// 1 / sin(angle at A), and R inherits the depths' error (<= 1e4 eps,
-// solves_distance_equations) times that. With sin^2 > 1e4 eps (angle > ~1.5e-6 rad) the
-// factor stays below ~7e5 and R's error below ~1.5e-6; flatter triangles go to the
-// complete solver, whose poses are more accurate there.
+// (pencil.hpp's pose_from_depths) to be accurate (lean::collinear_sin2_eps).
 template <class T>
 P3P_INLINE bool far_from_collinear(const Pencil<T>& P) {
-  constexpr T collinear_sin2 = T(1e4) * std::numeric_limits<T>::epsilon();
+  constexpr T collinear_sin2 = T(lean::collinear_sin2_eps) * std::numeric_limits<T>::epsilon();
   return P.normal_sq > collinear_sin2 * P.a12 * P.a13;
 }
 
@@ -114,25 +180,15 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   const T coefficients[4] = {c.c0, c.c1, c.c2, c.c3};
   const int o = in_g ? 0 : 3, a_index = in_g ? 2 : 1;
   const T lead = coefficients[3 - o];
-  // Error bound of the c_k. Every entry of D1, D2 lies in [-1, 1] (distances are scaled
-  // to at most 1 and |b_ij| <= 1) and is off by at most ~8 eps absolute (the rounding of
-  // the squared distances, their scaling and one subtraction); a c_k is a sum of products
-  // of three entries with coefficients summing to at most 9, so |error c_k| is below
-  // 9 (3 * 8 + 2) eps + 9 eps ~ 250 eps: c_error = 512 eps. The larger of |det D1|, |det D2|
-  // must stand clear of it: both (nearly) zero is the pencil with a (nearly) shared line,
-  // where the cubic is rounding noise.
-  const T c_error = T(512) * eps;
-  // The monic cubic's coefficients are c_k / lead: with |lead| > 1e4 c_error their
-  // relative error stays below 1e-4, so coef_error below is a first-order bound.
-  constexpr T lead_margin = T(1e4);
-  if (!(fabs(lead) > lead_margin * c_error)) return -1;
+  // The error bound of the c_k (lean::cubic_error_eps); the larger of |det D1|, |det D2|
+  // must stand clear of it (lean::lead_margin).
+  const T c_error = T(lean::cubic_error_eps) * eps;
+  if (!(fabs(lead) > T(lean::lead_margin) * c_error)) return -1;
   T root;
   const T il = T(1) / lead;
   const T coef_error = c_error * fabs(il);
-  // The discriminant's own rounding: a few products of terms of size `size`, ~1e3 eps.
-  constexpr T discriminant_rounding = T(1e3) * eps;
   const CubicRoots roots = separated_root_monic_cubic(coefficients[a_index] * il, coefficients[3 - a_index] * il,
-                                                      coefficients[o] * il, coef_error, discriminant_rounding, root);
+                                                      coefficients[o] * il, coef_error, T(lean::discriminant_rounding_eps) * eps, root);
   if (roots == CubicRoots::unseparated) return -1;
   // The member M = g1 D1 + g2 D2 (g = g2 / g1), (g1, g2) = (1, root) or (root, 1). The
   // checks below are written for M / s, s = max(1, |root|), the member scaled so that
@@ -147,75 +203,43 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   // On M's lines D1 and D2 restrict to proportional quadratics; K is the larger one.
   const bool use_d1 = fabs(g2) >= fabs(g1);
 
-  // M is a real line pair iff adj M = -w w^T / 4 with w, the vertex, real (pencil.hpp).
-  // det M = 0 to working precision certifies the root (M is evaluated from the conics'
-  // entries directly, so this does not trust the cubic): M's entries carry at most twice
-  // the D's error, so det M's error is below ~4 c_error; 100 c_error is that with a margin
-  // wide enough for the root's own error.
+  // M is a real line pair iff adj M = -w w^T / 4 with w, the vertex, real (pencil.hpp);
+  // det M = 0 to working precision certifies the root (lean::member_det_margin).
   const Sym3<T> A = M.adj();
-  constexpr T member_det_margin = T(100);
-  if (!(fabs(M.det_with(A)) <= member_det_margin * c_error * scale2 * scale)) return -1;  // not degenerate
+  if (!(fabs(M.det_with(A)) <= T(lean::member_det_margin) * c_error * scale2 * scale)) return -1;  // not degenerate
   const int axis = most_negative_diagonal(A);
-  // A separate real pair: -adj(M)_ii = |w_i|^2 / 4 is the squared sine of the lines' angle
-  // (times O(1) norms); below 1e8 eps (angle < ~1.5e-4) the two lines, and the points on
-  // them, are decided by rounding, and the complete solver's careful split takes over.
-  constexpr T separate_lines = T(1e8) * eps;
-  if (!(A.diagonal(axis) < -separate_lines * scale2)) return -1;
+  // A separate real pair (lean::separate_lines_eps).
+  if (!(A.diagonal(axis) < -(T(lean::separate_lines_eps) * eps) * scale2)) return -1;
   const LinePair<T> lines = split_line_pair(M, A, axis);
   const Vec3<T>& w = lines.vertex;
 
-  // Points of the line w + P with K: qa al^2 + 2 qb al be + qc be^2 = 0 for L = al w + be P,
-  // with qb = (K w).P and qc = K(P) over P's two non-zero coordinates j, k. qa = K(w) is
-  // shared; it is not small, or the vertex would be a (double) intersection point: |K(w)|
-  // above 1e-8 |w|^2 keeps the vertex at least ~1e-8 (relative) off the conic, where the
-  // line quadratics below are still far from degenerate.
-  constexpr T vertex_off_conic = T(1e-8);
   const Vec3<T> kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
   const T qa = dot(kw, w);
-  if (!(fabs(qa) > vertex_off_conic * dot(w, w))) return -1;
+  // Points of the line w + P with K: qa al^2 + 2 qb al be + qc be^2 = 0 for L = al w + be P,
+  // qa = K(w) shared and clear of 0 (lean::vertex_off_conic).
+  if (!(fabs(qa) > T(lean::vertex_off_conic) * dot(w, w))) return -1;
   // K's entries as values (a reference to D1 or D2 would keep the pencil in memory).
   const T kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
   const T kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
   const T kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
   const T kwj = axis == 0 ? kw.y : kw.x, kwk = axis == 2 ? kw.y : kw.z;
-  // The line quadratic's discriminant has rounding ~4 eps (qb^2 + |qa qc|) from its own
-  // products, plus the member's error amplified by the pair's conditioning (up to ~1e4
-  // from separate_lines): 1e10 eps relative (~2e-6) keeps its sign certain with a wide
-  // margin; nearer pairs (the danger cylinder) go to the complete solver's pair fit.
-  constexpr T line_discriminant_margin = T(1e10) * eps;
-  // A depth below 1e-3 of the largest puts the solution near the physical boundary x = 0
-  // or y = 0 (the camera near a world point). Its sign, and whether the solution exists at
-  // all, rest there on the conditioning of the instance, which the checks above do not
-  // bound: a flat scene with the camera within 1e-7 of the points' circumcircle gave a pose
-  // with a depth of 5e-9 of the largest that the exact instance does not have (found by the
-  // fuzzer: tests/fuzz/regressions/spurious_pose_near_the_circumcircle*). Such a candidate
-  // is refined and its signs proved (certified_depth_error), or the instance goes to the
-  // complete solver, whose certificate (certify.hpp) decides.
-  constexpr T depth_near_zero = T(1e-3);
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
-  // The invariant wants every depth above the rounding of R X + t, 8 eps (|X_i| + |t|).
-  // With |X_i| <= sqrt(3) max|X0| + sqrt(scale) and |t| <= |c0| + sqrt(3) max|X0|, in scaled
-  // depths (units of sqrt(scale)) that is below 8 eps (4 max|X0| / sqrt(scale) + 1 + max u).
-  // For world coordinates within 1e8 scene sizes, a depth of at least 1e-3 of the largest
-  // stands far above it (smaller depths are refused); beyond 1e8, every
-  // instance goes to the complete solver, which checks the whole invariant.
-  constexpr T far_coordinates = T(1e8);
   const T unit = sqrt(P.scale);
-  if (!(max_abs3(points[0]) <= far_coordinates * unit)) return -1;
+  if (!(max_abs3(points[0]) <= T(lean::far_coordinates) * unit)) return -1;  // (the depths' rounding)
   int n = 0;
   for (int which = 0; which < 2; ++which) {
     const Vec3<T>& Pl = lines.point[which];
     const T pj = lines.pj[which], pk = lines.pk[which];
     const T qb = kwj * pj + kwk * pk, qc = (kjj * pj + T(2) * kjk * pk) * pj + kkk * pk * pk;
     const T disc = qb * qb - qa * qc;
-    if (!(fabs(disc) > line_discriminant_margin * (qb * qb + fabs(qa * qc)))) return -1;  // a near pair
+    if (!(fabs(disc) > (T(lean::line_discriminant_margin_eps) * eps) * (qb * qb + fabs(qa * qc)))) return -1;  // a near pair
     if (disc < T(0)) continue;  // the line through a conjugate pair
     const T q = qb >= T(0) ? -(qb + sqrt(disc)) : sqrt(disc) - qb;
     const T ab[2][2] = {{q, qa}, {qc, q}};
     for (const auto& r : ab) {
       const Vec3<T> L = r[0] * w + r[1] * Pl;
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
-      const T large = std::max(a0, std::max(a1, a2)), near_zero = depth_near_zero * large;
+      const T large = std::max(a0, std::max(a1, a2)), near_zero = T(lean::depth_near_zero) * large;
       T reference = L.x;  // a depth clear of 0, whose sign the scaled depths get
       if (!(std::min(a0, std::min(a1, a2)) > near_zero)) {
         const T top = a0 == large ? L.x : (a1 == large ? L.y : L.z);
@@ -233,7 +257,7 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
       if (!solves_distance_equations(d)) return -1;
       // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
-      const bool near_boundary = !(u_min > depth_near_zero * u_max);
+      const bool near_boundary = !(u_min > T(lean::depth_near_zero) * u_max);
       if (near_boundary) {
         // A depth near zero (the camera near a world point, where the instance's conditioning
         // decides signs): the exact solution's signs are those of d.u where d.u is proved

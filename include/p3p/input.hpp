@@ -45,6 +45,23 @@ enum class Status : std::uint8_t {
 
 constexpr int status_count = 11;
 
+// The enumerator's name as spelled above (the Python enum is built from these).
+inline const char* name(Status s) {
+  static const char* const names[status_count] = {"ok",
+                                                  "no_solution",
+                                                  "non_finite_bearing",
+                                                  "zero_bearing",
+                                                  "non_finite_point",
+                                                  "coincident_points",
+                                                  "collinear_points",
+                                                  "parallel_bearings",
+                                                  "not_representable",
+                                                  "unresolved",
+                                                  "infinite_solutions"};
+  const int k = static_cast<int>(s);
+  return k < status_count ? names[k] : "unknown";
+}
+
 inline const char* describe(Status s) {
   switch (s) {
     case Status::ok: return "ok";

@@ -332,9 +332,10 @@ P3P_INLINE T certified_depth_error(const Pencil<T>& P, const Depths<T>& d) {
 // within d ~ sqrt(|r|) of the true ones, so |r| <= 1e4 eps keeps them within
 // sqrt(1e4 eps) ~ 1.5e-6 relative (a double root's own sensitivity). Safe as measured: no
 // spurious pose on any family of tests/test_solver.py and bench/solve_bench.py.
+constexpr double distance_residual_eps = 1e4;
 template <class T>
 P3P_INLINE bool solves_distance_equations(const Depths<T>& d) {
-  return d.err <= T(1e4) * std::numeric_limits<T>::epsilon() * d.size;
+  return d.err <= T(distance_residual_eps) * std::numeric_limits<T>::epsilon() * d.size;
 }
 
 // The pose from scaled depths u and the world point X0 (of row A): the camera points c_i = sqrt(scale) u_i x_i form a
@@ -377,11 +378,16 @@ P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec
 // D12 = (r1 + r2 - r3) / 2), D13 = D23 = 0, and D33 = |y3|^2 - |n|^2 <= 5 max|r| to first
 // order (|e|^2 <= 1): |D|_F <= 6 max|r|. And sigma_min(E)^2 >= |n|^2 / 2 (the Gram
 // determinant of e01, e02 is |n|^2, its trace at most 2). So the deviation is at most
-// 12 max|r| / |n|^2, plus R's own rounding, below 64 eps / |n|^2.
+// 12 max|r| / |n|^2 (rotation_deviation_per_residual), plus R's own rounding, below
+// 64 eps / |n|^2 (rotation_rounding_eps); the third column doubles the deviation.
+constexpr double rotation_deviation_per_residual = 12;
+constexpr double rotation_rounding_eps = 64;
 template <class T>
 P3P_INLINE T residual_for_rotation(const Pencil<T>& P, T tolerance) {
   const T flatness = P.normal_sq / (P.scale * P.scale);  // |n|^2 in units of sqrt(scale)
-  return flatness * (tolerance / T(24)) - (T(64) / T(12)) * std::numeric_limits<T>::epsilon();
+  const T per_residual = T(rotation_deviation_per_residual);
+  return flatness * (tolerance / (T(2) * per_residual)) -
+         (T(rotation_rounding_eps) / per_residual) * std::numeric_limits<T>::epsilon();
 }
 
 }  // namespace detail

@@ -83,6 +83,16 @@ template <class T> P3P_INLINE constexpr Mat3<T> from_columns(const Vec3<T>& u, c
   return A;
 }
 
+// R with its first two columns made orthonormal (Gram-Schmidt) and the third their cross
+// product: the nearest rotation to first order (the one Gram-Schmidt of the core: the
+// careful path's repair of a thin triangle's rounding, RANSAC's refinement steps).
+template <class T>
+Mat3<T> orthonormalized(const Mat3<T>& R) {
+  const Vec3<T> c0 = normalized(R.col(0));
+  const Vec3<T> c1 = normalized(R.col(1) - dot(c0, R.col(1)) * c0);
+  return from_columns(c0, c1, cross(c0, c1));
+}
+
 // cam_from_world: a point X in the world frame maps to R * X + t in the camera frame.
 template <class T>
 struct Pose {

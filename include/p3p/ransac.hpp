@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "p3p/pose.hpp"
+#include "p3p/random.hpp"
 #include "p3p/solve.hpp"
 
 namespace p3p {
@@ -130,19 +131,6 @@ struct BearingPoints {
 
 namespace detail {
 
-// SplitMix64 (Steele, Lea & Flood 2014): a small, fast, seedable generator; the sample
-// sequence depends on the seed alone.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  int below(int n) { return int(next() % std::uint64_t(n)); }  // bias < n / 2^64
-};
-
 // exp([w]x) by Rodrigues' formula (a rotation for any w).
 inline Mat3<double> rotation_exp(const Vec3<double>& w) {
   const double th2 = dot(w, w), th = std::sqrt(th2);
@@ -157,16 +145,6 @@ inline Mat3<double> rotation_exp(const Vec3<double>& w) {
       R.m[i][j] += s * K[i][j] + c * kk;
     }
   return R;
-}
-
-// The rotation nearest R to first order (Gram–Schmidt on the first two columns).
-inline Mat3<double> reorthonormalized(const Mat3<double>& R) {
-  const Vec3<double> c0 = normalized(R.col(0));
-  const Vec3<double> c1 = normalized(R.col(1) - dot(c0, R.col(1)) * c0);
-  const Vec3<double> c2 = cross(c0, c1);
-  Mat3<double> Q;
-  for (int i = 0; i < 3; ++i) Q.m[i][0] = c0[i], Q.m[i][1] = c1[i], Q.m[i][2] = c2[i];
-  return Q;
 }
 
 // Solve the symmetric positive definite 6x6 system A x = b (Cholesky); false if A is not
@@ -297,7 +275,7 @@ Pose<double> refined_pose(const Obs& obs, const Vec3<double>* X, const int* idx,
     }
     if (!improved) break;
   }
-  pose.R = detail::reorthonormalized(pose.R);
+  pose.R = orthonormalized(pose.R);
   return pose;
 }
 
@@ -372,7 +350,7 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
   const double tau2 = obs.squared_threshold(options.threshold);
   std::vector<int> all(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) all[i] = i;
-  detail::SplitMix64 rng{options.seed};
+  SplitMix64 rng{options.seed};
   Pose<double> best;
   detail::Scored best_score;
   std::vector<int> inl;

@@ -27,13 +27,28 @@ struct CubeRootPair {
   double root, inverse;
 };
 constexpr double cube_root_range = 1e290;
-P3P_INLINE CubeRootPair cube_root_pair(double a) {
+
+// The bit-level first guess of a^(-1/3) for a > 0 (within 3.5%).
+P3P_INLINE double inverse_cube_root_guess(double a) {
   std::uint64_t bits;
   std::memcpy(&bits, &a, sizeof bits);
   bits = 0x553EF10000000000ull - bits / 3;
   double r;
   std::memcpy(&r, &bits, sizeof r);
+  return r;
+}
+
+// The four Newton steps from that guess r, in place, for double or a SIMD lane type D
+// (batch_lanes.hpp, which makes the guess lane by lane: a 64-bit division by 3 has no
+// vector form; by reference, so that no vector is passed by value outside its target).
+template <class D>
+P3P_INLINE void refine_inverse_cube_root(const D& a, D& r) {
   for (int k = 0; k < 4; ++k) r = r * (4.0 / 3.0) - (r * (1.0 / 3.0)) * ((a * r) * (r * r));
+}
+
+P3P_INLINE CubeRootPair cube_root_pair(double a) {
+  double r = inverse_cube_root_guess(a);
+  refine_inverse_cube_root(a, r);
   return {a * r * r, r};
 }
 

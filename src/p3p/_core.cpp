@@ -388,6 +388,14 @@ NB_MODULE(_core, m) {
   nb::list names;
   for (int k = 0; k < p3p::status_count; ++k) names.append(p3p::describe(static_cast<p3p::Status>(k)));
   m.attr("STATUS_DESCRIPTIONS") = names;
+  m.def(
+      "status_codes",
+      [] {
+        nb::dict codes;
+        for (int k = 0; k < p3p::status_count; ++k) codes[p3p::name(static_cast<p3p::Status>(k))] = k;
+        return codes;
+      },
+      "{name: code} of p3p::Status, the enumerators as spelled in C++ (ok, no_solution, ...).");
   m.def("batch_lanes_available", &p3p::batch_lanes_available,
         "The SIMD lanes solve_batch runs double rows in on this machine: 8 (AVX-512F), 4 (AVX2) or 1.");
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
@@ -414,6 +422,14 @@ NB_MODULE(_core, m) {
   nb::list reasons;
   for (int k = 0; k < p3p::critical_count; ++k) reasons.append(p3p::describe(static_cast<p3p::Critical>(k)));
   m.attr("CRITICAL_DESCRIPTIONS") = reasons;
+  m.def(
+      "critical_codes",
+      [] {
+        nb::dict codes;
+        for (int k = 0; k < p3p::critical_count; ++k) codes[p3p::name(static_cast<p3p::Critical>(k))] = k;
+        return codes;
+      },
+      "{name: code} of p3p::Critical, the enumerators as spelled in C++ (none, near_double, ...).");
   bind_ransac(m);
   bind_sweep(m);
 }

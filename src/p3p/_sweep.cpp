@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "p3p/certify.hpp"
+#include "p3p/random.hpp"
 #include "p3p/ransac.hpp"
 #include "threads.hpp"
 
@@ -24,7 +25,7 @@ namespace nb = nanobind;
 
 namespace {
 
-using Rng = p3p::detail::SplitMix64;  // ransac.hpp's
+using Rng = p3p::SplitMix64;  // random.hpp's
 
 Rng sample_rng(std::uint64_t seed, std::uint64_t index) {
   Rng r{seed * 0xd1b54a32d192ed03ULL ^ index};

@@ -6,6 +6,7 @@
 #include "check.hpp"
 
 #include <cmath>
+#include <string>
 #include <cstdio>
 #include <cstdlib>
 
@@ -114,7 +115,23 @@ void camera_on_the_circumcircle() {
 
 }  // namespace
 
+// The enumerators' names of Status and Critical (the Python enums are built from them): one per code, distinct.
+void status_names() {
+  for (int k = 0; k < p3p::status_count; ++k)
+    for (int j = 0; j < k; ++j)
+      CHECK(std::string(p3p::name(static_cast<p3p::Status>(k))) != p3p::name(static_cast<p3p::Status>(j)),
+            "status %d and %d share a name", k, j);
+  CHECK(std::string(p3p::name(p3p::Status::infinite_solutions)) == "infinite_solutions", "the last status's name");
+  CHECK(std::string(p3p::name(static_cast<p3p::Status>(p3p::status_count))) == "unknown", "a code past the last");
+  for (int k = 0; k < p3p::critical_count; ++k)
+    for (int j = 0; j < k; ++j)
+      CHECK(std::string(p3p::name(static_cast<p3p::Critical>(k))) != p3p::name(static_cast<p3p::Critical>(j)),
+            "critical reasons %d and %d share a name", k, j);
+  CHECK(std::string(p3p::name(p3p::Critical::invalid_input)) == "invalid_input", "the last reason's name");
+}
+
 int main() {
+  status_names();
   camera_on_the_circumcircle<float>();
   camera_on_the_circumcircle<double>();
   camera_on_the_circumcircle<long double>();

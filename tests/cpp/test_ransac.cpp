@@ -18,7 +18,7 @@ struct Scene {
 };
 
 Scene make_scene(int n, double outlier_share, std::uint64_t seed) {
-  p3p::detail::SplitMix64 rng{seed};
+  p3p::SplitMix64 rng{seed};
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * double(rng.next() >> 11) * 0x1.0p-53; };
   Scene s;
   s.truth.R = p3p::detail::rotation_exp({0.3, -0.5, 0.8});
