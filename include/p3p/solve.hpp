@@ -29,6 +29,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "p3p/boxes.hpp"
 #include "p3p/certify.hpp"
 #include "p3p/circumcircle.hpp"
 #include "p3p/complete.hpp"
@@ -42,46 +43,6 @@
 
 namespace p3p {
 namespace detail {
-
-// One pose per physical box of the certificate `found` (certify_pencil<true>), chosen among
-// the complete solver's poses that pass the invariant (`passes`): each pose goes to the box
-// whose depth ratios are nearest its own (max-norm, depths over their largest), and each
-// box keeps its nearest pose. Returns the number of poses written to `out` when every box
-// has one, else -1. For a solver that found a solution twice, or a spurious one beside the
-// proved ones, where the boxes' own poses fail the invariant (a camera 1e12 away from
-// points 6e8 apart, found by the fuzzer: tests/fuzz/regressions/repeated_pose_of_a_far_camera*).
-template <class T>
-int poses_matched_to_boxes(const Verified<T>& found, const NormalizedInstance<T>& N, const std::array<Pose<T>, 4>& poses,
-                           const bool* passes, int m, std::array<Pose<T>, 4>& out) {
-  std::array<Vec3<T>, 4> box_ratios;
-  int boxes = 0;
-  for (int k = 0; k < found.n; ++k) {
-    if (found[k].sign != 1) continue;
-    const Vec3<T>& u = found[k].refined_u;
-    box_ratios[boxes++] = (T(1) / max_abs3(u)) * Vec3<T>{std::fabs(u.x), std::fabs(u.y), std::fabs(u.z)};
-  }
-  std::array<int, 4> best{-1, -1, -1, -1};
-  std::array<T, 4> best_distance{};
-  for (int k = 0; k < m; ++k) {
-    if (!passes[k]) continue;
-    Vec3<T> l;
-    for (int i = 0; i < 3; ++i) l[i] = norm(poses[k].cam_from_world(N.points[i]));
-    l = (T(1) / max_abs3(l)) * l;
-    int nearest = -1;
-    T nearest_distance = std::numeric_limits<T>::infinity();
-    for (int j = 0; j < boxes; ++j) {
-      const T d = max_abs3(l - box_ratios[j]);
-      if (d < nearest_distance) nearest = j, nearest_distance = d;
-    }
-    if (nearest >= 0 && (best[nearest] < 0 || nearest_distance < best_distance[nearest]))
-      best[nearest] = k, best_distance[nearest] = nearest_distance;
-  }
-  for (int j = 0; j < boxes; ++j) {
-    if (best[j] < 0) return -1;
-    out[j] = poses[best[j]];
-  }
-  return boxes;
-}
 
 // The complete solver on the exactly rescaled instance (input.hpp), every pose checked
 // against the pose invariant (invariant.hpp) before it is returned. If a pose fails it,
@@ -222,30 +183,6 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
   if (certified > n + tangents) rejected = true;
   status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
   return n;
-}
-
-// The poses of a valid instance (one that passed input_status) whose certificate in
-// working precision is critical (two solutions closer than double can separate, ~1e-6, or
-// the cubic's discriminant within its bound): the proof in double-double and its poses
-// (certified_poses_in_double_double, as the careful path's fallback), each checked against
-// the pose invariant. Returns their number and sets `wide` to that certificate, or returns
-// -1 (the proof fails too, or a pose fails the invariant).
-template <class T>
-P3P_COLD int poses_in_double_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                                    std::array<Pose<T>, 4>& cam_from_world, Certificate& wide) {
-  const NormalizedInstance<T> N = normalized_instance(bearings, points);
-  std::array<Pose<T>, 4> poses;
-  int found = -1;
-  const int count = certified_poses_in_double_double(N, poses, found);
-  if (count < 0 || found != count) return -1;
-  for (int k = 0; k < count; ++k) {
-    cam_from_world[k] = pose_of_given(N, poses[k]);
-    if (!satisfies_pose_invariant(cam_from_world[k], bearings, points)) return -1;
-  }
-  wide.count = count;
-  wide.reason = Critical::none;
-  wide.status = Status::ok;
-  return count;
 }
 
 // What the lean path refuses, its margins being wide (a near pair of solutions at 1e-3, a

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <limits>
 
+#include "p3p/boxes.hpp"
 #include "p3p/certify.hpp"
 #include "p3p/solve.hpp"
 
@@ -62,9 +63,9 @@ PoseFlags flags_of_pose(const Pencil<T>& P, const Pose<T>& pose, const std::arra
   return f;
 }
 
-// solve_certified for T = double or long double (float is widened to double).
+// solve_certified for T = double or long double (float input is taken in double: rows_in_double).
 template <class T>
-CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+CertifiedSolutions solve_certified_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                                         std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags,
                                         std::array<bool, 4>* tangent) {
   CertifiedSolutions out;
@@ -133,10 +134,10 @@ inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings
   if (tangent) tangent->fill(false);
   if constexpr (std::is_same<T, float>::value) {
     CertifiedSolutions out;
-    const auto b = detail::widened_rows(bearings_in_cam), X = detail::widened_rows(points_in_world);
-    std::array<Pose<double>, 4> wide;
-    std::array<PoseFlags, 4> wide_flags;
-    const CertifiedSolutions w = detail::solve_certified_wide(b, X, wide, &wide_flags, nullptr);
+    const auto b = detail::rows_in_double(bearings_in_cam), X = detail::rows_in_double(points_in_world);
+    std::array<Pose<double>, 4> in_double;
+    std::array<PoseFlags, 4> double_flags;
+    const CertifiedSolutions w = detail::solve_certified_body(b, X, in_double, &double_flags, nullptr);
     out.certificate = w.certificate;
     const Solutions s = solve_checked(bearings_in_cam, points_in_world, cam_from_world, tangent);
     out.count = s.count;
@@ -147,14 +148,14 @@ inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings
       double best = std::numeric_limits<double>::infinity();
       for (int j = 0; j < w.count; ++j) {
         double dist = 0;
-        for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - wide[j].t[r]);
-        if (dist < best) best = dist, (*flags)[k] = wide_flags[j];
+        for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - in_double[j].t[r]);
+        if (dist < best) best = dist, (*flags)[k] = double_flags[j];
       }
       (*flags)[k].boundary = (*flags)[k].boundary || s.boundary[k];
     }
     return out;
   } else {
-    return detail::solve_certified_wide(bearings_in_cam, points_in_world, cam_from_world, flags, tangent);
+    return detail::solve_certified_body(bearings_in_cam, points_in_world, cam_from_world, flags, tangent);
   }
 }
 
