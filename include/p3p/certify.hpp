@@ -272,22 +272,13 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   }
   const LinePair<T> lines = split_line_pair(M, A, axis);
   const Vec3<T>& w = lines.vertex;
-  const bool use_d1 = fabs(g2) >= fabs(g1);
-  const Vec3<T> kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
-  const T qa = dot(kw, w);
-  const T kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
-  const T kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
-  const T kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
-  const T kwj = axis == 0 ? kw.y : kw.x, kwk = axis == 2 ? kw.y : kw.z;
+  const LineConic<T> K = line_conic(P, w, axis, fabs(g2) >= fabs(g1));
   for (int which = 0; which < 2; ++which) {
-    const T pj = lines.pj[which], pk = lines.pk[which];
-    const T qb = kwj * pj + kwk * pk, qc = (kjj * pj + T(2) * kjk * pk) * pj + kkk * pk * pk;
-    const T disc = qb * qb - qa * qc;
-    if (disc >= T(0)) {
-      const T q = qb >= T(0) ? -(qb + sqrt(disc)) : sqrt(disc) - qb;
-      const T ab[2][2] = {{q, qa}, {qc, q}};
-      for (const auto& rw : ab) {
-        const Vec3<T> L = rw[0] * w + rw[1] * lines.point[which];
+    const LineQuadratic<T> Q = line_quadratic(K, lines, which);
+    if (Q.disc >= T(0)) {
+      Vec3<T> candidates[2];
+      line_candidates(K, Q, w, lines.point[which], candidates);
+      for (const Vec3<T>& L : candidates) {
         if (!(dot(L, L) > T(0))) {
           cert.reason = Critical::near_double;  // the two points of the line coincide at 0
           return cert;

@@ -213,31 +213,22 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
   const LinePair<T> lines = split_line_pair(M, A, axis);
   const Vec3<T>& w = lines.vertex;
 
-  const Vec3<T> kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
-  const T qa = dot(kw, w);
-  // Points of the line w + P with K: qa al^2 + 2 qb al be + qc be^2 = 0 for L = al w + be P,
-  // qa = K(w) shared and clear of 0 (lean::vertex_off_conic).
-  if (!(fabs(qa) > T(lean::vertex_off_conic) * dot(w, w))) return -1;
-  // K's entries as values (a reference to D1 or D2 would keep the pencil in memory).
-  const T kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
-  const T kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
-  const T kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
-  const T kwj = axis == 0 ? kw.y : kw.x, kwk = axis == 2 ? kw.y : kw.z;
+  // The line quadratics (pencil.hpp's line_conic), qa = K(w) clear of 0
+  // (lean::vertex_off_conic).
+  const LineConic<T> K = line_conic(P, w, axis, use_d1);
+  if (!(fabs(K.qa) > T(lean::vertex_off_conic) * dot(w, w))) return -1;
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   const T unit = sqrt(P.scale);
   if (!(max_abs3(points[0]) <= T(lean::far_coordinates) * unit)) return -1;  // (the depths' rounding)
   int n = 0;
   for (int which = 0; which < 2; ++which) {
-    const Vec3<T>& Pl = lines.point[which];
-    const T pj = lines.pj[which], pk = lines.pk[which];
-    const T qb = kwj * pj + kwk * pk, qc = (kjj * pj + T(2) * kjk * pk) * pj + kkk * pk * pk;
-    const T disc = qb * qb - qa * qc;
-    if (!(fabs(disc) > (T(lean::line_discriminant_margin_eps) * eps) * (qb * qb + fabs(qa * qc)))) return -1;  // a near pair
-    if (disc < T(0)) continue;  // the line through a conjugate pair
-    const T q = qb >= T(0) ? -(qb + sqrt(disc)) : sqrt(disc) - qb;
-    const T ab[2][2] = {{q, qa}, {qc, q}};
-    for (const auto& r : ab) {
-      const Vec3<T> L = r[0] * w + r[1] * Pl;
+    const LineQuadratic<T> Q = line_quadratic(K, lines, which);
+    const T spread = Q.qb * Q.qb + fabs(K.qa * Q.qc);
+    if (!(fabs(Q.disc) > (T(lean::line_discriminant_margin_eps) * eps) * spread)) return -1;  // a near pair
+    if (Q.disc < T(0)) continue;  // the line through a conjugate pair
+    Vec3<T> candidates[2];
+    line_candidates(K, Q, w, lines.point[which], candidates);
+    for (const Vec3<T>& L : candidates) {
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
       const T large = std::max(a0, std::max(a1, a2)), near_zero = T(lean::depth_near_zero) * large;
       T reference = L.x;  // a depth clear of 0, whose sign the scaled depths get

@@ -326,6 +326,57 @@ P3P_INLINE T certified_depth_error(const Pencil<T>& P, const Depths<T>& d) {
   return T(2) * nu * residual * (T(1) + T(8) * eps);
 }
 
+// The candidates of a line pair (the lean path's, generic.hpp, and the certificate's,
+// certify.hpp): on the line through the vertex w and point P of split_line_pair, the conic
+// K (D1 or D2, whichever restricts well there) is the quadratic
+//   qa al^2 + 2 qb al be + qc be^2 = 0   for L = al w + be P,
+// with qa = K(w) shared by both lines, qb = (K w).P and qc = K(P) over P's two non-zero
+// coordinates j, k. Its roots (al : be) are (q : qa) and (qc : q), q = -(qb + sgn(qb)
+// sqrt(disc)), disc = qb^2 - qa qc: cancellation-free. K's entries are held as values (a
+// reference to D1 or D2 would keep the pencil in memory).
+template <class T>
+struct LineConic {
+  Vec3<T> kw;   // K w
+  T qa;         // K(w)
+  T kjj, kjk, kkk, kwj, kwk;
+};
+
+template <class T>
+P3P_INLINE LineConic<T> line_conic(const Pencil<T>& P, const Vec3<T>& w, int axis, bool use_d1) {
+  LineConic<T> K;
+  K.kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
+  K.qa = dot(K.kw, w);
+  K.kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
+  K.kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
+  K.kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
+  K.kwj = axis == 0 ? K.kw.y : K.kw.x;
+  K.kwk = axis == 2 ? K.kw.y : K.kw.z;
+  return K;
+}
+
+// The quadratic on line `which` of the pair: qb, qc and disc.
+template <class T>
+struct LineQuadratic {
+  T qb, qc, disc;
+};
+
+template <class T>
+P3P_INLINE LineQuadratic<T> line_quadratic(const LineConic<T>& K, const LinePair<T>& lines, int which) {
+  const T pj = lines.pj[which], pk = lines.pk[which];
+  const T qb = K.kwj * pj + K.kwk * pk, qc = (K.kjj * pj + T(2) * K.kjk * pk) * pj + K.kkk * pk * pk;
+  return {qb, qc, qb * qb - K.qa * qc};
+}
+
+// The two candidates of a line quadratic with disc >= 0 (the roots above).
+template <class T>
+P3P_INLINE void line_candidates(const LineConic<T>& K, const LineQuadratic<T>& Q, const Vec3<T>& w, const Vec3<T>& point,
+                                Vec3<T> (&L)[2]) {
+  using std::sqrt;
+  const T q = Q.qb >= T(0) ? -(Q.qb + sqrt(Q.disc)) : sqrt(Q.disc) - Q.qb;
+  L[0] = q * w + K.qa * point;
+  L[1] = Q.qc * w + q * point;
+}
+
 // A solution satisfies the distance equations to working precision, or it is not one.
 // A refined simple solution sits at the rounding floor (4 eps). Near a double solution the
 // Jacobian J is nearly singular and refinement stalls: r ~ J d + O(d^2) leaves depths

@@ -44,145 +44,182 @@
 namespace p3p {
 namespace detail {
 
-// The complete solver on the exactly rescaled instance (input.hpp), every pose checked
-// against the pose invariant (invariant.hpp) before it is returned. If a pose fails it,
-// the instance is solved again in double-double; a pose that still fails is repaired once
-// (R orthonormalised, t keeping A's camera point) and dropped if that fails too: the
-// status is then unresolved, even when other poses are returned (the count is a lower
-// bound, not the instance's number of poses). A camera on the circumcircle is reported
-// (infinite_solutions) before any solving.
+// The answer of solve_with_status: poses, their tangent and boundary marks (either may be
+// null), the status; `put` is its one writer of a pose.
 template <class T>
-P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
-                           std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent,
-                           std::array<bool, 4>* boundary, Status& status) {
-  const NormalizedInstance<T> N = normalized_instance(bearings, points);
-  if (camera_on_circumcircle(N.bearings, N.points)) {
-    status = Status::infinite_solutions;
-    return 0;
+struct Answer {
+  std::array<Pose<T>, 4>& cam_from_world;
+  std::array<bool, 4>* tangent;
+  std::array<bool, 4>* boundary;
+  Status& status;
+
+  void put(int k, const Pose<T>& pose, bool is_tangent, bool is_boundary) const {
+    cam_from_world[k] = pose;
+    if (tangent) (*tangent)[k] = is_tangent;
+    if (boundary) (*boundary)[k] = is_boundary;
   }
-  bool rejected = false;
+  int finish(int n, bool rejected) const {
+    status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
+    return n;
+  }
+};
+
+// The careful path's state on the exactly rescaled instance N: the complete solver's poses
+// (of N), how each stands against the pose invariant of the given instance, and the
+// certificate (count -1 where neither proof succeeds) with its boxes.
+template <class T>
+struct Careful {
+  const std::array<Vec3<T>, 3>& bearings;
+  const std::array<Vec3<T>, 3>& points;
+  NormalizedInstance<T> N;
   std::array<Pose<T>, 4> poses;
   std::array<bool, 4> tan{};
-  int m = solve_complete(N.bearings, N.points, poses, &tan);
-  // The certificate of the instance (certify.hpp): a complete solver that finds fewer
-  // poses than it proves has lost a solution to rounding (a far camera with nearly parallel
-  // bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings), and is rerun in
-  // double-double as for a pose that fails the invariant.
-  // A certificate critical in double is tried in double-double (certify.hpp), whose poses
-  // then stand ready (a far camera's coplanar bearings or huge points, found by the fuzzer:
-  // tests/fuzz/regressions/ddouble_certificate_*).
+  int m = 0;
+  bool passes[4] = {}, near_zero[4] = {};
   int certified = -1, wide_found = -1;
   Pencil<T> P;
   Verified<T> found;
   std::array<Pose<T>, 4> wide_boxed;
-  if constexpr (std::is_floating_point<T>::value) {
-    fill_pencil(P, N.bearings, N.points);
-    if (pencil_in_range(N.bearings, P)) certified = certify_pencil<true>(P, found).count;
-    if (certified < 0) certified = certified_poses_in_double_double(N, wide_boxed, wide_found);
-  }
+
+  Careful(const std::array<Vec3<T>, 3>& b, const std::array<Vec3<T>, 3>& X)
+      : bearings(b), points(X), N(normalized_instance(b, X)) {}
+
   // A boundary pose (a depth below depth_tolerance of the largest, invariant.hpp) passes
   // where the count is proved: it is returned, flagged, never dropped (a camera 1e-12 of
   // the scene from a world point: tests/cpp/test_boundary.cpp); otherwise its depth's sign
   // is unproved and it fails, as for a camera exactly on a world point (no physical pose).
-  const bool proved = certified >= 0;
-  bool passes[4] = {}, near_zero[4] = {}, all_pass = true;
-  const auto accepts = [&](PoseFit fit) { return fit == PoseFit::holds || (proved && fit == PoseFit::boundary); };
-  const auto check = [&](int k, const Pose<T>& pose) {
-    const PoseFit fit = pose_fit(pose_of_given(N, pose), bearings, points);
-    passes[k] = accepts(fit);
-    near_zero[k] = fit == PoseFit::boundary;
-  };
-  int passing = 0;
-  for (int k = 0; k < m; ++k) {
-    check(k, poses[k]);
-    passing += passes[k];
-  }
-  all_pass = passing == m && passing >= certified;
-  if constexpr (!std::is_same<T, ddouble>::value) {
-    if (!all_pass) {
-      // A pose the working precision could not make accurate enough (an ill-conditioned
-      // instance the complete solver did not flag): the same solve in double-double, from
-      // the rescaled input as given, and its poses rounded once.
-      std::array<Vec3<ddouble>, 3> wb, wx;
-      for (int i = 0; i < 3; ++i) wb[i] = convert<ddouble>(N.bearings[i]), wx[i] = convert<ddouble>(N.points[i]);
-      std::array<Pose<ddouble>, 4> wide;
-      std::array<bool, 4> wide_tan{};
-      m = solve_complete(wb, wx, wide, &wide_tan);
-      for (int k = 0; k < m; ++k) {
-        for (int r = 0; r < 3; ++r) {
-          poses[k].R.m[r] = {convert<T>(wide[k].R.m[r][0]), convert<T>(wide[k].R.m[r][1]), convert<T>(wide[k].R.m[r][2])};
-          poses[k].t[r] = convert<T>(wide[k].t[r]);
-        }
-        tan[k] = wide_tan[k];
-        check(k, poses[k]);
-      }
+  bool accepts(PoseFit fit) const { return fit == PoseFit::holds || (certified >= 0 && fit == PoseFit::boundary); }
+  // Pose k of N checked on the given instance; the number passing.
+  int check_all() {
+    int passing = 0;
+    for (int k = 0; k < m; ++k) {
+      const PoseFit fit = pose_fit(pose_of_given(N, poses[k]), bearings, points);
+      passes[k] = accepts(fit);
+      near_zero[k] = fit == PoseFit::boundary;
+      passing += passes[k];
     }
+    return passing;
   }
+};
+
+// Stage "proof" of the careful path: the certificate of N (certify.hpp) in working
+// precision, else in double-double, whose poses then stand ready (a far camera's coplanar
+// bearings or huge points, found by the fuzzer: tests/fuzz/regressions/ddouble_certificate_*).
+template <class T>
+void prove_count(Careful<T>& C) {
   if constexpr (std::is_floating_point<T>::value) {
-    // Still fewer poses than the certificate proves, or more with no tangent pose among them
-    // (a spurious or repeated one; a camera in the plane of the points, found by the
-    // fuzzer: tests/fuzz/regressions/more_poses_than_the_certificate): the certificate's
-    // verified solutions, refined and checked, are the poses.
-    passing = 0;
-    int passing_tangents = 0;
-    for (int k = 0; k < m; ++k) passing += passes[k], passing_tangents += passes[k] && tan[k];
+    fill_pencil(C.P, C.N.bearings, C.N.points);
+    if (pencil_in_range(C.N.bearings, C.P)) C.certified = certify_pencil<true>(C.P, C.found).count;
+    if (C.certified < 0) C.certified = certified_poses_in_double_double(C.N, C.wide_boxed, C.wide_found);
+  }
+}
+
+// Stage "complete in double-double": a pose the working precision could not make accurate
+// enough (an ill-conditioned instance the complete solver did not flag), or fewer poses
+// than the certificate proves (a solution lost to rounding: a far camera with nearly
+// parallel bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings): the same
+// solve in double-double, from the rescaled input as given, its poses rounded once.
+template <class T>
+void complete_in_double_double(Careful<T>& C) {
+  if constexpr (!std::is_same<T, ddouble>::value) {
+    std::array<Vec3<ddouble>, 3> wb, wx;
+    for (int i = 0; i < 3; ++i) wb[i] = convert<ddouble>(C.N.bearings[i]), wx[i] = convert<ddouble>(C.N.points[i]);
+    std::array<Pose<ddouble>, 4> wide;
+    std::array<bool, 4> wide_tan{};
+    C.m = solve_complete(wb, wx, wide, &wide_tan);
+    for (int k = 0; k < C.m; ++k) {
+      for (int r = 0; r < 3; ++r) {
+        C.poses[k].R.m[r] = {convert<T>(wide[k].R.m[r][0]), convert<T>(wide[k].R.m[r][1]), convert<T>(wide[k].R.m[r][2])};
+        C.poses[k].t[r] = convert<T>(wide[k].t[r]);
+      }
+      C.tan[k] = wide_tan[k];
+    }
+    C.check_all();
+  }
+}
+
+// Stage "poses of the proof": still fewer poses than the certificate proves, or more with
+// no tangent pose among them (a spurious or repeated one; a camera in the plane of the
+// points, found by the fuzzer: tests/fuzz/regressions/more_poses_than_the_certificate):
+// the certificate's verified solutions, refined and checked, are the poses, else the
+// complete solver's matched to its boxes. Returns their number, or -1 (not this stage's).
+template <class T>
+int poses_of_proof(const Careful<T>& C, const Answer<T>& out) {
+  if constexpr (std::is_floating_point<T>::value) {
+    int passing = 0, passing_tangents = 0;
+    for (int k = 0; k < C.m; ++k) passing += C.passes[k], passing_tangents += C.passes[k] && C.tan[k];
+    const int certified = C.certified;
     std::array<Pose<T>, 4> boxed;
-    const bool from_wide = wide_found >= 0;
-    if (from_wide) boxed = wide_boxed;
+    const bool from_wide = C.wide_found >= 0;
+    if (from_wide) boxed = C.wide_boxed;
     const bool short_of_it = certified > passing, beyond_it = certified >= 0 && certified < passing && passing_tangents == 0;
     if ((short_of_it || beyond_it) &&
-        (from_wide ? wide_found : poses_of_boxes(P, found, N.bearings, N.points, boxed)) == certified) {
-      bool all = true, boxed_near_zero[4] = {};
-      for (int k = 0; k < certified; ++k) {
-        const PoseFit fit = pose_fit(pose_of_given(N, boxed[k]), bearings, points);
-        all = all && accepts(fit);
-        boxed_near_zero[k] = fit == PoseFit::boundary;
-      }
+        (from_wide ? C.wide_found : poses_of_boxes(C.P, C.found, C.N.bearings, C.N.points, boxed)) == certified) {
+      bool all = true;
+      PoseFit fits[4];
+      for (int k = 0; k < certified; ++k) all = all && C.accepts(fits[k] = pose_fit(pose_of_given(C.N, boxed[k]), C.bearings, C.points));
       if (all) {
-        for (int k = 0; k < certified; ++k) {
-          cam_from_world[k] = pose_of_given(N, boxed[k]);
-          if (tangent) (*tangent)[k] = false;
-          if (boundary) (*boundary)[k] = boxed_near_zero[k];
-        }
-        status = certified > 0 ? Status::ok : Status::no_solution;
-        return certified;
+        for (int k = 0; k < certified; ++k) out.put(k, pose_of_given(C.N, boxed[k]), false, fits[k] == PoseFit::boundary);
+        return out.finish(certified, false);
       }
     }
-    if (beyond_it && !from_wide && poses_matched_to_boxes(found, N, poses, passes, m, boxed) == certified) {
+    if (beyond_it && !from_wide && poses_matched_to_boxes(C.found, C.N, C.poses, C.passes, C.m, boxed) == certified) {
       for (int k = 0; k < certified; ++k) {
-        cam_from_world[k] = pose_of_given(N, boxed[k]);
-        if (tangent) (*tangent)[k] = false;
-        if (boundary) (*boundary)[k] = pose_fit(cam_from_world[k], bearings, points) == PoseFit::boundary;
+        const Pose<T> pose = pose_of_given(C.N, boxed[k]);
+        out.put(k, pose, false, pose_fit(pose, C.bearings, C.points) == PoseFit::boundary);
       }
-      status = certified > 0 ? Status::ok : Status::no_solution;
-      return certified;
+      return out.finish(certified, false);
     }
   }
+  (void)C, (void)out;
+  return -1;
+}
+
+// Stage "complete": the complete solver's poses that pass; one that fails is repaired once
+// (R orthonormalised, t keeping A's camera point) and dropped if that fails too. Fewer
+// poses than the certificate proves (a tangent pose counting for the two it merges), or a
+// pose dropped: the count is a lower bound, and the status (unresolved) says so.
+template <class T>
+int poses_of_complete(Careful<T>& C, const Answer<T>& out) {
+  bool rejected = false;
   int n = 0, tangents = 0;
-  for (int k = 0; k < m; ++k) {
-    Pose<T> pose = pose_of_given(N, poses[k]);
-    if (!passes[k]) {
-      const Vec3<T> camera_A = pose.cam_from_world(points[0]);
+  for (int k = 0; k < C.m; ++k) {
+    Pose<T> pose = pose_of_given(C.N, C.poses[k]);
+    if (!C.passes[k]) {
+      const Vec3<T> camera_A = pose.cam_from_world(C.points[0]);
       pose.R = orthonormalized(pose.R);
-      pose.t = camera_A - pose.R * points[0];
-      const PoseFit fit = pose_fit(pose, bearings, points);
-      if (!accepts(fit)) {
+      pose.t = camera_A - pose.R * C.points[0];
+      const PoseFit fit = pose_fit(pose, C.bearings, C.points);
+      if (!C.accepts(fit)) {
         rejected = true;
         continue;
       }
-      near_zero[k] = fit == PoseFit::boundary;
+      C.near_zero[k] = fit == PoseFit::boundary;
     }
-    if (tangent) (*tangent)[n] = tan[k];
-    if (boundary) (*boundary)[n] = near_zero[k];
-    tangents += tan[k];
-    cam_from_world[n++] = pose;
+    out.put(n++, pose, C.tan[k], C.near_zero[k]);
+    tangents += C.tan[k];
   }
-  // Fewer poses than the certificate proves (a tangent pose counting for the two it
-  // merges), none of the ways above able to return them all (a pose of the certificate
-  // failed the invariant at this scale): the count is a lower bound, and the status says so.
-  if (certified > n + tangents) rejected = true;
-  status = rejected ? Status::unresolved : (n > 0 ? Status::ok : Status::no_solution);
-  return n;
+  return out.finish(n, rejected || C.certified > n + tangents);
+}
+
+// The careful path: the complete solver on the exactly rescaled instance (input.hpp), every
+// pose checked against the pose invariant (invariant.hpp) before it is returned, with the
+// certificate deciding what the poses alone cannot. A camera on the circumcircle is
+// reported (infinite_solutions) before any solving.
+template <class T>
+P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+                           const Answer<T>& out) {
+  Careful<T> C(bearings, points);
+  if (camera_on_circumcircle(C.N.bearings, C.N.points)) {
+    out.status = Status::infinite_solutions;
+    return 0;
+  }
+  C.m = solve_complete(C.N.bearings, C.N.points, C.poses, &C.tan);
+  prove_count(C);
+  const int passing = C.check_all();
+  if (!(passing == C.m && passing >= C.certified)) complete_in_double_double(C);
+  const int proved = poses_of_proof(C, out);
+  return proved >= 0 ? proved : poses_of_complete(C, out);
 }
 
 // What the lean path refuses, its margins being wide (a near pair of solutions at 1e-3, a
@@ -208,64 +245,84 @@ P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::a
   return poses_in_double_double(bearings, points, cam_from_world, wide);
 }
 
-// solve() with the reason when there is no pose: the input's status, or whether a pose
-// was dropped by the invariant.
+// float input: solved in double (the lean path's certificates need more than float's 24
+// bits, and the complete solver is more accurate there) and the poses, exact to double
+// precision, rounded to float once; a pose outside float's range, or one that its rounding
+// takes out of the invariant, is dropped (unresolved).
+template <class T>
+int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points, const Answer<T>& out);
+
+// solve() with the reason when there is no pose: a dispatcher over named stages, each
+// entered where the one before it does not answer, Answer::put the one writer of poses.
+//
+//   instance class                                   stage that answers               test
+//   far from every configuration where solutions     lean: solve_generic              test_generic.cpp random_scenes
+//     merge or rounding decides (almost all)
+//   refused by the lean path, count proved in        proof in double: solve_by_boxes  test_generic.cpp symmetric_layouts
+//     double, poses passing the box checks             (certified_boxes, boxes.hpp)
+//   critical in double, proved in double-double      proof in double-double:          test_solve_certified.cpp
+//                                                      solve_by_boxes's                 proved_in_double_double
+//                                                      poses_in_double_double
+//   not a P3P instance                               input_status                     test_input.cpp statuses
+//   camera on the circumcircle, in the plane         solve_careful: infinite_solutions test_input.cpp camera_on_the_circumcircle
+//   rescaled input, nearly collinear world, a        complete: solve_careful           test_input.cpp every_scale,
+//     proved pose failing the box checks               (poses_of_complete)              test_solve.cpp random_scenes
+//   a pose failing the invariant, or fewer poses     complete in double-double:        fuzz regressions
+//     than proved (ill-conditioned, lost root)         complete_in_double_double        far_camera_nearly_parallel_bearings
+//   more or fewer poses than proved after that       poses of the proof:               fuzz regressions
+//                                                      poses_of_proof                   more_poses_than_the_certificate,
+//                                                                                       repeated_pose_of_a_far_camera*
+//   a proved pose with a depth below 1e-12 of the    any of the above, flagged         test_boundary.cpp
+//     largest (camera next to a world point)           boundary, never dropped
+//   exact double solution (danger cylinder)          complete: one tangent pose        test_generic.cpp exact_double_solution
 template <class T>
 int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
-                      std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent,
-                      std::array<bool, 4>* boundary, Status& status) {
+                      const Answer<T>& out) {
   if constexpr (std::is_same<T, float>::value) {
-    // float input is solved in double (the lean path's certificates need more than float's
-    // 24 bits, and the complete solver is more accurate there) and the poses, exact to
-    // double precision, are rounded to float once; a pose outside float's range, or one
-    // that its rounding takes out of the invariant, is dropped.
-    std::array<Vec3<double>, 3> b, X;
-    for (int i = 0; i < 3; ++i) {
-      b[i] = {bearings_in_cam[i].x, bearings_in_cam[i].y, bearings_in_cam[i].z};
-      X[i] = {points_in_world[i].x, points_in_world[i].y, points_in_world[i].z};
-    }
-    std::array<Pose<double>, 4> wide;
-    std::array<bool, 4> wide_tangent{}, wide_boundary{};
-    const int m = solve_with_status(b, X, wide, &wide_tangent, &wide_boundary, status);
-    bool rejected = status == Status::unresolved;
-    int n = 0;
-    for (int k = 0; k < m; ++k) {
-      Pose<float> pose;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<float>(wide[k].R.m[r][c]);
-        pose.t[r] = static_cast<float>(wide[k].t[r]);
-      }
-      const PoseFit fit = pose_fit(pose, bearings_in_cam, points_in_world);
-      if (fit == PoseFit::fails) {
-        rejected = true;
-        continue;
-      }
-      if (tangent) (*tangent)[n] = wide_tangent[k];
-      if (boundary) (*boundary)[n] = wide_boundary[k] || fit == PoseFit::boundary;
-      cam_from_world[n++] = pose;
-    }
-    if (rejected) status = Status::unresolved;
-    return n;
+    return solve_in_double(bearings_in_cam, points_in_world, out);
   } else {
     if constexpr (std::is_floating_point<T>::value) {
-      // Instances certified generic (almost all real ones) take the lean path; it refuses,
-      // rather than guesses, everything near a degenerate or rounding-decided configuration.
-      int n = solve_generic(bearings_in_cam, points_in_world, cam_from_world);
-      if (n < 0) n = solve_by_boxes(bearings_in_cam, points_in_world, cam_from_world);
-      if (n > 0) {
-        if (tangent) tangent->fill(false);
-        status = Status::ok;
+      int n = solve_generic(bearings_in_cam, points_in_world, out.cam_from_world);
+      if (n < 0) n = solve_by_boxes(bearings_in_cam, points_in_world, out.cam_from_world);
+      if (n >= 0) {
+        if (out.tangent) out.tangent->fill(false);
+        out.status = n > 0 ? Status::ok : Status::no_solution;
         return n;
       }
-      if (n == 0) {
-        status = Status::no_solution;
-        return 0;
-      }
     }
-    status = input_status(bearings_in_cam, points_in_world);
-    if (status != Status::ok) return 0;
-    return solve_careful(bearings_in_cam, points_in_world, cam_from_world, tangent, boundary, status);
+    out.status = input_status(bearings_in_cam, points_in_world);
+    if (out.status != Status::ok) return 0;
+    return solve_careful(bearings_in_cam, points_in_world, out);
   }
+}
+
+template <class T>
+int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points, const Answer<T>& out) {
+  std::array<Vec3<double>, 3> b, X;
+  for (int i = 0; i < 3; ++i) {
+    b[i] = {bearings[i].x, bearings[i].y, bearings[i].z};
+    X[i] = {points[i].x, points[i].y, points[i].z};
+  }
+  std::array<Pose<double>, 4> in_double;
+  std::array<bool, 4> double_tangent{}, double_boundary{};
+  const int m = solve_with_status(b, X, Answer<double>{in_double, &double_tangent, &double_boundary, out.status});
+  bool rejected = out.status == Status::unresolved;
+  int n = 0;
+  for (int k = 0; k < m; ++k) {
+    Pose<T> pose;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<T>(in_double[k].R.m[r][c]);
+      pose.t[r] = static_cast<T>(in_double[k].t[r]);
+    }
+    const PoseFit fit = pose_fit(pose, bearings, points);
+    if (fit == PoseFit::fails) {
+      rejected = true;
+      continue;
+    }
+    out.put(n++, pose, double_tangent[k], double_boundary[k] || fit == PoseFit::boundary);
+  }
+  if (rejected) out.status = Status::unresolved;
+  return n;
 }
 
 }  // namespace detail
@@ -287,7 +344,8 @@ template <class T>
 inline Solutions solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                                   std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Solutions out;
-  out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, &out.boundary, out.status);
+  out.count = detail::solve_with_status(bearings_in_cam, points_in_world,
+                                        detail::Answer<T>{cam_from_world, tangent, &out.boundary, out.status});
   return out;
 }
 
@@ -295,7 +353,7 @@ template <class T>
 inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Status status;
-  return detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, nullptr, status);
+  return detail::solve_with_status(bearings_in_cam, points_in_world, detail::Answer<T>{cam_from_world, tangent, nullptr, status});
 }
 
 }  // namespace p3p
