@@ -272,13 +272,16 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   }
   const LinePair<T> lines = split_line_pair(M, A, axis);
   const Vec3<T>& w = lines.vertex;
-  const LineConic<T> K = line_conic(P, w, axis, fabs(g2) >= fabs(g1));
+  const bool use_d1 = fabs(g2) >= fabs(g1);
+  const Vec3<T> kw = line_conic_times(P, w, use_d1);
+  const LineConic<T> K = line_conic(P, kw, dot(kw, w), axis, use_d1);
   for (int which = 0; which < 2; ++which) {
     const LineQuadratic<T> Q = line_quadratic(K, lines, which);
     if (Q.disc >= T(0)) {
-      Vec3<T> candidates[2];
-      line_candidates(K, Q, w, lines.point[which], candidates);
-      for (const Vec3<T>& L : candidates) {
+      T roots[2][2];
+      line_roots(K, Q, roots);
+      for (const auto& r : roots) {
+        const Vec3<T> L = r[0] * w + r[1] * lines.point[which];
         if (!(dot(L, L) > T(0))) {
           cert.reason = Critical::near_double;  // the two points of the line coincide at 0
           return cert;

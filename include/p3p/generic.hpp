@@ -215,8 +215,10 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
 
   // The line quadratics (pencil.hpp's line_conic), qa = K(w) clear of 0
   // (lean::vertex_off_conic).
-  const LineConic<T> K = line_conic(P, w, axis, use_d1);
-  if (!(fabs(K.qa) > T(lean::vertex_off_conic) * dot(w, w))) return -1;
+  const Vec3<T> kw = line_conic_times(P, w, use_d1);
+  const T qa = dot(kw, w);
+  if (!(fabs(qa) > T(lean::vertex_off_conic) * dot(w, w))) return -1;
+  const LineConic<T> K = line_conic(P, kw, qa, axis, use_d1);
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
   const T unit = sqrt(P.scale);
   if (!(max_abs3(points[0]) <= T(lean::far_coordinates) * unit)) return -1;  // (the depths' rounding)
@@ -226,9 +228,10 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
     const T spread = Q.qb * Q.qb + fabs(K.qa * Q.qc);
     if (!(fabs(Q.disc) > (T(lean::line_discriminant_margin_eps) * eps) * spread)) return -1;  // a near pair
     if (Q.disc < T(0)) continue;  // the line through a conjugate pair
-    Vec3<T> candidates[2];
-    line_candidates(K, Q, w, lines.point[which], candidates);
-    for (const Vec3<T>& L : candidates) {
+    T ab[2][2];
+    line_roots(K, Q, ab);
+    for (const auto& r : ab) {
+      const Vec3<T> L = r[0] * w + r[1] * lines.point[which];
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
       const T large = std::max(a0, std::max(a1, a2)), near_zero = T(lean::depth_near_zero) * large;
       T reference = L.x;  // a depth clear of 0, whose sign the scaled depths get

@@ -336,22 +336,28 @@ P3P_INLINE T certified_depth_error(const Pencil<T>& P, const Depths<T>& d) {
 // reference to D1 or D2 would keep the pencil in memory).
 template <class T>
 struct LineConic {
-  Vec3<T> kw;   // K w
-  T qa;         // K(w)
-  T kjj, kjk, kkk, kwj, kwk;
+  T qa;                     // K(w)
+  T kwj, kwk;               // (K w)_j, (K w)_k
+  T kjj, kjk, kkk;          // K_jj, K_jk, K_kk
 };
 
+// K from kw = K w and qa = K(w) (the lean path tests qa before it needs the rest).
 template <class T>
-P3P_INLINE LineConic<T> line_conic(const Pencil<T>& P, const Vec3<T>& w, int axis, bool use_d1) {
+P3P_INLINE LineConic<T> line_conic(const Pencil<T>& P, const Vec3<T>& kw, T qa, int axis, bool use_d1) {
   LineConic<T> K;
-  K.kw = use_d1 ? D1_times(P, w) : D2_times(P, w);
-  K.qa = dot(K.kw, w);
+  K.qa = qa;
   K.kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
   K.kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
   K.kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
-  K.kwj = axis == 0 ? K.kw.y : K.kw.x;
-  K.kwk = axis == 2 ? K.kw.y : K.kw.z;
+  K.kwj = axis == 0 ? kw.y : kw.x;
+  K.kwk = axis == 2 ? kw.y : kw.z;
   return K;
+}
+
+// K w for K = D1 or D2.
+template <class T>
+P3P_INLINE Vec3<T> line_conic_times(const Pencil<T>& P, const Vec3<T>& w, bool use_d1) {
+  return use_d1 ? D1_times(P, w) : D2_times(P, w);
 }
 
 // The quadratic on line `which` of the pair: qb, qc and disc.
@@ -367,14 +373,14 @@ P3P_INLINE LineQuadratic<T> line_quadratic(const LineConic<T>& K, const LinePair
   return {qb, qc, qb * qb - K.qa * qc};
 }
 
-// The two candidates of a line quadratic with disc >= 0 (the roots above).
+// The two roots (al : be) of a line quadratic with disc >= 0 (above): candidate c is
+// L = roots[c][0] w + roots[c][1] P.
 template <class T>
-P3P_INLINE void line_candidates(const LineConic<T>& K, const LineQuadratic<T>& Q, const Vec3<T>& w, const Vec3<T>& point,
-                                Vec3<T> (&L)[2]) {
+P3P_INLINE void line_roots(const LineConic<T>& K, const LineQuadratic<T>& Q, T (&roots)[2][2]) {
   using std::sqrt;
   const T q = Q.qb >= T(0) ? -(Q.qb + sqrt(Q.disc)) : sqrt(Q.disc) - Q.qb;
-  L[0] = q * w + K.qa * point;
-  L[1] = Q.qc * w + q * point;
+  roots[0][0] = q, roots[0][1] = K.qa;
+  roots[1][0] = Q.qc, roots[1][1] = q;
 }
 
 // A solution satisfies the distance equations to working precision, or it is not one.

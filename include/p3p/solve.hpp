@@ -275,24 +275,31 @@ int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec
 //   a proved pose with a depth below 1e-12 of the    any of the above, flagged         test_boundary.cpp
 //     largest (camera next to a world point)           boundary, never dropped
 //   exact double solution (danger cylinder)          complete: one tangent pose        test_generic.cpp exact_double_solution
+// (The answer's parts travel separately on the lean path: an Answer built there costs the
+// hot path a few instructions.)
 template <class T>
 int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
-                      const Answer<T>& out) {
+                      std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent,
+                      std::array<bool, 4>* boundary, Status& status) {
   if constexpr (std::is_same<T, float>::value) {
-    return solve_in_double(bearings_in_cam, points_in_world, out);
+    return solve_in_double(bearings_in_cam, points_in_world, Answer<T>{cam_from_world, tangent, boundary, status});
   } else {
     if constexpr (std::is_floating_point<T>::value) {
-      int n = solve_generic(bearings_in_cam, points_in_world, out.cam_from_world);
-      if (n < 0) n = solve_by_boxes(bearings_in_cam, points_in_world, out.cam_from_world);
-      if (n >= 0) {
-        if (out.tangent) out.tangent->fill(false);
-        out.status = n > 0 ? Status::ok : Status::no_solution;
+      int n = solve_generic(bearings_in_cam, points_in_world, cam_from_world);
+      if (n < 0) n = solve_by_boxes(bearings_in_cam, points_in_world, cam_from_world);
+      if (n > 0) {
+        if (tangent) tangent->fill(false);
+        status = Status::ok;
         return n;
       }
+      if (n == 0) {
+        status = Status::no_solution;
+        return 0;
+      }
     }
-    out.status = input_status(bearings_in_cam, points_in_world);
-    if (out.status != Status::ok) return 0;
-    return solve_careful(bearings_in_cam, points_in_world, out);
+    status = input_status(bearings_in_cam, points_in_world);
+    if (status != Status::ok) return 0;
+    return solve_careful(bearings_in_cam, points_in_world, Answer<T>{cam_from_world, tangent, boundary, status});
   }
 }
 
@@ -305,7 +312,7 @@ int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec
   }
   std::array<Pose<double>, 4> in_double;
   std::array<bool, 4> double_tangent{}, double_boundary{};
-  const int m = solve_with_status(b, X, Answer<double>{in_double, &double_tangent, &double_boundary, out.status});
+  const int m = solve_with_status(b, X, in_double, &double_tangent, &double_boundary, out.status);
   bool rejected = out.status == Status::unresolved;
   int n = 0;
   for (int k = 0; k < m; ++k) {
@@ -344,8 +351,7 @@ template <class T>
 inline Solutions solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                                   std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Solutions out;
-  out.count = detail::solve_with_status(bearings_in_cam, points_in_world,
-                                        detail::Answer<T>{cam_from_world, tangent, &out.boundary, out.status});
+  out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, &out.boundary, out.status);
   return out;
 }
 
@@ -353,7 +359,7 @@ template <class T>
 inline int solve(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Status status;
-  return detail::solve_with_status(bearings_in_cam, points_in_world, detail::Answer<T>{cam_from_world, tangent, nullptr, status});
+  return detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, nullptr, status);
 }
 
 }  // namespace p3p
