@@ -112,6 +112,16 @@ inline void run_lanes(const double* bearings, const double* points, Pose<double>
   }
 }
 
+// Row i through solve_checked where the lanes refused it (count < 0): true, else false.
+template <class T>
+inline bool solved_if_refused(int count, std::size_t i, const std::array<Vec3<T>, 3>* bearings,
+                              const std::array<Vec3<T>, 3>* points, std::array<Pose<T>, 4>* cam_from_world,
+                              Solutions* solutions, std::array<bool, 4>* tangent) {
+  if (count >= 0) return false;
+  solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
+  return true;
+}
+
 // One group of `lanes` instances from `first`: the lanes' answers, the refused lanes
 // through solve_checked.
 template <int lanes>
@@ -122,10 +132,7 @@ inline void solve_group(std::size_t first, const std::array<Vec3<double>, 3>* be
                    reinterpret_cast<Pose<double>*>(cam_from_world + first), counts);
   for (int l = 0; l < lanes; ++l) {
     const std::size_t i = first + l;
-    if (counts[l] < 0) {
-      solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
-      continue;
-    }
+    if (solved_if_refused(counts[l], i, bearings, points, cam_from_world, solutions, tangent)) continue;
     solutions[i].count = counts[l];
     solutions[i].status = counts[l] > 0 ? Status::ok : Status::no_solution;
     solutions[i].boundary = {};
@@ -153,10 +160,7 @@ inline void solve_group(std::size_t first, const std::array<Vec3<float>, 3>* bea
   run_lanes<lanes>(b, X, wide, counts);
   for (int l = 0; l < lanes; ++l) {
     const std::size_t i = first + l;
-    if (counts[l] < 0) {
-      solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
-      continue;
-    }
+    if (solved_if_refused(counts[l], i, bearings, points, cam_from_world, solutions, tangent)) continue;
     int n = 0;
     bool dropped = false;
     solutions[i].boundary = {};

@@ -25,8 +25,7 @@
 #include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
 
-namespace p3p {
-namespace detail {
+namespace p3p::detail {
 
 // The poses of the physical boxes of a certificate computed with certify_pencil<true> on the
 // pencil P (built with its pose part) of the instance with world points `points`, as in the
@@ -34,15 +33,27 @@ namespace detail {
 // the largest, or a far camera whose residual is above that bound) the invariant's full
 // check. Returns their number, or -1 if one fails (the caller then keeps another solver's
 // poses).
+// The refined depths of the physical boxes of `found`, oriented positive (a box's point of
+// P^2 has either sign); returns their number.
+template <class T>
+P3P_INLINE int physical_depths(const Verified<T>& found, std::array<Vec3<T>, 4>& u) {
+  int n = 0;
+  for (int k = 0; k < found.n; ++k)
+    if (found[k].sign == 1) u[n++] = found[k].refined_u.x > T(0) ? found[k].refined_u : T(-1) * found[k].refined_u;
+  return n;
+}
+
 template <class T>
 P3P_INLINE int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::array<Vec3<T>, 3>& bearings,
                    const std::array<Vec3<T>, 3>& points, std::array<Pose<T>, 4>& cam_from_world) {
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
+  std::array<Vec3<T>, 4> depths;
+  physical_depths(found, depths);
   int n = 0;
   for (int k = 0; k < found.n; ++k) {
     const Enclosure<T>& e = found[k];
     if (e.sign != 1) continue;
-    const Vec3<T> u = e.refined_u.x > T(0) ? e.refined_u : T(-1) * e.refined_u;
+    const Vec3<T>& u = depths[n];
     const T u_min = std::min(u.x, std::min(u.y, u.z)), u_max = std::max(u.x, std::max(u.y, u.z));
     const bool cheap = e.refined_err + rounding_floor(T(1) + dot(u, u)) <= rotation_residual && u_min >= T(lean::depth_near_zero) * u_max;
     const bool ok = u_min > T(0) && pose_from_depths(P, u, points[0], cam_from_world[n]) &&
@@ -120,18 +131,17 @@ P3P_COLD int certified_poses_in_double_double(const NormalizedInstance<T>& N, st
     const Pencil<ddouble>& P = W.P;
     const Verified<ddouble>& found = W.found;
     const std::array<Vec3<ddouble>, 3>& X = W.points;
+    std::array<Vec3<ddouble>, 4> depths;
+    const int boxes = physical_depths(found, depths);
     int n = 0;
-    for (int k = 0; k < found.n; ++k) {
-      const Enclosure<ddouble>& e = found[k];
-      if (e.sign != 1) continue;
-      const Vec3<ddouble> u = e.refined_u.x > ddouble(0) ? e.refined_u : ddouble(-1) * e.refined_u;
+    for (; n < boxes; ++n) {
+      const Vec3<ddouble>& u = depths[n];
       Pose<ddouble> wide;
       if (!(std::min(u.x, std::min(u.y, u.z)) > ddouble(0)) || !pose_from_depths(P, u, X[0], wide)) return cert.count;
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) poses[n].R.m[r][c] = double(wide.R.m[r][c]);
         poses[n].t[r] = double(wide.t[r]);
       }
-      ++n;
     }
     poses_found = n;
     return cert.count;
@@ -152,12 +162,8 @@ template <class T>
 int poses_matched_to_boxes(const Verified<T>& found, const NormalizedInstance<T>& N, const std::array<Pose<T>, 4>& poses,
                            const bool* passes, int m, std::array<Pose<T>, 4>& out) {
   std::array<Vec3<T>, 4> box_ratios;
-  int boxes = 0;
-  for (int k = 0; k < found.n; ++k) {
-    if (found[k].sign != 1) continue;
-    const Vec3<T>& u = found[k].refined_u;
-    box_ratios[boxes++] = (T(1) / max_abs3(u)) * Vec3<T>{std::fabs(u.x), std::fabs(u.y), std::fabs(u.z)};
-  }
+  const int boxes = physical_depths(found, box_ratios);
+  for (int j = 0; j < boxes; ++j) box_ratios[j] = (T(1) / max_abs3(box_ratios[j])) * box_ratios[j];
   std::array<int, 4> best{-1, -1, -1, -1};
   std::array<T, 4> best_distance{};
   for (int k = 0; k < m; ++k) {
@@ -205,5 +211,4 @@ P3P_COLD int poses_in_double_double(const std::array<Vec3<T>, 3>& bearings, cons
   return count;
 }
 
-}  // namespace detail
-}  // namespace p3p
+}  // namespace p3p::detail

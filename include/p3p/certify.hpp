@@ -208,6 +208,22 @@ struct Verified {
   const Enclosure<T>& operator[](int k) const { return storage.box[k]; }
 };
 
+// The certificate where no box carries the count: 0 solutions where Delta > 0 is proved and
+// a member is definite (no_real_solution), else critical (near_double where Delta's sign is
+// undecided).
+template <bool wide, class T>
+P3P_COLD Certificate without_boxes(const Pencil<T>& P, const Cubic<T>& c, bool in_g, T delta_c, const Pencil<ddouble>* W,
+                                   Certificate cert) {
+  const int delta_sign = delta_sign_of<wide>(c, delta_c, W);
+  if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
+    cert.count = 0;
+    cert.reason = Critical::none;
+  } else {
+    cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;
+  }
+  return cert;
+}
+
 // Steps 1-3 on a pencil in range (make_pencil of valid, normally scaled input). `refine`:
 // Newton steps on the physical solutions after their test (the poses of solve_certified
 // want them; the count does not).
@@ -261,14 +277,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   if (!(A.diagonal(axis) < T(0))) {
     // Not a real pair of lines: with three real roots the member may hold two conjugate
     // lines; the instance then has no real solution, or another member carries them.
-    delta_sign = delta_sign_of<wide>(c, delta_c, W);
-    if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
-      cert.count = 0;
-      cert.reason = Critical::none;
-    } else {
-      cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;
-    }
-    return cert;
+    return without_boxes<wide>(P, c, in_g, delta_c, W, cert);
   }
   const LinePair<T> lines = split_line_pair(M, A, axis);
   const Vec3<T>& w = lines.vertex;
@@ -278,10 +287,9 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   for (int which = 0; which < 2; ++which) {
     const LineQuadratic<T> Q = line_quadratic(K, lines, which);
     if (Q.disc >= T(0)) {
-      T roots[2][2];
-      line_roots(K, Q, roots);
-      for (const auto& r : roots) {
-        const Vec3<T> L = r[0] * w + r[1] * lines.point[which];
+      const LineRoots<T> roots = line_roots(K, Q);
+      for (int c = 0; c < 2; ++c) {
+        const Vec3<T> L = roots.candidate(c, w, lines.point[which]);
         if (!(dot(L, L) > T(0))) {
           cert.reason = Critical::near_double;  // the two points of the line coincide at 0
           return cert;
@@ -326,14 +334,7 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   if (found.n == 2 && delta_sign == 2) delta_sign = delta_sign_of<wide>(c, delta_c, W);
   const bool complete = found.n == 4 || (found.n == 2 && delta_sign < 0);
   if (!complete) {
-    if (found.n == 0) {
-      delta_sign = delta_sign_of<wide>(c, delta_c, W);
-      if (delta_sign > 0 && no_real_solution(P, c, in_g)) {
-        cert.count = 0;
-        cert.reason = Critical::none;
-        return cert;
-      }
-    }
+    if (found.n == 0) return without_boxes<wide>(P, c, in_g, delta_c, W, cert);
     cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;
     found.discriminant_undecided = found.n == 2 && delta_sign == 0;
     return cert;

@@ -50,8 +50,7 @@
 #include "p3p/pose.hpp"
 #include "p3p/roots.hpp"
 
-namespace p3p {
-namespace detail {
+namespace p3p::detail {
 
 // The instance for the complete solver: the pencil, the input as given (the double-double
 // re-solve starts from it, not from rounded unit bearings) and the conics' sizes.
@@ -491,7 +490,9 @@ DepthSolutions<T> solve_depths(const Problem<T>& P) {
   return out;
 }
 
-}  // namespace detail
+}  // namespace p3p::detail
+
+namespace p3p {
 
 // The complete solver without the lean path: the same contract as solve(), at its own
 // cost on every instance (the reference the lean path is tested against).

@@ -228,10 +228,9 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
     const T spread = Q.qb * Q.qb + fabs(K.qa * Q.qc);
     if (!(fabs(Q.disc) > (T(lean::line_discriminant_margin_eps) * eps) * spread)) return -1;  // a near pair
     if (Q.disc < T(0)) continue;  // the line through a conjugate pair
-    T ab[2][2];
-    line_roots(K, Q, ab);
-    for (const auto& r : ab) {
-      const Vec3<T> L = r[0] * w + r[1] * lines.point[which];
+    const LineRoots<T> line = line_roots(K, Q);
+    for (int c = 0; c < 2; ++c) {
+      const Vec3<T> L = line.candidate(c, w, lines.point[which]);
       const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
       const T large = std::max(a0, std::max(a1, a2)), near_zero = T(lean::depth_near_zero) * large;
       T reference = L.x;  // a depth clear of 0, whose sign the scaled depths get

@@ -30,8 +30,7 @@
 #include "p3p/inline.hpp"
 #include "p3p/pose.hpp"
 
-namespace p3p {
-namespace detail {
+namespace p3p::detail {
 
 // Symmetric 3x3 matrix stored as its 6 distinct entries: 00 11 22 01 02 12.
 template <class T>
@@ -373,14 +372,19 @@ P3P_INLINE LineQuadratic<T> line_quadratic(const LineConic<T>& K, const LinePair
   return {qb, qc, qb * qb - K.qa * qc};
 }
 
-// The two roots (al : be) of a line quadratic with disc >= 0 (above): candidate c is
-// L = roots[c][0] w + roots[c][1] P.
+// The two roots (al : be) of a line quadratic with disc >= 0 (above), each made a candidate
+// L = al w + be P where it is used (the lean path may stop before the second).
 template <class T>
-P3P_INLINE void line_roots(const LineConic<T>& K, const LineQuadratic<T>& Q, T (&roots)[2][2]) {
+struct LineRoots {
+  T ab[2][2];
+  Vec3<T> candidate(int c, const Vec3<T>& w, const Vec3<T>& point) const { return ab[c][0] * w + ab[c][1] * point; }
+};
+
+template <class T>
+P3P_INLINE LineRoots<T> line_roots(const LineConic<T>& K, const LineQuadratic<T>& Q) {
   using std::sqrt;
   const T q = Q.qb >= T(0) ? -(Q.qb + sqrt(Q.disc)) : sqrt(Q.disc) - Q.qb;
-  roots[0][0] = q, roots[0][1] = K.qa;
-  roots[1][0] = Q.qc, roots[1][1] = q;
+  return {{{q, K.qa}, {Q.qc, q}}};
 }
 
 // A solution satisfies the distance equations to working precision, or it is not one.
@@ -447,5 +451,4 @@ P3P_INLINE T residual_for_rotation(const Pencil<T>& P, T tolerance) {
          (T(rotation_rounding_eps) / per_residual) * std::numeric_limits<T>::epsilon();
 }
 
-}  // namespace detail
-}  // namespace p3p
+}  // namespace p3p::detail

@@ -41,8 +41,7 @@
 #include "p3p/pencil.hpp"
 #include "p3p/pose.hpp"
 
-namespace p3p {
-namespace detail {
+namespace p3p::detail {
 
 // The answer of solve_with_status: poses, their tangent and boundary marks (either may be
 // null), the status; `put` is its one writer of a pose.
@@ -332,7 +331,9 @@ int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec
   return n;
 }
 
-}  // namespace detail
+}  // namespace p3p::detail
+
+namespace p3p {
 
 // All poses, and their status: Status::ok with n >= 1 poses, or no_solution, or why the
 // input is not a P3P instance (input.hpp), or unresolved (a pose failed the pose invariant
@@ -348,8 +349,9 @@ struct Solutions {
 };
 
 template <class T>
-inline Solutions solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::array<Vec3<T>, 3>& points_in_world,
-                                  std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
+inline Solutions solve_checked(const std::array<Vec3<T>, 3>& bearings_in_cam,
+                               const std::array<Vec3<T>, 3>& points_in_world,
+                               std::array<Pose<T>, 4>& cam_from_world, std::array<bool, 4>* tangent = nullptr) {
   Solutions out;
   out.count = detail::solve_with_status(bearings_in_cam, points_in_world, cam_from_world, tangent, &out.boundary, out.status);
   return out;

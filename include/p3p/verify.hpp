@@ -16,8 +16,7 @@
 #include "p3p/pencil.hpp"
 #include "p3p/roots.hpp"
 
-namespace p3p {
-namespace detail {
+namespace p3p::detail {
 
 // The rounding unit the bounds below are written in, eps = 2u: every +, -, *, /, sqrt of T
 // errs by at most u relative. For IEEE types u is half the machine epsilon; for ddouble
@@ -240,5 +239,4 @@ bool member_definite(const Pencil<T>& P, T g1, T g2) {
   return false;
 }
 
-}  // namespace detail
-}  // namespace p3p
+}  // namespace p3p::detail
