@@ -171,10 +171,17 @@ P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[
   return refuse;
 }
 
-// `bearings` and `points`: W instances of 9 doubles each (rows A, B, C).
-inline void solve_lanes(const double* bearings, const double* points, Pose<double>* out, int* counts) {
+// The entries of D1 (p: 00 01 02 11 22) and D2 (q: 00 02 11 22 12) per lane (pencil.hpp's
+// conics; D1's 12 and D2's 01 entries are 0).
+struct Conics {
+  D p0, p1, p2, p3, p4, q0, q2, q3, q4, q5;
+};
+
+// W instances' rows (9 doubles each) into lanes, and fill_pencil<double, true> per lane with
+// the lean path's range and collinearity refusals (the mask returned).
+P3P_LANE_INLINE M lane_pencil(const double* bearings, const double* points, Lanes& P, Conics& K) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
-  constexpr double huge = 1.7976931348623157e308;
+  constexpr double huge = std::numeric_limits<double>::max();
   constexpr double safe_min = std::numeric_limits<double>::min() / eps;
   V3 b[3], X[3];
   for (int i = 0; i < 3; ++i) {
@@ -186,7 +193,6 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D n0 = dot(b[0], b[0]), n1 = dot(b[1], b[1]), n2 = dot(b[2], b[2]);
   M refuse = ~((vmin(n0, vmin(n1, n2)) >= safe_min) & (vmax(n0, vmax(n1, n2)) <= huge));
   // fill_pencil<double, true>
-  Lanes P;
   P.x[0] = (1.0 / vsqrt(n0)) * b[0];
   P.x[1] = (1.0 / vsqrt(n1)) * b[1];
   P.x[2] = (1.0 / vsqrt(n2)) * b[2];
@@ -200,8 +206,8 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   P.scale = vmax(a12, vmax(a13, a23));
   const D inv = 1.0 / P.scale;
   P.d12 = a12 * inv, P.d13 = a13 * inv, P.d23 = a23 * inv;
-  const D p0 = P.d13 - P.d12, p3 = P.d13, p4 = -P.d12, p1 = -P.d13 * P.b12, p2 = P.d12 * P.b13;  // D1 00 11 22 01 02
-  const D q0 = P.d23, q3 = -P.d13, q4 = P.d23 - P.d13, q2 = -P.d23 * P.b13, q5 = P.d13 * P.b23;   // D2 00 11 22 02 12
+  K = {P.d13 - P.d12, -P.d13 * P.b12, P.d12 * P.b13, P.d13, -P.d12,
+       P.d23, -P.d23 * P.b13, -P.d13, P.d23 - P.d13, P.d13 * P.b23};
   const D inn = 1.0 / P.normal_sq;
   P.world_inverse[0] = inn * cross(e02, normal);
   P.world_inverse[1] = inn * cross(normal, e01);
@@ -210,12 +216,21 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
 
   const double collinear_sin2 = lean::collinear_sin2_eps * eps;
   refuse |= ~((P.normal_sq > collinear_sin2 * a12 * a13) & (P.normal_sq >= safe_min) & (P.scale <= huge));
+  return refuse;
+}
+
+// pencil_cubic and separated_root_monic_cubic per lane: a root of the pencil's cubic in g
+// (in_g) or in 1/g, with the lean path's refusals; one_real where the cubic has one real
+// root beyond doubt.
+P3P_LANE_INLINE D lane_cubic_root(const Conics& K, M& refuse, M& in_g, M& one_real) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const D p0 = K.p0, p1 = K.p1, p2 = K.p2, p3 = K.p3, p4 = K.p4, q0 = K.q0, q2 = K.q2, q3 = K.q3, q4 = K.q4, q5 = K.q5;
   // pencil_cubic
   const D c0 = p0 * p3 * p4 - p1 * p1 * p4 - p2 * p2 * p3;
   const D c1 = q0 * p3 * p4 + q3 * (p0 * p4 - p2 * p2) + q4 * (p0 * p3 - p1 * p1) + 2.0 * p2 * (p1 * q5 - q2 * p3);
   const D c2 = p0 * (q3 * q4 - q5 * q5) + p3 * (q0 * q4 - q2 * q2) + p4 * q0 * q3 + 2.0 * q2 * (p1 * q5 - p2 * q3);
   const D c3 = q0 * (q3 * q4 - q5 * q5) - q2 * q2 * q3;
-  const M in_g = vabs(c3) >= vabs(c0);
+  in_g = vabs(c3) >= vabs(c0);
   const D lead = sel(in_g, c3, c0);
   const double c_error = lean::cubic_error_eps * eps;
   refuse |= ~(vabs(lead) > lean::lead_margin * c_error);
@@ -266,7 +281,39 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   }
   const D root = sel(one_root, u_one, u_three) - a3;
   refuse |= ~(root == root);
-  const M one_real = Dc > 1e3 * noise;
+  one_real = Dc > 1e3 * noise;
+  return root;
+}
+
+// The poses, compacted per lane in candidate order; counts[l] = -1 where the lane refused.
+P3P_LANE_INLINE void write_lanes(M refuse, const M (&physical)[4], const D (&R)[4][9], const V3 (&t)[4], Pose<double>* out,
+                                 int* counts) {
+  for (int l = 0; l < W; ++l) {
+    if (refuse[l]) {
+      counts[l] = -1;
+      continue;
+    }
+    int n = 0;
+    for (int c = 0; c < 4; ++c) {
+      if (!physical[c][l]) continue;
+      Pose<double>& pose = out[4 * l + n++];
+      for (int e = 0; e < 9; ++e) pose.R.m[e / 3][e % 3] = R[c][e][l];
+      pose.t = {t[c].x[l], t[c].y[l], t[c].z[l]};
+    }
+    counts[l] = n;
+  }
+}
+
+// `bearings` and `points`: W instances of 9 doubles each (rows A, B, C).
+inline void solve_lanes(const double* bearings, const double* points, Pose<double>* out, int* counts) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  Lanes P;
+  Conics K;
+  M refuse = lane_pencil(bearings, points, P, K);
+  const D p0 = K.p0, p1 = K.p1, p2 = K.p2, p3 = K.p3, p4 = K.p4, q0 = K.q0, q2 = K.q2, q3 = K.q3, q4 = K.q4, q5 = K.q5;
+  M in_g, one_real;
+  const D root = lane_cubic_root(K, refuse, in_g, one_real);
+  const double c_error = lean::cubic_error_eps * eps;
   // The member g1 D1 + g2 D2, (g1, g2) = (1, root) or (root, 1); the bounds of the checks
   // scaled by s^3 and s^2, s = max(1, |root|).
   const D g1 = sel(in_g, splat(1.0), root), g2 = sel(in_g, root, splat(1.0));
@@ -308,7 +355,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D rotation_residual = flatness * (rotation_tolerance<double>() / (2 * rotation_deviation_per_residual)) -
                               (rotation_rounding_eps / rotation_deviation_per_residual) * eps;
   P.unit = vsqrt(P.scale);
-  refuse |= ~(max_abs3(X[0]) <= lean::far_coordinates * P.unit);
+  refuse |= ~(max_abs3(P.X0) <= lean::far_coordinates * P.unit);
 
   D R[4][9];
   V3 t[4];
@@ -348,21 +395,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
       break;
     }
   }
-  // The poses, compacted per lane in candidate order.
-  for (int l = 0; l < W; ++l) {
-    if (refuse[l]) {
-      counts[l] = -1;
-      continue;
-    }
-    int n = 0;
-    for (int c = 0; c < 4; ++c) {
-      if (!physical[c][l]) continue;
-      Pose<double>& pose = out[4 * l + n++];
-      for (int e = 0; e < 9; ++e) pose.R.m[e / 3][e % 3] = R[c][e][l];
-      pose.t = {t[c].x[l], t[c].y[l], t[c].z[l]};
-    }
-    counts[l] = n;
-  }
+  write_lanes(refuse, physical, R, t, out, counts);
 }
 
 #undef P3P_LANE_INLINE

@@ -155,6 +155,42 @@ P3P_INLINE bool far_from_collinear(const Pencil<T>& P) {
   return P.normal_sq > collinear_sin2 * P.a12 * P.a13;
 }
 
+// Whether the depths L of a candidate (before scaling) can be those of a physical solution,
+// and the depth, clear of 0, whose sign the scaled depths get (`reference`). A depth near
+// zero (below lean::depth_near_zero of the largest) decides nothing when two others, clear
+// of it, have opposite signs: the candidate is not physical whatever its sign (the same
+// reliance on depths above 1e-3 of the largest as the sign test). Otherwise the exact
+// solution's sign is proved after refinement (proved_sign_near_boundary), or the instance
+// refused.
+template <class T>
+P3P_INLINE bool physical_signs(const Vec3<T>& L, T& reference) {
+  using std::fabs;
+  const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
+  const T large = std::max(a0, std::max(a1, a2)), near_zero = T(lean::depth_near_zero) * large;
+  reference = L.x;
+  if (!(std::min(a0, std::min(a1, a2)) > near_zero)) {
+    reference = a0 == large ? L.x : (a1 == large ? L.y : L.z);
+    const T top = reference;
+    return !((a0 > near_zero && L.x * top < T(0)) || (a1 > near_zero && L.y * top < T(0)) || (a2 > near_zero && L.z * top < T(0)));
+  }
+  return L.x * L.y > T(0) && L.x * L.z > T(0);  // else depths of mixed signs: not physical
+}
+
+// A refined candidate with a depth near zero (the camera near a world point, where the
+// instance's conditioning decides signs): the exact solution's signs are those of d.u where
+// d.u is proved within its distance of one (certified_depth_error, Newton-Kantorovich on
+// the exact instance). Returns +1 (proved physical), -1 (a negative depth so proved: no
+// physical solution) or 0 (nearer zero: the complete solver decides). A pose with a depth
+// this small is checked against the whole pose invariant (it wants depths above the
+// rounding of R X + t).
+template <class T>
+P3P_INLINE int proved_sign_near_boundary(const Pencil<T>& P, const Depths<T>& d, T u_min, T u_max) {
+  const T error = certified_depth_error(P, d);
+  if (!(u_max > error)) return 0;  // also Inf: not proved
+  if (u_min < -error) return -1;
+  return u_min > error ? 1 : 0;
+}
+
 template <class T>
 P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                   std::array<Pose<T>, 4>& cam_from_world) {
@@ -231,38 +267,17 @@ P3P_INLINE int solve_generic_body(const std::array<Vec3<T>, 3>& bearings, const 
     const LineRoots<T> line = line_roots(K, Q);
     for (int c = 0; c < 2; ++c) {
       const Vec3<T> L = line.candidate(c, w, lines.point[which]);
-      const T a0 = fabs(L.x), a1 = fabs(L.y), a2 = fabs(L.z);
-      const T large = std::max(a0, std::max(a1, a2)), near_zero = T(lean::depth_near_zero) * large;
-      T reference = L.x;  // a depth clear of 0, whose sign the scaled depths get
-      if (!(std::min(a0, std::min(a1, a2)) > near_zero)) {
-        const T top = a0 == large ? L.x : (a1 == large ? L.y : L.z);
-        // A depth near zero decides nothing when two others, clear of it, have opposite
-        // signs: the candidate is not physical whatever its sign (the same reliance on
-        // depths above 1e-3 of the largest as the sign test below). Otherwise the exact
-        // solution's sign is proved after refinement, or the instance refused (below).
-        if ((a0 > near_zero && L.x * top < T(0)) || (a1 > near_zero && L.y * top < T(0)) || (a2 > near_zero && L.z * top < T(0)))
-          continue;
-        reference = top;
-      } else if (!(L.x * L.y > T(0) && L.x * L.z > T(0))) {
-        continue;  // depths of mixed signs: not physical
-      }
+      T reference;
+      if (!physical_signs(L, reference)) continue;
       const Depths<T> d = refined<false>(P, scaled_to_distances(P, L, reference), 2);
       if (!solves_distance_equations(d)) return -1;
       // The depths after refinement (which may have moved one towards 0, or past it).
       const T u_min = std::min(d.u.x, std::min(d.u.y, d.u.z)), u_max = std::max(d.u.x, std::max(d.u.y, d.u.z));
       const bool near_boundary = !(u_min > T(lean::depth_near_zero) * u_max);
       if (near_boundary) {
-        // A depth near zero (the camera near a world point, where the instance's conditioning
-        // decides signs): the exact solution's signs are those of d.u where d.u is proved
-        // within its distance of one (certified_depth_error, Newton-Kantorovich on the exact
-        // instance); a negative depth so proved is no physical solution, and anything
-        // nearer zero goes to the complete solver. A pose with a depth this small is checked
-        // against the whole pose invariant below (it wants depths above the rounding of
-        // R X + t).
-        const T error = certified_depth_error(P, d);
-        if (!(u_max > error)) return -1;  // also Inf: not proved
-        if (u_min < -error) continue;
-        if (!(u_min > error)) return -1;
+        const int sign = proved_sign_near_boundary(P, d, u_min, u_max);
+        if (sign == 0) return -1;
+        if (sign < 0) continue;
       }
       // The pose invariant (invariant.hpp): R is a rotation within its tolerance when the
       // residuals are below residual_for_rotation (pencil.hpp's derivation), t is finite
