@@ -101,14 +101,21 @@ struct Careful {
   }
 };
 
-// Stage "proof" of the careful path: the certificate of N (certify.hpp) in working
-// precision, else in double-double, whose poses then stand ready (a far camera's coplanar
-// bearings or huge points, found by the fuzzer: tests/fuzz/regressions/ddouble_certificate_*).
+// Stage "proof" of the careful path: the certificate of N as certify() proves it (certify.hpp):
+// in working precision, with the pencil in double-double where double's rounding stood in
+// the way (subnormal bearings beside points at 1e108, found by the fuzzer:
+// tests/fuzz/regressions/certified_by_the_wide_pencil_only), else in double-double, whose
+// poses then stand ready (a far camera's coplanar bearings or huge points, found by the
+// fuzzer: tests/fuzz/regressions/ddouble_certificate_*).
 template <class T>
 void prove_count(Careful<T>& C) {
   if constexpr (std::is_floating_point<T>::value) {
     fill_pencil(C.P, C.N.bearings, C.N.points);
-    if (pencil_in_range(C.N.bearings, C.P)) C.certified = certify_pencil<true>(C.P, C.found).count;
+    if (pencil_in_range(C.N.bearings, C.P)) {
+      Certificate cert = certify_pencil<true>(C.P, C.found);
+      if (!cert.certified()) certify_with_wide_pencil<true>(C.N.bearings, C.N.points, C.P, C.found, cert);
+      C.certified = cert.count;
+    }
     if (C.certified < 0) C.certified = certified_poses_in_double_double(C.N, C.wide_boxed, C.wide_found);
   }
 }
