@@ -362,11 +362,12 @@ P3P_INLINE bool pencil_in_range(const std::array<Vec3<T>, 3>& bearings, const Pe
 
 // Whether the input is certainly one that input_status (input.hpp) accepts, from what the
 // pencil holds: bearings not all parallel (a cosine clear of +-1), points not coincident
-// (each squared side above 64 eps^2 times a bound on the squared coordinates: a max-norm
-// difference above 4 eps of the coordinates, input_status's test, with a factor 2 to
-// spare) and not collinear (the sine at A above 4e-14, twice input_status's bound beyond
-// rounding). Anything else takes input_status itself (certify_rescaled), so certify and
-// solve judge every input alike.
+// (each squared side above (2 coincident_ulps eps)^2 = 64 eps^2 times a bound on the
+// squared coordinates: a max-norm difference above coincident_ulps eps of the coordinates,
+// input_status's test, with a factor 2 to spare) and not collinear (the sine at A above
+// 4 collinear_sine = 4e-14, twice input_status's bound beyond rounding). Anything else
+// takes input_status itself (certify_rescaled), so certify and solve judge every input
+// alike.
 template <class T>
 P3P_INLINE bool clearly_valid(const std::array<Vec3<T>, 3>& points, const Pencil<T>& P) {
   using std::fabs;
@@ -375,9 +376,11 @@ P3P_INLINE bool clearly_valid(const std::array<Vec3<T>, 3>& points, const Pencil
   if (!(fabs(P.b12) < not_parallel || fabs(P.b13) < not_parallel || fabs(P.b23) < not_parallel)) return false;
   // Every coordinate is within |X_A| + |X_i - X_A| of 0: its square below 2 (|X_A|^2 + scale).
   const T m0 = max_abs3(points[0]);
-  const T coincident = T(128) * eps * eps * (m0 * m0 + P.scale);
+  // (2 coincident_ulps eps)^2 times the squared coordinates' bound, with the factor 2.
+  const T twice_ulps = T(2) * T(coincident_ulps) * eps;
+  const T coincident = T(2) * twice_ulps * twice_ulps * (m0 * m0 + P.scale);
   const T a23 = P.d23 * P.scale;
-  const T sine = T(4e-14);
+  const T sine = T(4) * T(collinear_sine);
   return P.a12 > coincident && P.a13 > coincident && a23 > coincident * (T(1) + T(8) * eps) &&
          P.normal_sq > sine * sine * P.a12 * P.a13;
 }
