@@ -112,13 +112,20 @@ inline void run_lanes(const double* bearings, const double* points, Pose<double>
   }
 }
 
+// Row i through solve_checked (a row the lanes refused: cold, out of the lanes' loop).
+template <class T>
+P3P_COLD void solve_refused_row(std::size_t i, const std::array<Vec3<T>, 3>* bearings, const std::array<Vec3<T>, 3>* points,
+                                std::array<Pose<T>, 4>* cam_from_world, Solutions* solutions, std::array<bool, 4>* tangent) {
+  solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
+}
+
 // Row i through solve_checked where the lanes refused it (count < 0): true, else false.
 template <class T>
-inline bool solved_if_refused(int count, std::size_t i, const std::array<Vec3<T>, 3>* bearings,
-                              const std::array<Vec3<T>, 3>* points, std::array<Pose<T>, 4>* cam_from_world,
-                              Solutions* solutions, std::array<bool, 4>* tangent) {
+P3P_INLINE bool solved_if_refused(int count, std::size_t i, const std::array<Vec3<T>, 3>* bearings,
+                                  const std::array<Vec3<T>, 3>* points, std::array<Pose<T>, 4>* cam_from_world,
+                                  Solutions* solutions, std::array<bool, 4>* tangent) {
   if (count >= 0) return false;
-  solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
+  solve_refused_row(i, bearings, points, cam_from_world, solutions, tangent);
   return true;
 }
 
