@@ -112,6 +112,23 @@ inline void run_lanes(const double* bearings, const double* points, Pose<double>
   }
 }
 
+// Row i through solve_checked (a row the lanes refused: cold, out of the lanes' loop).
+template <class T>
+P3P_COLD void solve_refused_row(std::size_t i, const std::array<Vec3<T>, 3>* bearings, const std::array<Vec3<T>, 3>* points,
+                                std::array<Pose<T>, 4>* cam_from_world, Solutions* solutions, std::array<bool, 4>* tangent) {
+  solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
+}
+
+// Row i through solve_checked where the lanes refused it (count < 0): true, else false.
+template <class T>
+P3P_INLINE bool solved_if_refused(int count, std::size_t i, const std::array<Vec3<T>, 3>* bearings,
+                                  const std::array<Vec3<T>, 3>* points, std::array<Pose<T>, 4>* cam_from_world,
+                                  Solutions* solutions, std::array<bool, 4>* tangent) {
+  if (count >= 0) return false;
+  solve_refused_row(i, bearings, points, cam_from_world, solutions, tangent);
+  return true;
+}
+
 // One group of `lanes` instances from `first`: the lanes' answers, the refused lanes
 // through solve_checked.
 template <int lanes>
@@ -122,12 +139,10 @@ inline void solve_group(std::size_t first, const std::array<Vec3<double>, 3>* be
                    reinterpret_cast<Pose<double>*>(cam_from_world + first), counts);
   for (int l = 0; l < lanes; ++l) {
     const std::size_t i = first + l;
-    if (counts[l] < 0) {
-      solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
-      continue;
-    }
+    if (solved_if_refused(counts[l], i, bearings, points, cam_from_world, solutions, tangent)) continue;
     solutions[i].count = counts[l];
     solutions[i].status = counts[l] > 0 ? Status::ok : Status::no_solution;
+    solutions[i].boundary = {};
     if (tangent) tangent[i].fill(false);
   }
 }
@@ -152,22 +167,22 @@ inline void solve_group(std::size_t first, const std::array<Vec3<float>, 3>* bea
   run_lanes<lanes>(b, X, wide, counts);
   for (int l = 0; l < lanes; ++l) {
     const std::size_t i = first + l;
-    if (counts[l] < 0) {
-      solutions[i] = solve_checked(bearings[i], points[i], cam_from_world[i], tangent ? &tangent[i] : nullptr);
-      continue;
-    }
+    if (solved_if_refused(counts[l], i, bearings, points, cam_from_world, solutions, tangent)) continue;
     int n = 0;
     bool dropped = false;
+    solutions[i].boundary = {};
     for (int k = 0; k < counts[l]; ++k) {
       Pose<float> pose;
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) pose.R.m[r][c] = static_cast<float>(wide[4 * l + k].R.m[r][c]);
         pose.t[r] = static_cast<float>(wide[4 * l + k].t[r]);
       }
-      if (!satisfies_pose_invariant(pose, bearings[i], points[i])) {
+      const PoseFit fit = pose_fit(pose, bearings[i], points[i]);
+      if (fit == PoseFit::fails) {
         dropped = true;
         continue;
       }
+      solutions[i].boundary[n] = fit == PoseFit::boundary;
       cam_from_world[i][n++] = pose;
     }
     solutions[i].count = n;

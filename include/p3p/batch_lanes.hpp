@@ -79,16 +79,8 @@ P3P_LANE_INLINE V3 sel(M m, const V3& a, const V3& b) { return {sel(m, a.x, b.x)
 // a^(-1/3). Lanes outside its range give values that the caller replaces.
 P3P_LANE_INLINE D inverse_cube_root(D a) {
   D r;
-  for (int l = 0; l < W; ++l) {
-    double al = a[l];
-    std::uint64_t bits;
-    std::memcpy(&bits, &al, sizeof bits);
-    bits = 0x553EF10000000000ull - bits / 3;
-    double rl;
-    std::memcpy(&rl, &bits, sizeof rl);
-    r[l] = rl;
-  }
-  for (int k = 0; k < 4; ++k) r = r * (4.0 / 3.0) - (r * (1.0 / 3.0)) * ((a * r) * (r * r));
+  for (int l = 0; l < W; ++l) r[l] = inverse_cube_root_guess(a[l]);
+  refine_inverse_cube_root(a, r);
   return r;
 }
 
@@ -112,7 +104,7 @@ P3P_LANE_INLINE V3 squared_distances(const Lanes& P, const V3& L) {
 // only matter. Returns the lanes refused (among the active ones); writes each active
 // lane's pose into R[k], t[k].
 P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[2], D rotation_residual, D R[2][9], V3 t[2]) {
-  constexpr double eps = 2.220446049250313e-16;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   V3 u[2], r[2];
   D size[2], err[2];
   M stepping[2], refuse = M{};
@@ -150,9 +142,9 @@ P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[
     }
   }
   for (int k = 0; k < 2; ++k) {
-    refuse |= active[k] & ~(err[k] <= 1e4 * eps * size[k]);  // solves_distance_equations
+    refuse |= active[k] & ~(err[k] <= distance_residual_eps * eps * size[k]);  // solves_distance_equations
     const D u_min = vmin(u[k].x, vmin(u[k].y, u[k].z)), u_max = vmax(u[k].x, vmax(u[k].y, u[k].z));
-    refuse |= active[k] & ~(u_min > 1e-3 * u_max);
+    refuse |= active[k] & ~(u_min > lean::depth_near_zero * u_max);
     refuse |= active[k] & ~(err[k] + (4.0 * eps) * size[k] <= rotation_residual);
     // pose_from_depths
     const V3 c0 = (P.unit * u[k].x) * P.x[0];
@@ -179,11 +171,18 @@ P3P_LANE_INLINE M candidate_poses(const Lanes& P, const V3 L[2], const M active[
   return refuse;
 }
 
-// `bearings` and `points`: W instances of 9 doubles each (rows A, B, C).
-inline void solve_lanes(const double* bearings, const double* points, Pose<double>* out, int* counts) {
-  constexpr double eps = 2.220446049250313e-16;
-  constexpr double huge = 1.7976931348623157e308;
-  constexpr double safe_min = 2.2250738585072014e-308 / eps;
+// The entries of D1 (p: 00 01 02 11 22) and D2 (q: 00 02 11 22 12) per lane (pencil.hpp's
+// conics; D1's 12 and D2's 01 entries are 0).
+struct Conics {
+  D p0, p1, p2, p3, p4, q0, q2, q3, q4, q5;
+};
+
+// W instances' rows (9 doubles each) into lanes, and fill_pencil<double, true> per lane with
+// the lean path's range and collinearity refusals (the mask returned).
+P3P_LANE_INLINE M lane_pencil(const double* bearings, const double* points, Lanes& P, Conics& K) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  constexpr double huge = std::numeric_limits<double>::max();
+  constexpr double safe_min = std::numeric_limits<double>::min() / eps;
   V3 b[3], X[3];
   for (int i = 0; i < 3; ++i) {
     for (int l = 0; l < W; ++l) {
@@ -194,7 +193,6 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D n0 = dot(b[0], b[0]), n1 = dot(b[1], b[1]), n2 = dot(b[2], b[2]);
   M refuse = ~((vmin(n0, vmin(n1, n2)) >= safe_min) & (vmax(n0, vmax(n1, n2)) <= huge));
   // fill_pencil<double, true>
-  Lanes P;
   P.x[0] = (1.0 / vsqrt(n0)) * b[0];
   P.x[1] = (1.0 / vsqrt(n1)) * b[1];
   P.x[2] = (1.0 / vsqrt(n2)) * b[2];
@@ -208,25 +206,34 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   P.scale = vmax(a12, vmax(a13, a23));
   const D inv = 1.0 / P.scale;
   P.d12 = a12 * inv, P.d13 = a13 * inv, P.d23 = a23 * inv;
-  const D p0 = P.d13 - P.d12, p3 = P.d13, p4 = -P.d12, p1 = -P.d13 * P.b12, p2 = P.d12 * P.b13;  // D1 00 11 22 01 02
-  const D q0 = P.d23, q3 = -P.d13, q4 = P.d23 - P.d13, q2 = -P.d23 * P.b13, q5 = P.d13 * P.b23;   // D2 00 11 22 02 12
+  K = {P.d13 - P.d12, -P.d13 * P.b12, P.d12 * P.b13, P.d13, -P.d12,
+       P.d23, -P.d23 * P.b13, -P.d13, P.d23 - P.d13, P.d13 * P.b23};
   const D inn = 1.0 / P.normal_sq;
   P.world_inverse[0] = inn * cross(e02, normal);
   P.world_inverse[1] = inn * cross(normal, e01);
   P.world_inverse[2] = inn * normal;
   P.X0 = X[0];
 
-  const double collinear_sin2 = 1e4 * eps;
+  const double collinear_sin2 = lean::collinear_sin2_eps * eps;
   refuse |= ~((P.normal_sq > collinear_sin2 * a12 * a13) & (P.normal_sq >= safe_min) & (P.scale <= huge));
+  return refuse;
+}
+
+// pencil_cubic and separated_root_monic_cubic per lane: a root of the pencil's cubic in g
+// (in_g) or in 1/g, with the lean path's refusals; one_real where the cubic has one real
+// root beyond doubt.
+P3P_LANE_INLINE D lane_cubic_root(const Conics& K, M& refuse, M& in_g, M& one_real) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const D p0 = K.p0, p1 = K.p1, p2 = K.p2, p3 = K.p3, p4 = K.p4, q0 = K.q0, q2 = K.q2, q3 = K.q3, q4 = K.q4, q5 = K.q5;
   // pencil_cubic
   const D c0 = p0 * p3 * p4 - p1 * p1 * p4 - p2 * p2 * p3;
   const D c1 = q0 * p3 * p4 + q3 * (p0 * p4 - p2 * p2) + q4 * (p0 * p3 - p1 * p1) + 2.0 * p2 * (p1 * q5 - q2 * p3);
   const D c2 = p0 * (q3 * q4 - q5 * q5) + p3 * (q0 * q4 - q2 * q2) + p4 * q0 * q3 + 2.0 * q2 * (p1 * q5 - p2 * q3);
   const D c3 = q0 * (q3 * q4 - q5 * q5) - q2 * q2 * q3;
-  const M in_g = vabs(c3) >= vabs(c0);
+  in_g = vabs(c3) >= vabs(c0);
   const D lead = sel(in_g, c3, c0);
-  const double c_error = 512 * eps;
-  refuse |= ~(vabs(lead) > 1e4 * c_error);
+  const double c_error = lean::cubic_error_eps * eps;
+  refuse |= ~(vabs(lead) > lean::lead_margin * c_error);
   const D il = 1.0 / lead;
   const D coef_error = c_error * vabs(il);
   // separated_root_monic_cubic(A, B, C, coef_error, 1e3 eps)
@@ -239,7 +246,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const D r_size = vabs(a3) * q_size + vabs(C) / 2.0;
   const D size = q_size * q_size * q_size + r_size * r_size;
   const D moved = coef_error * (2.0 * vabs(Rc) * vabs(a3 * a3 - B / 6.0) + 2.0 * Q * Q * vabs(a3) + vabs(a3 * Rc) + Q * Q + vabs(Rc));
-  const D noise = (1e3 * eps) * size + 64.0 * moved;
+  const D noise = (lean::discriminant_rounding_eps * eps) * size + 64.0 * moved;
   refuse |= ~(vabs(Dc) > noise);
   // Each branch (one real root: Cardano; three: a fit and a Halley step) only where some lane
   // still needs it (vector divisions and square roots are dear).
@@ -274,7 +281,39 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   }
   const D root = sel(one_root, u_one, u_three) - a3;
   refuse |= ~(root == root);
-  const M one_real = Dc > 1e3 * noise;
+  one_real = Dc > 1e3 * noise;
+  return root;
+}
+
+// The poses, compacted per lane in candidate order; counts[l] = -1 where the lane refused.
+P3P_LANE_INLINE void write_lanes(M refuse, const M (&physical)[4], const D (&R)[4][9], const V3 (&t)[4], Pose<double>* out,
+                                 int* counts) {
+  for (int l = 0; l < W; ++l) {
+    if (refuse[l]) {
+      counts[l] = -1;
+      continue;
+    }
+    int n = 0;
+    for (int c = 0; c < 4; ++c) {
+      if (!physical[c][l]) continue;
+      Pose<double>& pose = out[4 * l + n++];
+      for (int e = 0; e < 9; ++e) pose.R.m[e / 3][e % 3] = R[c][e][l];
+      pose.t = {t[c].x[l], t[c].y[l], t[c].z[l]};
+    }
+    counts[l] = n;
+  }
+}
+
+// `bearings` and `points`: W instances of 9 doubles each (rows A, B, C).
+inline void solve_lanes(const double* bearings, const double* points, Pose<double>* out, int* counts) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  Lanes P;
+  Conics K;
+  M refuse = lane_pencil(bearings, points, P, K);
+  const D p0 = K.p0, p1 = K.p1, p2 = K.p2, p3 = K.p3, p4 = K.p4, q0 = K.q0, q2 = K.q2, q3 = K.q3, q4 = K.q4, q5 = K.q5;
+  M in_g, one_real;
+  const D root = lane_cubic_root(K, refuse, in_g, one_real);
+  const double c_error = lean::cubic_error_eps * eps;
   // The member g1 D1 + g2 D2, (g1, g2) = (1, root) or (root, 1); the bounds of the checks
   // scaled by s^3 and s^2, s = max(1, |root|).
   const D g1 = sel(in_g, splat(1.0), root), g2 = sel(in_g, root, splat(1.0));
@@ -284,12 +323,12 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const M use_d1 = vabs(g2) >= vabs(g1);
   const D A00 = m11 * m22 - m12 * m12, A11 = m00 * m22 - m02 * m02, A22 = m00 * m11 - m01 * m01, A01 = m02 * m12 - m01 * m22,
           A02 = m01 * m12 - m02 * m11, A12 = m01 * m02 - m00 * m12;
-  refuse |= ~(vabs(m00 * A00 + m01 * A01 + m02 * A02) <= 100.0 * c_error * scale2 * scale);
+  refuse |= ~(vabs(m00 * A00 + m01 * A01 + m02 * A02) <= lean::member_det_margin * c_error * scale2 * scale);
   const M ax1 = A11 < A00;
   const M ax2 = A22 < sel(ax1, A11, A00);
   const M is2 = ax2, is1 = ax1 & ~ax2, is0 = ~ax1 & ~ax2;
   const D diag = sel(is2, A22, sel(is1, A11, A00));
-  refuse |= ~(diag < -(1e8 * eps) * scale2);
+  refuse |= ~(diag < -(lean::separate_lines_eps * eps) * scale2);
   // split_line_pair
   const V3 w = {sel(is0, A00, sel(is1, A01, A02)), sel(is0, A01, sel(is1, A11, A12)), sel(is0, A02, sel(is1, A12, A22))};
   const D mjj = sel(is0, m11, m00), mkk = sel(is2, m11, m22), mjk = sel(is0, m12, sel(is1, m02, m01));
@@ -305,17 +344,18 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
   const V3 kw2 = {q0 * w.x + q2 * w.z, q3 * w.y + q5 * w.z, q2 * w.x + q5 * w.y + q4 * w.z};   // D2_times
   const V3 kw = sel(use_d1, kw1, kw2);
   const D qa = dot(kw, w);
-  refuse |= ~(vabs(qa) > 1e-8 * dot(w, w));
+  refuse |= ~(vabs(qa) > lean::vertex_off_conic * dot(w, w));
   // diagonal_j, off_diagonal_jk, diagonal_k of D1 (a12 = 0) and D2 (a01 = 0) at the axis.
   const D kjj = sel(use_d1, sel(is0, p3, p0), sel(is0, q3, q0));
   const D kjk = sel(use_d1, sel(is0, splat(0.0), sel(is1, p2, p1)), sel(is0, q5, sel(is1, q2, splat(0.0))));
   const D kkk = sel(use_d1, sel(is2, p3, p4), sel(is2, q3, q4));
   const D kwj = sel(is0, kw.y, kw.x), kwk = sel(is2, kw.y, kw.z);
-  // residual_for_rotation with rotation_tolerance<double>() = 1e-9
+  // residual_for_rotation (pencil.hpp) with rotation_tolerance<double>()
   const D flatness = P.normal_sq / (P.scale * P.scale);
-  const D rotation_residual = flatness * (1e-9 / 24.0) - (64.0 / 12.0) * eps;
+  const D rotation_residual = flatness * (rotation_tolerance<double>() / (2 * rotation_deviation_per_residual)) -
+                              (rotation_rounding_eps / rotation_deviation_per_residual) * eps;
   P.unit = vsqrt(P.scale);
-  refuse |= ~(max_abs3(X[0]) <= 1e8 * P.unit);
+  refuse |= ~(max_abs3(P.X0) <= lean::far_coordinates * P.unit);
 
   D R[4][9];
   V3 t[4];
@@ -325,7 +365,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
     const D qb = kwj * pj[which] + kwk * pk[which];
     const D qc = (kjj * pj[which] + 2.0 * kjk * pk[which]) * pj[which] + kkk * pk[which] * pk[which];
     const D disc = qb * qb - qa * qc;
-    refuse |= line_active & ~(vabs(disc) > (1e10 * eps) * (qb * qb + vabs(qa * qc)));
+    refuse |= line_active & ~(vabs(disc) > (lean::line_discriminant_margin_eps * eps) * (qb * qb + vabs(qa * qc)));
     const M complex_pair = disc < 0.0;
     const M real_line = line_active & ~refuse & ~complex_pair;
     const D sd = vsqrt(disc);
@@ -338,7 +378,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
       L[k] = ab[k][0] * w + ab[k][1] * Pl[which];
       const D a0 = vabs(L[k].x), a1 = vabs(L[k].y), a2 = vabs(L[k].z);
       const M candidate = real_line & ~refuse;
-      refuse |= candidate & ~(vmin(a0, vmin(a1, a2)) > 1e-3 * vmax(a0, vmax(a1, a2)));
+      refuse |= candidate & ~(vmin(a0, vmin(a1, a2)) > lean::depth_near_zero * vmax(a0, vmax(a1, a2)));
       physical[c] = candidate & ~refuse & (L[k].x * L[k].y > 0.0) & (L[k].x * L[k].z > 0.0);
     }
     // (A refusal of the second candidate's depth check refuses the lane outright, so the
@@ -355,21 +395,7 @@ inline void solve_lanes(const double* bearings, const double* points, Pose<doubl
       break;
     }
   }
-  // The poses, compacted per lane in candidate order.
-  for (int l = 0; l < W; ++l) {
-    if (refuse[l]) {
-      counts[l] = -1;
-      continue;
-    }
-    int n = 0;
-    for (int c = 0; c < 4; ++c) {
-      if (!physical[c][l]) continue;
-      Pose<double>& pose = out[4 * l + n++];
-      for (int e = 0; e < 9; ++e) pose.R.m[e / 3][e % 3] = R[c][e][l];
-      pose.t = {t[c].x[l], t[c].y[l], t[c].z[l]};
-    }
-    counts[l] = n;
-  }
+  write_lanes(refuse, physical, R, t, out, counts);
 }
 
 #undef P3P_LANE_INLINE

@@ -30,8 +30,7 @@
 #include "p3p/inline.hpp"
 #include "p3p/pose.hpp"
 
-namespace p3p {
-namespace detail {
+namespace p3p::detail {
 
 // Symmetric 3x3 matrix stored as its 6 distinct entries: 00 11 22 01 02 12.
 template <class T>
@@ -326,15 +325,78 @@ P3P_INLINE T certified_depth_error(const Pencil<T>& P, const Depths<T>& d) {
   return T(2) * nu * residual * (T(1) + T(8) * eps);
 }
 
+// The candidates of a line pair (the lean path's, generic.hpp, and the certificate's,
+// certify.hpp): on the line through the vertex w and point P of split_line_pair, the conic
+// K (D1 or D2, whichever restricts well there) is the quadratic
+//   qa al^2 + 2 qb al be + qc be^2 = 0   for L = al w + be P,
+// with qa = K(w) shared by both lines, qb = (K w).P and qc = K(P) over P's two non-zero
+// coordinates j, k. Its roots (al : be) are (q : qa) and (qc : q), q = -(qb + sgn(qb)
+// sqrt(disc)), disc = qb^2 - qa qc: cancellation-free. K's entries are held as values (a
+// reference to D1 or D2 would keep the pencil in memory).
+template <class T>
+struct LineConic {
+  T qa;                     // K(w)
+  T kwj, kwk;               // (K w)_j, (K w)_k
+  T kjj, kjk, kkk;          // K_jj, K_jk, K_kk
+};
+
+// K from kw = K w and qa = K(w) (the lean path tests qa before it needs the rest).
+template <class T>
+P3P_INLINE LineConic<T> line_conic(const Pencil<T>& P, const Vec3<T>& kw, T qa, int axis, bool use_d1) {
+  LineConic<T> K;
+  K.qa = qa;
+  K.kjj = use_d1 ? P.D1.diagonal_j(axis) : P.D2.diagonal_j(axis);
+  K.kjk = use_d1 ? P.D1.off_diagonal_jk(axis) : P.D2.off_diagonal_jk(axis);
+  K.kkk = use_d1 ? P.D1.diagonal_k(axis) : P.D2.diagonal_k(axis);
+  K.kwj = axis == 0 ? kw.y : kw.x;
+  K.kwk = axis == 2 ? kw.y : kw.z;
+  return K;
+}
+
+// K w for K = D1 or D2.
+template <class T>
+P3P_INLINE Vec3<T> line_conic_times(const Pencil<T>& P, const Vec3<T>& w, bool use_d1) {
+  return use_d1 ? D1_times(P, w) : D2_times(P, w);
+}
+
+// The quadratic on line `which` of the pair: qb, qc and disc.
+template <class T>
+struct LineQuadratic {
+  T qb, qc, disc;
+};
+
+template <class T>
+P3P_INLINE LineQuadratic<T> line_quadratic(const LineConic<T>& K, const LinePair<T>& lines, int which) {
+  const T pj = lines.pj[which], pk = lines.pk[which];
+  const T qb = K.kwj * pj + K.kwk * pk, qc = (K.kjj * pj + T(2) * K.kjk * pk) * pj + K.kkk * pk * pk;
+  return {qb, qc, qb * qb - K.qa * qc};
+}
+
+// The two roots (al : be) of a line quadratic with disc >= 0 (above), each made a candidate
+// L = al w + be P where it is used (the lean path may stop before the second).
+template <class T>
+struct LineRoots {
+  T ab[2][2];
+  Vec3<T> candidate(int c, const Vec3<T>& w, const Vec3<T>& point) const { return ab[c][0] * w + ab[c][1] * point; }
+};
+
+template <class T>
+P3P_INLINE LineRoots<T> line_roots(const LineConic<T>& K, const LineQuadratic<T>& Q) {
+  using std::sqrt;
+  const T q = Q.qb >= T(0) ? -(Q.qb + sqrt(Q.disc)) : sqrt(Q.disc) - Q.qb;
+  return {{{q, K.qa}, {Q.qc, q}}};
+}
+
 // A solution satisfies the distance equations to working precision, or it is not one.
 // A refined simple solution sits at the rounding floor (4 eps). Near a double solution the
 // Jacobian J is nearly singular and refinement stalls: r ~ J d + O(d^2) leaves depths
 // within d ~ sqrt(|r|) of the true ones, so |r| <= 1e4 eps keeps them within
 // sqrt(1e4 eps) ~ 1.5e-6 relative (a double root's own sensitivity). Safe as measured: no
 // spurious pose on any family of tests/test_solver.py and bench/solve_bench.py.
+constexpr double distance_residual_eps = 1e4;
 template <class T>
 P3P_INLINE bool solves_distance_equations(const Depths<T>& d) {
-  return d.err <= T(1e4) * std::numeric_limits<T>::epsilon() * d.size;
+  return d.err <= T(distance_residual_eps) * std::numeric_limits<T>::epsilon() * d.size;
 }
 
 // The pose from scaled depths u and the world point X0 (of row A): the camera points c_i = sqrt(scale) u_i x_i form a
@@ -377,12 +439,16 @@ P3P_INLINE bool pose_from_depths(const Pencil<T>& P, const Vec3<T>& u, const Vec
 // D12 = (r1 + r2 - r3) / 2), D13 = D23 = 0, and D33 = |y3|^2 - |n|^2 <= 5 max|r| to first
 // order (|e|^2 <= 1): |D|_F <= 6 max|r|. And sigma_min(E)^2 >= |n|^2 / 2 (the Gram
 // determinant of e01, e02 is |n|^2, its trace at most 2). So the deviation is at most
-// 12 max|r| / |n|^2, plus R's own rounding, below 64 eps / |n|^2.
+// 12 max|r| / |n|^2 (rotation_deviation_per_residual), plus R's own rounding, below
+// 64 eps / |n|^2 (rotation_rounding_eps); the third column doubles the deviation.
+constexpr double rotation_deviation_per_residual = 12;
+constexpr double rotation_rounding_eps = 64;
 template <class T>
 P3P_INLINE T residual_for_rotation(const Pencil<T>& P, T tolerance) {
   const T flatness = P.normal_sq / (P.scale * P.scale);  // |n|^2 in units of sqrt(scale)
-  return flatness * (tolerance / T(24)) - (T(64) / T(12)) * std::numeric_limits<T>::epsilon();
+  const T per_residual = T(rotation_deviation_per_residual);
+  return flatness * (tolerance / (T(2) * per_residual)) -
+         (T(rotation_rounding_eps) / per_residual) * std::numeric_limits<T>::epsilon();
 }
 
-}  // namespace detail
-}  // namespace p3p
+}  // namespace p3p::detail

@@ -12,21 +12,25 @@
 // there too), or, should one fail, is certified here when solve_checked returns that many
 // poses. On a critical one the poses are solve_checked's, and each pose is flagged
 // `boundary` (a depth within its proved error bound of 0) or `near_double` (no unique
-// solution could be proved near it: another is within its error). Preconditions: none
-// (invalid input gets its Status, as from solve_checked).
+// solution could be proved near it: another is within its error). On either, a pose with a
+// depth below depth_tolerance of the largest (solve_checked's boundary, invariant.hpp) is
+// returned and flagged `boundary`; on a certified instance it is one of the proved poses,
+// never dropped. Preconditions: none (invalid input gets its Status, as from solve_checked).
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <limits>
 
+#include "p3p/boxes.hpp"
 #include "p3p/certify.hpp"
 #include "p3p/solve.hpp"
 
 namespace p3p {
 
 // Per pose of solve_certified: whether its error bound reaches a depth of 0 or another
-// solution. Both false on a certified instance.
+// solution (near_double false on a certified instance), or a depth is below
+// depth_tolerance of the largest (boundary: then also on a certified instance).
 struct PoseFlags {
   bool boundary = false;
   bool near_double = false;
@@ -59,9 +63,9 @@ PoseFlags flags_of_pose(const Pencil<T>& P, const Pose<T>& pose, const std::arra
   return f;
 }
 
-// solve_certified for T = double or long double (float is widened to double).
+// solve_certified for T = double or long double (float input is taken in double: rows_in_double).
 template <class T>
-CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
+CertifiedSolutions solve_certified_body(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points,
                                         std::array<Pose<T>, 4>& cam_from_world, std::array<PoseFlags, 4>* flags,
                                         std::array<bool, 4>* tangent) {
   CertifiedSolutions out;
@@ -96,6 +100,7 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
   const Solutions s = solve_checked(bearings, points, cam_from_world, tangent);
   out.count = s.count;
   out.status = s.status;
+  for (int k = 0; flags && k < s.count; ++k) (*flags)[k].boundary = s.boundary[k];
   if (!out.certificate.certified() && s.status != Status::unresolved) {
     // certify()'s double-double retry; its count stands with these poses only if it is
     // their number (a certificate never disagrees with the poses it comes with).
@@ -106,7 +111,10 @@ CertifiedSolutions solve_certified_wide(const std::array<Vec3<T>, 3>& bearings, 
     // The pencil is the rescaled instance's when the input was rescaled: depths scale with
     // the points, by 2^-exponent.
     const T point_scale = rescaled ? std::ldexp(T(1), -normalized_instance(bearings, points).exponent) : T(1);
-    for (int k = 0; k < out.count; ++k) (*flags)[k] = flags_of_pose(P, cam_from_world[k], points, point_scale);
+    for (int k = 0; k < out.count; ++k) {
+      (*flags)[k] = flags_of_pose(P, cam_from_world[k], points, point_scale);
+      (*flags)[k].boundary = (*flags)[k].boundary || s.boundary[k];
+    }
   }
   return out;
 }
@@ -126,10 +134,10 @@ inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings
   if (tangent) tangent->fill(false);
   if constexpr (std::is_same<T, float>::value) {
     CertifiedSolutions out;
-    const auto b = detail::widened_rows(bearings_in_cam), X = detail::widened_rows(points_in_world);
-    std::array<Pose<double>, 4> wide;
-    std::array<PoseFlags, 4> wide_flags;
-    const CertifiedSolutions w = detail::solve_certified_wide(b, X, wide, &wide_flags, nullptr);
+    const auto b = detail::rows_in_double(bearings_in_cam), X = detail::rows_in_double(points_in_world);
+    std::array<Pose<double>, 4> in_double;
+    std::array<PoseFlags, 4> double_flags;
+    const CertifiedSolutions w = detail::solve_certified_body(b, X, in_double, &double_flags, nullptr);
     out.certificate = w.certificate;
     const Solutions s = solve_checked(bearings_in_cam, points_in_world, cam_from_world, tangent);
     out.count = s.count;
@@ -140,13 +148,14 @@ inline CertifiedSolutions solve_certified(const std::array<Vec3<T>, 3>& bearings
       double best = std::numeric_limits<double>::infinity();
       for (int j = 0; j < w.count; ++j) {
         double dist = 0;
-        for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - wide[j].t[r]);
-        if (dist < best) best = dist, (*flags)[k] = wide_flags[j];
+        for (int r = 0; r < 3; ++r) dist += std::fabs(double(cam_from_world[k].t[r]) - in_double[j].t[r]);
+        if (dist < best) best = dist, (*flags)[k] = double_flags[j];
       }
+      (*flags)[k].boundary = (*flags)[k].boundary || s.boundary[k];
     }
     return out;
   } else {
-    return detail::solve_certified_wide(bearings_in_cam, points_in_world, cam_from_world, flags, tangent);
+    return detail::solve_certified_body(bearings_in_cam, points_in_world, cam_from_world, flags, tangent);
   }
 }
 

@@ -301,7 +301,7 @@ nb::list solved_poses(const std::array<p3p::Vec3<double>, 3>& b, const std::arra
   const auto solved = p3p::solve_checked(b, X, poses, &tangent);
   check_instance_status(solved.status, b, X);
   nb::list out;
-  for (int k = 0; k < solved.count; ++k) out.append(pose_object(poses[k], tangent[k], false, false));
+  for (int k = 0; k < solved.count; ++k) out.append(pose_object(poses[k], tangent[k], solved.boundary[k], false));
   return out;
 }
 
@@ -310,28 +310,6 @@ namespace {
 // All poses of one instance as p3p.Pose(R, t, multiplicity), or ValueError naming what is
 // wrong with the input (p3p::solve_checked's status).
 nb::list solve_one(Mat33 bearings, Mat33 points) { return solved_poses(rows_of(bearings), rows_of(points)); }
-
-// The enumerators' names, for the Python enums (p3p.Status, p3p.Critical): C++ has no
-// reflection, so they are spelled here once, beside the binding; a static_assert ties each
-// list's length to the enum's (status_count, critical_count).
-nb::dict status_codes() {
-  static const char* const names[] = {"OK", "NO_SOLUTION", "NON_FINITE_BEARING", "ZERO_BEARING", "NON_FINITE_POINT",
-                                      "COINCIDENT_POINTS", "COLLINEAR_POINTS", "PARALLEL_BEARINGS", "NOT_REPRESENTABLE",
-                                      "UNRESOLVED", "INFINITE_SOLUTIONS"};
-  static_assert(sizeof(names) / sizeof(names[0]) == p3p::status_count, "a name for every p3p::Status");
-  nb::dict out;
-  for (int k = 0; k < p3p::status_count; ++k) out[names[k]] = k;
-  return out;
-}
-
-nb::dict critical_codes() {
-  static const char* const names[] = {"NONE", "NEAR_DOUBLE", "DEPTH_NEAR_ZERO", "NEAR_INFINITY", "NEAR_CIRCUMCIRCLE",
-                                      "UNVERIFIED", "INVALID_INPUT"};
-  static_assert(sizeof(names) / sizeof(names[0]) == p3p::critical_count, "a name for every p3p::Critical");
-  nb::dict out;
-  for (int k = 0; k < p3p::critical_count; ++k) out[names[k]] = k;
-  return out;
-}
 
 // (count, reason, status) of p3p::certify for one instance (no exception: the caller
 // turns an invalid status into its message with instance_problem).
@@ -437,7 +415,14 @@ NB_MODULE(_core, m) {
   nb::list names;
   for (int k = 0; k < p3p::status_count; ++k) names.append(p3p::describe(static_cast<p3p::Status>(k)));
   m.attr("STATUS_DESCRIPTIONS") = names;
-  m.def("status_codes", &status_codes, "The codes of p3p::Status by name (UPPER_CASE): p3p.Status is built from them.");
+  m.def(
+      "status_codes",
+      [] {
+        nb::dict codes;
+        for (int k = 0; k < p3p::status_count; ++k) codes[p3p::name(static_cast<p3p::Status>(k))] = k;
+        return codes;
+      },
+      "{name: code} of p3p::Status, the enumerators as spelled in C++ (ok, no_solution, ...).");
   m.def("batch_lanes_available", &p3p::batch_lanes_available,
         "The SIMD lanes solve_batch runs double rows in on this machine: 8 (AVX-512F), 4 (AVX2) or 1.");
   m.def("solve_batch", &solve_batch<double>, nb::arg("bearings"), nb::arg("points"), nb::arg("threads") = 0, solve_doc);
@@ -464,7 +449,14 @@ NB_MODULE(_core, m) {
   nb::list reasons;
   for (int k = 0; k < p3p::critical_count; ++k) reasons.append(p3p::describe(static_cast<p3p::Critical>(k)));
   m.attr("CRITICAL_DESCRIPTIONS") = reasons;
-  m.def("critical_codes", &critical_codes, "The codes of p3p::Critical by name (UPPER_CASE): p3p.Critical is built from them.");
+  m.def(
+      "critical_codes",
+      [] {
+        nb::dict codes;
+        for (int k = 0; k < p3p::critical_count; ++k) codes[p3p::name(static_cast<p3p::Critical>(k))] = k;
+        return codes;
+      },
+      "{name: code} of p3p::Critical, the enumerators as spelled in C++ (none, near_double, ...).");
   bind_ransac(m);
   bind_sweep(m);
   bind_camera(m);

@@ -29,7 +29,8 @@ from p3p.solver import Status
 __all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "certify", "certify_batch", "solve_certified"]
 
 
-Critical = enum.IntEnum("Critical", _core.critical_codes(), module=__name__)
+Critical = enum.IntEnum("Critical", {name.upper(): code for name, code in _core.critical_codes().items()},
+                        module=__name__)
 Critical.__doc__ = """Why a count could not be certified in floating point: the codes and names of
 ``p3p::Critical`` (include/p3p/certify.hpp), as in :class:`Certificate` and
 :class:`BatchCertificate`. ``NONE``: certified."""

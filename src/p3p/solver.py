@@ -60,7 +60,7 @@ def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pos
     return solve(b, points)
 
 
-Status = enum.IntEnum("Status", _core.status_codes(), module=__name__)
+Status = enum.IntEnum("Status", {name.upper(): code for name, code in _core.status_codes().items()}, module=__name__)
 Status.__doc__ = """Why an instance has the poses it has: the codes and names of ``p3p::Status``
 (include/p3p/input.hpp), as in :class:`BatchSolution` and :class:`p3p.Certificate`."""
 Status.description = property(lambda self: _core.STATUS_DESCRIPTIONS[self.value], doc="One line on what the code means.")
