@@ -303,5 +303,9 @@ def test_arguments_of_the_wrong_kind_are_refused():
         p3p.certify(X, X, exact_fallback="no")
     with pytest.raises(TypeError, match="exact_fallback"):
         p3p.certify_batch(X[None], X[None], exact_fallback="no")
+    p3p.certify(X, X)  # the certificate of this outcome is now cached: the check stands all the same
+    for wrong in (1, 0, "yes"):
+        with pytest.raises(TypeError, match="exact_fallback"):
+            p3p.solve_certified(X, X, exact_fallback=wrong)
     with pytest.raises(ValueError, match="threads must be in"):
         p3p.solve_batch(X[None], X[None], threads=2**70)

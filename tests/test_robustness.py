@@ -138,8 +138,11 @@ def test_a_camera_on_the_circumcircle_has_infinitely_many_poses(seed):
         p3p.solve(B, X)
     with pytest.raises(p3p.InfiniteSolutions):
         p3p.solve_certified(B, X)
-    c = p3p.certify(B, X)  # critical in floating point; the exact oracle says infinite
+    c = p3p.certify(B, X)  # critical in floating point, and on the circumcircle by the exact test
     assert c.count is None and c.critical and c.reason is p3p.Critical.NEAR_CIRCUMCIRCLE
+    assert c.status == p3p.Status.INFINITE_SOLUTIONS and c.label == "infinite_solutions"
+    batch = p3p.certify_batch(B[None], X[None])
+    assert batch.counts[0] == -1 and batch.status[0] == p3p.Status.INFINITE_SOLUTIONS
     decided = p3p.certify(B, X, exact_fallback=True)
     assert decided.count is None and decided.status == p3p.Status.INFINITE_SOLUTIONS
     assert decided.label == "infinite_solutions"

@@ -28,7 +28,7 @@ def intrinsics(K: Any) -> tuple[float, float, float, float]:
     if not (K[0, 0] > 0 and K[1, 1] > 0):
         raise ValueError("K's focal lengths K[0,0], K[1,1] must be positive")
     if K[0, 1] != 0:
-        raise ValueError("K with skew (K[0,1] != 0) is not supported")
+        raise ValueError("K with skew (K[0,1] != 0) is not supported with distortion or for absolute pose")
     return float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2])
 
 
@@ -41,7 +41,7 @@ def distortion_coefficients(dist: Any) -> np.ndarray:
     if v.size == 8:
         return v
     if v.size not in (0, 4, 5):
-        raise ValueError(f"dist must hold 4, 5 or 8 OpenCV coefficients (k1 k2 p1 p2 [k3 [k4 k5 k6]]), got {v.size}")
+        raise ValueError(f"dist must hold 0, 4, 5 or 8 OpenCV coefficients (k1 k2 p1 p2 [k3 [k4 k5 k6]]), got {v.size}")
     d = np.zeros(8)
     d[: v.size] = v
     return d

@@ -144,7 +144,22 @@ def certify(bearings: Any, points: Any, *, exact_fallback: bool = False) -> Cert
     (count, reason, status), b, X = _checked_core_call(_core.certify_one, bearings, points)
     if status not in _VALID:
         raise ValueError(_core.instance_problem(b, X, status))
+    if reason == _NEAR_CIRCUMCIRCLE and status != _INFINITE and _on_the_circumcircle(b, X):
+        status = _INFINITE
     return _certificate(count, reason, status, b, X, exact_fallback)
+
+
+_NEAR_CIRCUMCIRCLE = int(Critical.NEAR_CIRCUMCIRCLE)
+
+
+def _on_the_circumcircle(b, X) -> bool:
+    """Whether the camera is exactly on the circumcircle of the points, in their plane (the
+    solver's exact test, circumcircle.hpp): what a certificate critical near it becomes."""
+    try:
+        _core.solve_one(b, X)
+    except InfiniteSolutions:
+        return True
+    return False
 
 
 def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False) -> CertifiedSolve:
@@ -163,7 +178,8 @@ def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False)
     except TypeError:
         bearings, points = instance_arrays(bearings, points)
         poses, count, reason, status = _core.solve_certified_one(bearings, points)
-    cert = _FLOAT_CERTIFICATES.get((count, reason, status)) if count >= 0 and exact_fallback in _BOOLS else None
+    cert = (_FLOAT_CERTIFICATES.get((count, reason, status))
+            if count >= 0 and (exact_fallback is False or exact_fallback is True) else None)
     if cert is None:
         if status == _INFINITE:
             raise InfiniteSolutions(Status.INFINITE_SOLUTIONS.description)
@@ -172,7 +188,6 @@ def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False)
 
 
 _INFINITE = int(Status.INFINITE_SOLUTIONS)
-_BOOLS = (False, True)
 _new_tuple = tuple.__new__  # a named tuple from its fields without its __new__'s argument parsing
 
 
@@ -200,6 +215,10 @@ def certify_batch(bearings: Any, points: Any, *, exact_fallback: bool = False, t
         raise TypeError(f"exact_fallback must be True or False, got {type(exact_fallback).__name__}")
     b, X, nthreads = batch_arguments(bearings, points, threads)
     counts, reasons, status = _core.certify_batch(b, X, nthreads)
+    near = np.flatnonzero(reasons == _NEAR_CIRCUMCIRCLE)
+    if len(near):  # the solver's exact test says which of these are on the circumcircle
+        solved_status = _core.solve_batch(np.ascontiguousarray(b[near]), np.ascontiguousarray(X[near]), nthreads)[4]
+        status[near[solved_status == _INFINITE]] = _INFINITE
     exact = np.zeros(len(counts), dtype=bool)
     if exact_fallback:
         rows = np.flatnonzero((counts < 0) & ((status == 0) | (status == 1)))

@@ -273,7 +273,7 @@ def _map(args) -> int:
     if args.json:
         print(json.dumps(cmap.to_json()))
     if args.npy:
-        npy = Path(args.npy) if Path(args.npy).suffix else Path(args.npy).with_suffix(".npy")
+        npy = _npy_path(args.npy)
         np.save(npy, cmap.counts)
         print(f"counts written to {npy}", file=sys.stderr)
     if args.out:
@@ -362,7 +362,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"p3p {__version__}")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
     cls = sub.add_parser("classify", help="count the physical solutions of a b p q r exactly", epilog=EXAMPLES["classify"],
-                         formatter_class=fmt)
+                         formatter_class=fmt, allow_abbrev=False)
     cls.add_argument("params", nargs="*", metavar="a b p q r", help="the five parameters (int, decimal or fraction like 3/2)")
     cls.add_argument("--file", help="classify instances instead: a problem file as for 'p3p solve' (bearings + points)")
     _intrinsics_option(cls, " (--file)")
@@ -436,14 +436,35 @@ def _classify(args) -> int:
 
 
 def _written_files(args) -> list[Path]:
-    """The files a verb is told to write (PNG, .npy), with the suffix they will be given."""
+    """The files a verb is told to write (figures, .npy), with the suffix they will be given;
+    ValueError for a figure format matplotlib does not write."""
     out = []
     for name, suffix in (("out", ".png"), ("npy", ".npy"), ("plot", ".png")):
         value = getattr(args, name, None) if args.command != "reproduce" else None
         if value:
-            path = Path(value)
-            out.append(path if path.suffix else path.with_suffix(suffix))
+            out.append(_npy_path(value) if name == "npy" else _figure_path(value))
     return out
+
+
+def _npy_path(value) -> Path:
+    """Where np.save writes ``value``: with ".npy" appended unless it ends so."""
+    path = Path(value)
+    return path if path.suffix == ".npy" else path.with_name(path.name + ".npy")
+
+
+def _figure_path(value) -> Path:
+    path = Path(value)
+    if not path.suffix:
+        return path.with_suffix(".png")
+    from p3p.plots import require_matplotlib
+
+    plt = require_matplotlib()
+    fig = plt.figure()
+    formats = fig.canvas.get_supported_filetypes()
+    plt.close(fig)
+    if path.suffix[1:].lower() not in formats:
+        raise ValueError(f"{path}: matplotlib writes {', '.join('.' + f for f in sorted(formats))}, not {path.suffix}")
+    return path
 
 
 def _check_sweep_options(parser, args) -> None:
@@ -478,7 +499,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--K gives the intrinsics of pixels in a --file: five parameters take none")
     if args.command == "sweep":
         _check_sweep_options(parser, args)
-    for path in _written_files(args):  # where the results go, checked before the work
+    try:
+        written = _written_files(args)
+    except (ValueError, ImportError) as err:
+        parser.error(str(err))
+    for path in written:  # where the results go, checked before the work
         if path.is_dir() or not path.parent.is_dir():
             parser.error(f"cannot write {path}: " + ("a folder" if path.is_dir() else f"no folder {path.parent}"))
     try:

@@ -44,10 +44,11 @@ __all__ = [
 class Pose(NamedTuple):
     """A camera pose ``cam_from_world``: ``X_cam = R @ X_world + t``.
 
-    ``multiplicity`` is 2 for a tangent (double) solution, else 1. ``boundary`` and
-    ``near_double`` are set only by ``p3p.solve(..., certify=True)`` on a critical instance:
-    a depth of the pose within its proved error bound of 0, or no unique solution provable
-    near it (another solution within its error). Immutable (a named tuple: cheap to make,
+    ``multiplicity`` is 2 for a tangent (double) solution, else 1. ``boundary``: a depth of
+    the pose within its proved error bound of 0, or below 1e-12 of the largest (set by
+    :func:`p3p.solve_certified`, and by :func:`p3p.solve` for a proved pose so close to a
+    point); ``near_double``: no unique solution provable near it, another within its error
+    (:func:`p3p.solve_certified` on a critical instance). Immutable (a named tuple: cheap to make,
     which matters per solve call).
     """
 

@@ -92,6 +92,12 @@ def to_rational(value: Any, name: str = "value") -> fmpq:
     raise TypeError(f"{name} must be an int, Fraction, str, fmpq or float, got {type(value).__name__}")
 
 
+def _short(v: fmpq) -> str:
+    """A rational for a message: as it is when short, else its size and an approximation."""
+    text = str(v)
+    return text if len(text) <= 40 else f"{text[:12]}… ({len(text)} characters)"
+
+
 def rational_rows(values: Any, name: str) -> list[list[fmpq]]:
     """Three rows of three exact rationals: a (3, 3) array or nested sequence of numbers, each
     taken at its exact value (floats at their exact binary value).
@@ -140,11 +146,11 @@ class Params:
         for name in ("a", "b"):
             v = getattr(self, name)
             if not v > 0:
-                raise ValueError(f"{name} must be > 0 (a squared length ratio), got {v}")
+                raise ValueError(f"{name} must be > 0 (a squared length ratio), got {_short(v)}")
         for name in ("p", "q", "r"):
             v = getattr(self, name)
             if abs(v) > 2:
-                raise ValueError(f"{name} must lie in [-2, 2] (twice a cosine), got {v}")
+                raise ValueError(f"{name} must lie in [-2, 2] (twice a cosine), got {_short(v)}")
 
     @classmethod
     def of(cls, *args, **kwargs) -> "Params":

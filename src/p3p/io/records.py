@@ -47,7 +47,11 @@ def _certified_row(i: int, b: np.ndarray, x: np.ndarray, status: Status, exact_f
     if status not in _VALID:
         return row | {"certified_count": None, "critical": True, "reason": "invalid_input", "exact": False}
     poses, cert = solve_certified(b, x, exact_fallback=exact_fallback)
-    row["status"] = (Status.OK if poses else Status.NO_SOLUTION).name.lower()
+    if cert.status == Status.INFINITE_SOLUTIONS:  # the exact oracle found the set the float core did not
+        poses = []
+        row["status"] = cert.status.name.lower()
+    else:
+        row["status"] = (Status.OK if poses else Status.NO_SOLUTION).name.lower()
     return row | {"count": len(poses), "poses": [_certified_record(P) for P in poses]} | certificate_fields(cert)
 
 

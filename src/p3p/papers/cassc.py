@@ -438,4 +438,5 @@ def _certify_the_instance(result: CASSCResult, bearings, points) -> None:
     poses = exact_poses(bearings, points)
     result.count, result.stable, result.margin = len(poses), False, margin.rho
     result.solutions, result.poses = [], poses
+    result.component = result.triangular_set = None  # they were the rational point's
     result.criterion = "critical instance: the exact count of its data (the oracle), not the nearby rational point's"

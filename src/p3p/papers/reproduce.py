@@ -15,6 +15,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Optional
 
+from p3p.geometry import int_argument
 from p3p.papers.claims import readable
 
 
@@ -86,7 +87,7 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
         raise ValueError(f"--out {out}: a file, not a folder")
     out.mkdir(parents=True, exist_ok=True)
     chosen = [st for st in steps if not only or any(p.startswith(only) or only.startswith(p) for p in st[0])]
-    jobs = min(len(chosen), os.cpu_count() or 1) if jobs is None else jobs
+    jobs = min(len(chosen), os.cpu_count() or 1) if jobs is None else int_argument("jobs", jobs, 1, 1024)
     results: dict[int, tuple] = {}
 
     def finished(k: int, result: tuple) -> None:
@@ -98,19 +99,23 @@ def reproduce(out: Path, quick: bool = False, only: Optional[str] = None, log=No
         for k, (_, _, function, kwargs) in enumerate(chosen):
             finished(k, run_step(function, kwargs))
     else:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
+        pool = ProcessPoolExecutor(max_workers=jobs)
+        try:
             order = sorted(range(len(chosen)), key=lambda k: _LONGEST_FIRST.index(chosen[k][1])
                            if chosen[k][1] in _LONGEST_FIRST else len(_LONGEST_FIRST))
             futures = {pool.submit(run_step, chosen[k][2], chosen[k][3]): k for k in order}
             for future in as_completed(futures):
                 finished(futures[future], future.result())
+        finally:  # a failed step ends the run at once: the steps not started are cancelled
+            pool.shutdown(wait=True, cancel_futures=True)
     claims, details = [], {}
     for k, (_, title, _, _) in enumerate(chosen):
         cs, detail, _ = results[k]
         claims += [c for c in cs if not only or c.id.startswith(only)]
         details[title] = detail
     if not claims:
-        raise ValueError(f"no claim id starts with {only!r}")
+        raise ValueError(f"no claim id starts with {only!r}; the ids of that part of the report start with "
+                         + ", ".join(sorted({c.id.rsplit('.', 1)[0] for k in results for c in results[k][0]})[:12]))
     (out / "claims.json").write_text(json.dumps([c.to_json() for c in claims], indent=1, default=str))
     (out / "details.json").write_text(json.dumps(details, indent=1, default=str))
     (out / "report.md").write_text(_report(claims, details, quick))
