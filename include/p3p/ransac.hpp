@@ -2,7 +2,7 @@
 // the complete P3P solver, and robust Levenberg–Marquardt refinement of a pose.
 //
 // Contract.
-//   RansacResult p3p::estimate_absolute_pose(observations, points_in_world, n, options)
+//   RansacResult p3p::estimate_absolute_pose(n, observations, points_in_world, options)
 // returns the pose (cam_from_world: lambda_i x_i = R X_i + t, lambda_i > 0) best supported
 // by the n correspondences, its inliers (error below options.threshold), the number of
 // iterations and the MSAC score  sum_i min(e_i^2, threshold^2). `observations` is one of
@@ -51,6 +51,12 @@ namespace p3p {
 // min(e^2, tau^2), the MSAC score itself (points beyond tau carry no weight).
 enum class Loss : std::uint8_t { squared = 0, huber = 1, cauchy = 2, truncated = 3 };
 
+// RansacOptions::min_inliers when left 0, for n correspondences: 5 below 50, else the
+// larger of 6 and n/20 rounded up. Two or three points beyond the sample agreeing by chance
+// with a wrong pose is rare at these sizes, so all-outlier data gives "no model" (p3p's
+// Python API has the same default: it passes 0).
+inline int default_min_inliers(int n) { return n < 50 ? 5 : std::max(6, (n + 19) / 20); }
+
 struct RansacOptions {
   double threshold = 0;        // pixels (ImagePoints) or radians (BearingPoints); > 0
   int max_iterations = 10000;
@@ -59,7 +65,7 @@ struct RansacOptions {
   std::uint64_t seed = 0;
   bool refine = true;          // local optimisation and the final robust refinement
   Loss loss = Loss::cauchy;    // the final refinement's loss, with scale `threshold`
-  int min_inliers = 6;         // fewer inliers than this: no model
+  int min_inliers = 0;         // fewer inliers than this: no model; 0: default_min_inliers(n)
   // The stopping rule's count is multiplied by this: with noise, a sample of inliers
   // leads to the best model only sometimes (PoseLib multiplies by 3 too).
   double trials_factor = 3;
@@ -330,7 +336,7 @@ inline int iterations_needed(int inliers, int n, double success_probability, dou
 // points_in_world: n world points (row-major n x 3). Preconditions: n >= 3, finite input,
 // options.threshold > 0 (the Python layer checks and filters).
 template <class Obs>
-RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_world, int n, const RansacOptions& options) {
+RansacResult estimate_absolute_pose(int n, const Obs& obs, const double* points_in_world, const RansacOptions& options) {
   RansacResult out;
   out.inliers.assign(std::size_t(std::max(n, 0)), 0);
   if (n < 3 || !(options.threshold > 0)) return out;
@@ -393,7 +399,7 @@ RansacResult estimate_absolute_pose(const Obs& obs, const double* points_in_worl
     }
   }
   out.iterations = it;
-  if (best_score.inliers < std::max(options.min_inliers, 3)) {
+  if (best_score.inliers < std::max(options.min_inliers > 0 ? options.min_inliers : default_min_inliers(n), 3)) {
     out.sample = {{-1, -1, -1}};
     return out;
   }

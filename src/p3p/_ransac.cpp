@@ -70,7 +70,7 @@ nb::tuple ransac_image(Rows2 uv, double fx, double fy, Rows3 points, double thre
   p3p::RansacResult r;
   {
     nb::gil_scoped_release release;
-    r = p3p::estimate_absolute_pose(obs, points.data(), int(points.shape(0)), options);
+    r = p3p::estimate_absolute_pose(int(points.shape(0)), obs, points.data(), options);
   }
   return result_tuple(r);
 }
@@ -83,7 +83,7 @@ nb::tuple ransac_bearings(Rows3 bearings, Rows3 points, double threshold, int ma
   p3p::RansacResult r;
   {
     nb::gil_scoped_release release;
-    r = p3p::estimate_absolute_pose(obs, points.data(), int(points.shape(0)), options);
+    r = p3p::estimate_absolute_pose(int(points.shape(0)), obs, points.data(), options);
   }
   return result_tuple(r);
 }

@@ -118,9 +118,10 @@ def estimate_absolute_pose(
     ``max_iterations``], then (``refine``) Levenberg–Marquardt on the inliers with the
     ``loss`` ("cauchy", "huber", "truncated" or "squared", scale ``threshold``). Deterministic for a
     given ``seed``; the GIL is released. ``min_inliers``: fewer inliers than that is "no
-    model" (default 5 below N = 50, else ``max(6, ⌈N/20⌉)``: two or three points beyond
-    the sample agreeing by chance with a wrong pose is rare at these sizes, so all-outlier
-    data gives "no model"; lower it to accept smaller consensus).
+    model" (default: the C++ ``p3p::default_min_inliers`` of the N rows not excluded, 5
+    below N = 50, else ``max(6, ⌈N/20⌉)``: two or three points beyond the sample agreeing by
+    chance with a wrong pose is rare at these sizes, so all-outlier data gives "no model";
+    lower it to accept smaller consensus).
     """
     obs = _observations(observations, K, dist)
     ok = obs[-1]
@@ -137,9 +138,8 @@ def estimate_absolute_pose(
     max_iterations = int_argument("max_iterations", max_iterations, 1, 2**31 - 1)
     min_iterations = int_argument("min_iterations", min_iterations, 0, max_iterations)
     seed = int_argument("seed", seed, 0, 2**64 - 1)
-    if min_inliers is None:
-        min_inliers = 5 if n < 50 else max(6, -(-n // 20))
-    min_inliers = int_argument("min_inliers", min_inliers, 3, 2**31 - 1)
+    # None: the core's default_min_inliers of the rows it gets (include/p3p/ransac.hpp).
+    min_inliers = 0 if min_inliers is None else int_argument("min_inliers", min_inliers, 3, 2**31 - 1)
     keep = np.flatnonzero(ok & ok_points)
     excluded = n - keep.size
     mask = np.zeros(n, dtype=bool)

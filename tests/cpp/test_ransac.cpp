@@ -52,7 +52,7 @@ void recovers_the_pose() {
   p3p::RansacOptions o;
   o.threshold = 1.0;
   const p3p::ImagePoints img{s.uv.data(), 500, 500};
-  const auto r = p3p::estimate_absolute_pose(img, s.X.data(), 100, o);
+  const auto r = p3p::estimate_absolute_pose(100, img, s.X.data(), o);
   CHECK(r.found && r.num_inliers == 50, "image points: found %d, %d inliers", int(r.found), r.num_inliers);
   CHECK(max_difference(r.cam_from_world, s.truth) < 1e-9, "image points: pose off by %g", max_difference(r.cam_from_world, s.truth));
   int wrong = 0;
@@ -61,11 +61,11 @@ void recovers_the_pose() {
 
   o.threshold = 1e-3;  // radians
   const p3p::BearingPoints bear{s.b.data()};
-  const auto rb = p3p::estimate_absolute_pose(bear, s.X.data(), 100, o);
+  const auto rb = p3p::estimate_absolute_pose(100, bear, s.X.data(), o);
   CHECK(rb.found && rb.num_inliers == 50, "bearings: found %d, %d inliers", int(rb.found), rb.num_inliers);
   CHECK(max_difference(rb.cam_from_world, s.truth) < 1e-9, "bearings: pose off by %g", max_difference(rb.cam_from_world, s.truth));
 
-  const auto again = p3p::estimate_absolute_pose(bear, s.X.data(), 100, o);
+  const auto again = p3p::estimate_absolute_pose(100, bear, s.X.data(), o);
   CHECK(again.iterations == rb.iterations && again.score == rb.score && again.sample == rb.sample, "not deterministic");
 }
 
@@ -74,10 +74,10 @@ void no_model_on_noise() {
   p3p::RansacOptions o;
   o.threshold = 1.0;
   o.max_iterations = 3000;
-  const auto r = p3p::estimate_absolute_pose(p3p::ImagePoints{s.uv.data(), 500, 500}, s.X.data(), 60, o);
+  const auto r = p3p::estimate_absolute_pose(60, p3p::ImagePoints{s.uv.data(), 500, 500}, s.X.data(), o);
   CHECK(!r.found && r.iterations == 3000 && r.num_inliers == 0, "pure noise: found %d after %d iterations", int(r.found),
         r.iterations);
-  const auto tiny = p3p::estimate_absolute_pose(p3p::ImagePoints{s.uv.data(), 500, 500}, s.X.data(), 2, o);
+  const auto tiny = p3p::estimate_absolute_pose(2, p3p::ImagePoints{s.uv.data(), 500, 500}, s.X.data(), o);
   CHECK(!tiny.found && tiny.inliers.size() == 2, "two points: no model");
 }
 
