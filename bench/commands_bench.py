@@ -36,7 +36,11 @@ def timed_run(argv: list[str], cwd: str) -> dict:
     t0 = time.perf_counter()
     run = subprocess.run(exe, capture_output=True, text=True, cwd=cwd)
     seconds = time.perf_counter() - t0
-    lines = [ln for ln in (run.stdout + "\n" + run.stderr).splitlines() if ln.strip()]
+    # The command's summary: stdout's last line (stderr carries progress), or stderr's where
+    # stdout ends in a table (the papers' checks print their count there).
+    out = [ln for ln in run.stdout.splitlines() if ln.strip()]
+    err = [ln for ln in run.stderr.splitlines() if ln.strip()]
+    lines = out if out and not out[-1].startswith("|") else err
     return {"command": " ".join(argv), "seconds": seconds, "returncode": run.returncode,
             "last_line": lines[-1] if lines else ""}
 
