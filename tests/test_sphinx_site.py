@@ -58,7 +58,7 @@ def test_the_quick_start_makes_the_first_calls(site):
 
 def test_the_quick_start_examples_run_as_written():
     text = (ROOT / "docs" / "quickstart.md").read_text(encoding="utf-8")
-    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)  # one session, block after block
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)  # one interpreter, block after block
     test = doctest.DocTestParser().get_doctest("\n".join(blocks), {}, "quickstart.md", "docs/quickstart.md", 0)
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     runner.run(test)
