@@ -373,6 +373,15 @@ nb::tuple certify_batch(Batch33<T> bearings, Batch33<T> points, int threads) {
 
 }  // namespace
 
+// {name: code} of an enum of the core (p3p::name spells each enumerator): what the
+// Python enums p3p.Status and p3p.Critical are built from.
+template <class Enum, int count>
+nb::dict codes_by_name() {
+  nb::dict codes;
+  for (int k = 0; k < count; ++k) codes[p3p::name(static_cast<Enum>(k))] = k;
+  return codes;
+}
+
 void bind_ransac(nb::module_& m);  // _ransac.cpp
 void bind_sweep(nb::module_& m);   // _sweep.cpp
 void bind_camera(nb::module_& m);  // _camera.cpp
@@ -415,13 +424,7 @@ NB_MODULE(_core, m) {
   nb::list names;
   for (int k = 0; k < p3p::status_count; ++k) names.append(p3p::describe(static_cast<p3p::Status>(k)));
   m.attr("STATUS_DESCRIPTIONS") = names;
-  m.def(
-      "status_codes",
-      [] {
-        nb::dict codes;
-        for (int k = 0; k < p3p::status_count; ++k) codes[p3p::name(static_cast<p3p::Status>(k))] = k;
-        return codes;
-      },
+  m.def("status_codes", &codes_by_name<p3p::Status, p3p::status_count>,
       "{name: code} of p3p::Status, the enumerators as spelled in C++ (ok, no_solution, ...).");
   m.def("batch_lanes_available", &p3p::batch_lanes_available,
         "The SIMD lanes solve_batch runs double rows in on this machine: 8 (AVX-512F), 4 (AVX2) or 1.");
@@ -449,13 +452,7 @@ NB_MODULE(_core, m) {
   nb::list reasons;
   for (int k = 0; k < p3p::critical_count; ++k) reasons.append(p3p::describe(static_cast<p3p::Critical>(k)));
   m.attr("CRITICAL_DESCRIPTIONS") = reasons;
-  m.def(
-      "critical_codes",
-      [] {
-        nb::dict codes;
-        for (int k = 0; k < p3p::critical_count; ++k) codes[p3p::name(static_cast<p3p::Critical>(k))] = k;
-        return codes;
-      },
+  m.def("critical_codes", &codes_by_name<p3p::Critical, p3p::critical_count>,
       "{name: code} of p3p::Critical, the enumerators as spelled in C++ (none, near_double, ...).");
   bind_ransac(m);
   bind_sweep(m);
