@@ -49,6 +49,19 @@ def test_random_scenes_are_certified():
     assert set(np.unique(out.reasons[out.counts < 0])) <= {int(r) for r in p3p.Critical}
 
 
+@pytest.mark.parametrize("delta", [0.0, 1e-16, 1e-12, 1e-8])
+def test_the_danger_cylinder_is_decided_in_double_double(delta):
+    # Two solutions within ~1e-8 of each other: the proof in double-double decides nearly
+    # all of these (its cubic root polished to double-double, certify_pencil), never wrongly.
+    rng = np.random.default_rng(zlib.crc32(f"cylinder {delta}".encode()))
+    scenes = [degenerate_scene(rng, "danger_cylinder", delta) for _ in range(200)]
+    certs = [p3p.certify(sc.bearings, sc.points) for sc in scenes]
+    assert sum(c.critical for c in certs) <= 4, delta  # at most 2%
+    for sc, c in zip(scenes, certs):
+        if not c.critical:
+            assert c.count == _exact(sc.bearings, sc.points), sc
+
+
 def test_batch_rows_equal_single_calls_and_fallback_fills_critical_rows():
     rng = np.random.default_rng(2)
     scenes = [degenerate_scene(rng, "danger_cylinder", d) for d in (0.0, 1e-9, 1e-3) for _ in range(6)]

@@ -257,8 +257,16 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   if (!lead_tiny) {
     const T il = T(1) / lead;
     T root = T(0);
-    roots = in_g ? separated_root_monic_cubic(c.c2 * il, c.c1 * il, c.c0 * il, delta_c * fabs(il), T(0), root)
-                 : separated_root_monic_cubic(c.c1 * il, c.c2 * il, c.c3 * il, delta_c * fabs(il), T(0), root);
+    const T A = in_g ? c.c2 * il : c.c1 * il, B = in_g ? c.c1 * il : c.c2 * il, C = in_g ? c.c0 * il : c.c3 * il;
+    roots = separated_root_monic_cubic(A, B, C, delta_c * fabs(il), T(0), root);
+    if constexpr (!std::is_same<T, double>::value) {
+      // Beyond double the root's closed form is only as accurate as its fit and one Halley
+      // step (about 1e-21): next to a double root of the cubic (two solutions of P3P close
+      // together) that leaves the member, and its candidates, too far off for the boxes.
+      // Newton steps on the cubic (each kept only if it lowers |f|; should one reach the
+      // other root of a near pair, that root's member serves as well) make it accurate to T.
+      root = polish_cubic_root(T(1), A, B, C, root, 4);
+    }
     // The member through the root unscaled (no division on the path): only the candidates
     // depend on it, and enclose_point normalises them. Every |c_k| <= 9 and |lead| > delta_c,
     // so |root| < 1 + 9 / delta_c (Cauchy), below 1e11 in double (1e28 in double-double),

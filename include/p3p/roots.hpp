@@ -74,7 +74,7 @@ inline T cubic_value(T c3, T c2, T c1, T c0, T t) {
   return ((c3 * t + c2) * t + c1) * t + c0;
 }
 
-// One Newton step on the cubic, kept only if it reduces |f|.
+// `steps` Newton steps on the cubic, each kept only if it reduces |f|.
 template <class T>
 inline T polish_cubic_root(T c3, T c2, T c1, T c0, T t, int steps = 2) {
   using std::fabs;
