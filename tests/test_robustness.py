@@ -93,6 +93,45 @@ def test_degenerate_inputs_are_named():
         p3p.solve(X_DOC, np.array([[0.0, 0, 0], [1, 1, 1], [2, 2, 2]]) * 1e200)
 
 
+# Three bearings within 1e-15 of one line that normalising in float rounds onto it: the
+# exact side judged the normalised rows and refused what certify and solve take.
+_NEARLY_ONE_LINE = (
+    [["0x1.f9b2f68bc8a87p-3", "-0x1.0e9d79d99d269p-3", "0x1.eb82fe3cde9e3p-1"],
+     ["0x1.9c66fc37ed1f7p-3", "-0x1.b960d939a39a9p-4", "0x1.90d5147d92a8dp-1"],
+     ["0x1.67509526882fdp-2", "-0x1.808f902205f75p-3", "0x1.5d3bf4bf64250p+0"]],
+    [["-0x1.11fcb10ab5f9ap+0", "0x1.ab790a832be22p+1", "0x1.012edfe58672fp+2"],
+     ["-0x1.38394a02d8b92p-3", "0x1.40b24b2558267p+2", "0x1.a9ad86a359378p+2"],
+     ["0x1.deda773640e19p+0", "0x1.5fe8cc8e11de4p+1", "0x1.6b0c74b43aac4p+1"]],
+)
+
+
+def _validity(b, X):
+    """What each entry point says of the input: its count, or 'invalid'."""
+    out = []
+    for call in (lambda: p3p.certify(b, X).count, lambda: p3p.exact_pose_count(b, X),
+                 lambda: len(p3p.solve(b, X)), lambda: p3p.solve_certified(b, X).certificate.count):
+        try:
+            out.append(call())
+        except ValueError:
+            out.append("invalid")
+    return out
+
+
+def test_nearly_parallel_bearings_are_judged_alike_everywhere():
+    b, X = (np.array([[float.fromhex(v) for v in row] for row in rows]) for rows in _NEARLY_ONE_LINE)
+    assert "invalid" not in _validity(b, X)
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        sc = random_scene(rng, 60.0)
+        b = sc.bearings.copy()
+        for j in (1, 2):  # both within ~1e-17..1e-13 rad of A's bearing, any length
+            u = rng.normal(size=3)
+            u -= (u @ b[0]) * b[0]
+            b[j] = (b[0] + 10 ** rng.uniform(-17, -13) * u / np.linalg.norm(u)) * rng.uniform(0.3, 3)
+        said = _validity(b, sc.points)
+        assert (said[0] == "invalid") == (said[1] == "invalid") == (said[2] == "invalid") == (said[3] == "invalid"), said
+
+
 @pytest.mark.parametrize("d", [1e-15, 1e-14, 1e-13, 1e-12, 1e-9])
 def test_nearly_coincident_points_never_give_a_non_rotation(d):
     Y = X_DOC.copy()

@@ -189,8 +189,11 @@ def check_instance(bearings: Any, points: Any) -> tuple[np.ndarray, np.ndarray]:
     """Validated bearings (normalised) and points of one instance, by the core's
     ``p3p::input_status``: the checks of :func:`check_bearings` and :func:`check_points`,
     and three bearings on one line through the camera (no distinct points look so)."""
-    b, X = check_bearings(bearings), check_points(points)
-    status = _core.input_status(b, X)
+    given = _as_array(bearings, "bearings", (3, 3))
+    b, X = check_bearings(given), check_points(points)
+    # Judged on the bearings as given, as certify and solve judge them (normalised in
+    # float, three nearly parallel bearings can round onto one line).
+    status = _core.input_status(given, X)
     if status:
         raise ValueError(_core.STATUS_DESCRIPTIONS[status])
     return b, X
