@@ -323,24 +323,58 @@ std::string instance_problem(Mat33 bearings, Mat33 points, int status) {
   return status_message(static_cast<p3p::Status>(status), rows_of(bearings), rows_of(points));
 }
 
-// (poses with flags, count, reason, status) of p3p::solve_certified; ValueError for invalid
-// input (an infinite solution set is not: its status says so, and Python raises
-// p3p.InfiniteSolutions).
-nb::tuple solve_certified_one(Mat33 bearings, Mat33 points) {
-  if (!pose_factory.pose_type) throw std::runtime_error("p3p._core.set_pose_type was not called");
+// What solve_certified_one returns its results as (p3p.CertifiedSolve and its Certificate,
+// set once by p3p.certify): the certificate of each (count, reason, status) is made once by
+// `certificate_of` and kept, as the certificates are immutable.
+struct CertifiedFactory {
+  PyTypeObject* certified_type = nullptr;
+  PyObject* certificate_of = nullptr;
+  PyObject* made[6][p3p::critical_count][p3p::status_count] = {};  // count + 1 (-1..4)
+};
+CertifiedFactory certified_factory;
+
+void set_certified_types(nb::handle certified_type, nb::handle certificate_of) {
+  if (!PyType_Check(certified_type.ptr()) || !PyType_IsSubtype((PyTypeObject*)certified_type.ptr(), &PyTuple_Type))
+    throw nb::type_error("the certified type must be a tuple subclass (a named tuple)");
+  if (!PyCallable_Check(certificate_of.ptr())) throw nb::type_error("certificate_of must be callable");
+  Py_INCREF(certified_type.ptr());
+  Py_INCREF(certificate_of.ptr());
+  certified_factory.certified_type = (PyTypeObject*)certified_type.ptr();
+  certified_factory.certificate_of = certificate_of.ptr();
+}
+
+// The certificate object of a solve_certified result (a new reference).
+nb::object certificate_object(const p3p::Certificate& c) {
+  if (c.count < -1 || c.count > 4) throw std::logic_error("a certificate counts -1 to 4 poses");
+  PyObject*& slot = certified_factory.made[c.count + 1][static_cast<int>(c.reason)][static_cast<int>(c.status)];
+  if (!slot) {
+    nb::object made = nb::handle(certified_factory.certificate_of)(c.count, static_cast<int>(c.reason),
+                                                                   static_cast<int>(c.status));
+    slot = made.release().ptr();
+  }
+  return nb::borrow(slot);
+}
+
+// p3p.CertifiedSolve(poses with flags, certificate) of p3p::solve_certified; ValueError for
+// invalid input, p3p.InfiniteSolutions for an infinite solution set.
+nb::object solve_certified_one(Mat33 bearings, Mat33 points) {
+  if (!pose_factory.pose_type || !certified_factory.certified_type)
+    throw std::runtime_error("p3p._core.set_pose_type and set_certified_types were not called");
   const auto b = rows_of(bearings);
   const auto X = rows_of(points);
   std::array<p3p::Pose<double>, 4> poses;
   std::array<p3p::PoseFlags, 4> flags;
   std::array<bool, 4> tangent{};
   const p3p::CertifiedSolutions s = p3p::solve_certified(b, X, poses, &flags, &tangent);
+  check_instance_status(s.certificate.status == p3p::Status::infinite_solutions ? s.certificate.status : s.status, b, X);
   nb::list out;
-  if (s.certificate.status == p3p::Status::infinite_solutions)
-    return nb::make_tuple(out, -1, static_cast<int>(s.certificate.reason), static_cast<int>(s.certificate.status));
-  check_instance_status(s.status, b, X);
   for (int k = 0; k < s.count; ++k) out.append(pose_object(poses[k], tangent[k], flags[k].boundary, flags[k].near_double));
-  return nb::make_tuple(out, s.certificate.count, static_cast<int>(s.certificate.reason),
-                        static_cast<int>(s.certificate.status));
+  nb::object cert = certificate_object(s.certificate);
+  nb::object fields = nb::steal(PyTuple_Pack(2, out.ptr(), cert.ptr()));
+  nb::object args = nb::steal(PyTuple_Pack(1, fields.ptr()));
+  nb::object result = nb::steal(PyTuple_Type.tp_new(certified_factory.certified_type, args.ptr(), nullptr));
+  if (!result.is_valid()) throw nb::python_error();
+  return result;
 }
 
 // Certificates of N instances: counts (N,) int8 (-1 critical), reasons (N,) uint8
@@ -442,8 +476,11 @@ NB_MODULE(_core, m) {
   m.def("instance_problem", &instance_problem, nb::arg("bearings"), nb::arg("points"), nb::arg("status"),
         "The message for an instance whose p3p::Status code is not ok.");
   m.def("solve_certified_one", &solve_certified_one, nb::arg("bearings"), nb::arg("points"),
-        "p3p::solve_certified of one instance: (list of Pose with flags, count or -1,\n"
-        "p3p::Critical code, p3p::Status code). Raises ValueError for invalid input.");
+        "p3p::solve_certified of one instance: p3p.CertifiedSolve(poses with flags, Certificate).\n"
+        "Raises ValueError for invalid input, p3p.InfiniteSolutions for infinitely many poses.");
+  m.def("set_certified_types", &set_certified_types, nb::arg("certified_type"), nb::arg("certificate_of"),
+        "The named tuple solve_certified_one returns (p3p.CertifiedSolve) and the function making\n"
+        "the Certificate of (count, reason, status) (set once by p3p.certify).");
   const char* certify_doc =
       "Certificates of N instances (p3p::certify): (counts (N,) int8, -1 where critical,\n"
       "reasons (N,) uint8 p3p::Critical codes, status (N,) uint8 p3p::Status codes).";

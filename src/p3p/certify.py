@@ -171,24 +171,32 @@ def solve_certified(bearings: Any, points: Any, *, exact_fallback: bool = False)
     Raises :class:`p3p.InfiniteSolutions` for a camera on the circumcircle of the points
     (no finite list of poses), ValueError for input that is not an instance.
     """
-    # Written out for the cost per call (about that of p3p.solve; bench/solve_bench.py): the
-    # core call on float64 (3, 3) arrays as they are, a certificate made once per outcome.
+    # The core builds the CertifiedSolve itself, its certificate made once per outcome
+    # (set_certified_types below): the cost per call is about that of p3p.solve
+    # (bench/solve_bench.py). float64 (3, 3) arrays go to the core as they are.
+    b, X = bearings, points
     try:
-        poses, count, reason, status = _core.solve_certified_one(bearings, points)
+        out = _core.solve_certified_one(b, X)
     except TypeError:
-        bearings, points = instance_arrays(bearings, points)
-        poses, count, reason, status = _core.solve_certified_one(bearings, points)
-    cert = (_FLOAT_CERTIFICATES.get((count, reason, status))
-            if count >= 0 and (exact_fallback is False or exact_fallback is True) else None)
-    if cert is None:
-        if status == _INFINITE:
-            raise InfiniteSolutions(Status.INFINITE_SOLUTIONS.description)
-        cert = _certificate(count, reason, status, bearings, points, exact_fallback)
-    return _new_tuple(CertifiedSolve, (poses, cert))
+        b, X = instance_arrays(bearings, points)
+        out = _core.solve_certified_one(b, X)
+    if exact_fallback is False:
+        return out
+    if exact_fallback is not True:
+        raise TypeError(f"exact_fallback must be True or False, got {type(exact_fallback).__name__}")
+    if out.certificate.critical:
+        return CertifiedSolve(out.poses, _exact_certificate(b, X, out.certificate.reason))
+    return out
 
+
+def _float_certificate(count: int, reason: int, status: int) -> Certificate:
+    """The certificate of the float proof's (count, reason, status) codes."""
+    return _certificate(count, reason, status, None, None, False)
+
+
+_core.set_certified_types(CertifiedSolve, _float_certificate)
 
 _INFINITE = int(Status.INFINITE_SOLUTIONS)
-_new_tuple = tuple.__new__  # a named tuple from its fields without its __new__'s argument parsing
 
 
 def _exact_counts(rows: tuple[np.ndarray, np.ndarray]) -> list[int]:
