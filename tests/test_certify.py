@@ -62,6 +62,28 @@ def test_the_danger_cylinder_is_decided_in_double_double(delta):
             assert c.count == _exact(sc.bearings, sc.points), sc
 
 
+@pytest.mark.parametrize("d", [1e-3, 1e-5])
+def test_nearly_coincident_points_are_certified(d):
+    # |AB| = d of the scene: all four solutions near one line, Delta below its rounding,
+    # the count proved by two real boxes and a non-real pair (complex_box.hpp).
+    rng = np.random.default_rng(zlib.crc32(f"coincident {d}".encode()))
+    certified = 0
+    for _ in range(100):
+        sc = random_scene(rng)
+        X = sc.points.copy()
+        u = rng.normal(size=3)
+        X[1] = X[0] + d * np.linalg.norm(X - X.mean(0), axis=1).max() * u / np.linalg.norm(u)
+        cam = X @ sc.R.T + sc.t
+        b = cam / np.linalg.norm(cam, axis=1, keepdims=True)
+        c = p3p.certify(b, X)
+        s = p3p.solve_certified(b, X)
+        assert (s.certificate.count, s.certificate.critical) == (c.count, c.critical)
+        if not c.critical:
+            certified += 1
+            assert c.count == _exact(b, X) == len(s.poses), (b, X)
+    assert certified >= 98, certified
+
+
 def test_batch_rows_equal_single_calls_and_fallback_fills_critical_rows():
     rng = np.random.default_rng(2)
     scenes = [degenerate_scene(rng, "danger_cylinder", d) for d in (0.0, 1e-9, 1e-3) for _ in range(6)]

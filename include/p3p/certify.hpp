@@ -70,6 +70,7 @@
 #include <limits>
 
 #include "p3p/circumcircle.hpp"
+#include "p3p/complex_box.hpp"
 #include "p3p/ddouble.hpp"
 #include "p3p/dispatch.hpp"
 #include "p3p/input.hpp"
@@ -292,8 +293,10 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
   const bool use_d1 = fabs(g2) >= fabs(g1);
   const Vec3<T> kw = line_conic_times(P, w, use_d1);
   const LineConic<T> K = line_conic(P, kw, dot(kw, w), axis, use_d1);
+  int complex_line = -1;  // a line whose two points are (approximately) complex
   for (int which = 0; which < 2; ++which) {
     const LineQuadratic<T> Q = line_quadratic(K, lines, which);
+    if (!(Q.disc >= T(0))) complex_line = which;
     if (Q.disc >= T(0)) {
       const LineRoots<T> roots = line_roots(K, Q);
       for (int c = 0; c < 2; ++c) {
@@ -340,7 +343,12 @@ P3P_INLINE Certificate certify_pencil(const Pencil<T>& P, Verified<T>& found, co
     return cert;
   }
   if (found.n == 2 && delta_sign == 2) delta_sign = delta_sign_of<wide>(c, delta_c, W);
-  const bool complete = found.n == 4 || (found.n == 2 && delta_sign < 0);
+  // Two real solutions are all of them where Delta < 0 is proved, or where the other line
+  // carries a proved non-real pair (complex_box.hpp: four solutions near one line, whose
+  // Delta is below its rounding).
+  const bool complete = found.n == 4 || (found.n == 2 && delta_sign < 0) ||
+                        (found.n == 2 && delta_sign == 0 && complex_line >= 0 &&
+                         non_real_pair_proved(P, K, lines, complex_line));
   if (!complete) {
     if (found.n == 0) return without_boxes<wide>(P, c, in_g, delta_c, W, cert);
     cert.reason = delta_sign == 0 ? Critical::near_double : Critical::unverified;

@@ -114,7 +114,9 @@ void proved_in_double_double() {
       CHECK(best < 1e-9, "scene %d: pose %d is %g from the complete solver's", it, k, best);
     }
   }
-  CHECK(found >= 5 && by_discriminant >= 1 && by_residuals >= 1,
+  // (Those whose only gap was the discriminant's sign are mostly proved in double now, by
+  // the non-real pair of complex_box.hpp: by_discriminant may be 0.)
+  CHECK(found >= 5 && by_residuals >= 1,
         "only %d scenes critical in double (%d by the discriminant, %d by the residuals)", found, by_discriminant,
         by_residuals);
   std::printf("scenes critical in double, proved in double-double: %d (%d by the discriminant's sign from the pencil in "
