@@ -35,6 +35,10 @@
 //     and then Delta < 0 means exactly two are real, Delta > 0 four or none. So four
 //     proved boxes are all the solutions; two are when Delta < 0 is proved; none are when
 //     a member of the pencil is proved definite (Sylvester's criterion with error bounds).
+//     Where Delta's sign is below its bound but two real boxes are proved, a box proving a
+//     non-real solution on the member's other line completes them (complex_box.hpp: with
+//     its conjugate, four distinct solutions; all four near one line, as with nearly
+//     coincident points, put Delta far below its rounding though none is near another).
 //     Anything short of this is critical (Critical::near_double, or near_circumcircle when
 //     every cubic coefficient is within its bound of 0).
 //  4. A critical valid instance is proved again in double-double. First with the pencil
@@ -42,9 +46,9 @@
 //     Delta's sign from W's cubic where two boxes are proved and only it is missing, or
 //     every box again with F and its bound from W (V from the pencil in T); otherwise the
 //     whole proof
-//     (certify_in_double_double: the same steps at rounding unit 2^-100, two Newton steps
-//     on each candidate first): this decides all but the instances within ~1e-30 of a
-//     configuration where the count changes.
+//     (certify_in_double_double: the same steps at rounding unit 2^-100, the cubic's root
+//     polished by Newton steps and two Newton steps on each candidate first): this decides
+//     all but the instances within ~1e-30 of a configuration where the count changes.
 // Error bounds (u = eps / 2 of the working type, certified_epsilon; IEEE round to nearest —
 // a fused multiply-add only removes a rounding; under -ffast-math nothing is certified):
 //   b_ij: the bearings are normalised (1/sqrt: 4.5u per component) and dotted (3u):
