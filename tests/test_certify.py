@@ -63,24 +63,29 @@ def test_the_danger_cylinder_is_decided_in_double_double(delta):
 
 
 @pytest.mark.parametrize("d", [1e-3, 1e-5])
-def test_nearly_coincident_points_are_certified(d):
-    # |AB| = d of the scene: all four solutions near one line, Delta below its rounding,
-    # the count proved by two real boxes and a non-real pair (complex_box.hpp).
-    rng = np.random.default_rng(zlib.crc32(f"coincident {d}".encode()))
+@pytest.mark.parametrize("pair", [(0, 1), (0, 2), (1, 2)])
+def test_nearly_coincident_points_are_certified(d, pair):
+    # |XY| = d of the scene: all four solutions near one line, Delta below its rounding,
+    # the count proved by two real boxes and a non-real pair (complex_box.hpp); A next to
+    # C by the relabelled instance (certify_in_double_double).
+    rng = np.random.default_rng(zlib.crc32(f"coincident {d} {pair}".encode()))
     certified = 0
+    i, j = pair
     for _ in range(100):
         sc = random_scene(rng)
         X = sc.points.copy()
         u = rng.normal(size=3)
-        X[1] = X[0] + d * np.linalg.norm(X - X.mean(0), axis=1).max() * u / np.linalg.norm(u)
+        X[j] = X[i] + d * np.linalg.norm(X - X.mean(0), axis=1).max() * u / np.linalg.norm(u)
         cam = X @ sc.R.T + sc.t
         b = cam / np.linalg.norm(cam, axis=1, keepdims=True)
         c = p3p.certify(b, X)
         s = p3p.solve_certified(b, X)
         assert (s.certificate.count, s.certificate.critical) == (c.count, c.critical)
+        exact = _exact(b, X)
+        assert len(p3p.solve(b, X)) == exact, (b, X)  # A next to C: 165 of 191 poses were missed
         if not c.critical:
             certified += 1
-            assert c.count == _exact(b, X) == len(s.poses), (b, X)
+            assert c.count == exact == len(s.poses), (b, X)
     assert certified >= 98, certified
 
 

@@ -520,7 +520,18 @@ P3P_COLD Certificate certify_in_double_double(const std::array<Vec3<T>, 3>& bear
   if constexpr (std::is_same<T, double>::value) {
     WideCertificate W;
     certify_widened<false>(normalized_instance(bearings, points), W);
-    return W.cert.certified() ? W.cert : critical;
+    if (W.cert.certified()) return W.cert;
+    // With |AC| the shortest side by far, D1 and D2 are both nearly multiples of M_AC
+    // (pencil.hpp: each is d_AC M_. - d_.. M_AC, or d_.. M_AC - d_AC M_.), a basis of the
+    // pencil too ill-conditioned for its line pairs (nearly coincident A and C: every
+    // cubic coefficient near 0). Relabelling B and C changes no count and gives the basis
+    // the other sides make.
+    if (W.P.a13 < W.P.a12 && W.P.a13 < W.P.d23 * W.P.scale) {
+      const std::array<Vec3<T>, 3> b{bearings[0], bearings[2], bearings[1]}, X{points[0], points[2], points[1]};
+      certify_widened<false>(normalized_instance(b, X), W);
+      if (W.cert.certified()) return W.cert;
+    }
+    return critical;
   } else {
     (void)bearings, (void)points;
     return critical;

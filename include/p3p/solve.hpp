@@ -258,6 +258,14 @@ P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::a
 template <class T>
 int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points, const Answer<T>& out);
 
+// Whether |AC| is the shortest side of the world triangle (max-norms: no square overflows;
+// the choice only conditions the pencil's basis, never the answer).
+template <class T>
+bool ac_is_shortest(const std::array<Vec3<T>, 3>& points) {
+  const T ab = max_abs3(points[1] - points[0]), ac = max_abs3(points[2] - points[0]), bc = max_abs3(points[2] - points[1]);
+  return ac < ab && ac < bc;
+}
+
 // solve() with the reason when there is no pose: a dispatcher over named stages, each
 // entered where the one before it does not answer, Answer::put the one writer of poses.
 //
@@ -278,6 +286,8 @@ int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec
 //   more or fewer poses than proved after that       poses of the proof:               fuzz regressions
 //                                                      poses_of_proof                   more_poses_than_the_certificate,
 //                                                                                       repeated_pose_of_a_far_camera*
+//   A and C nearly coincident (|AC| the shortest     complete, B and C relabelled      test_certify.py nearly_coincident
+//     side: an ill-conditioned basis of the pencil)
 //   a proved pose with a depth below 1e-12 of the    any of the above, flagged         test_boundary.cpp
 //     largest (camera next to a world point)           boundary, never dropped
 //   exact double solution (danger cylinder)          complete: one tangent pose        test_generic.cpp exact_double_solution
@@ -305,7 +315,17 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     }
     status = input_status(bearings_in_cam, points_in_world);
     if (status != Status::ok) return 0;
-    return solve_careful(bearings_in_cam, points_in_world, Answer<T>{cam_from_world, tangent, boundary, status});
+    const Answer<T> out{cam_from_world, tangent, boundary, status};
+    if (ac_is_shortest(points_in_world)) {
+      // The pencil's conics are d_AC M_AB - d_AB M_AC and d_BC M_AC - d_AC M_BC: with A and
+      // C nearly coincident both are nearly multiples of M_AC, a basis too ill-conditioned
+      // for the complete solver (at |AC| = 1e-5 of the scene it found 26 of 191 poses).
+      // Relabelling B and C, which changes no pose, gives the basis the other sides make.
+      const std::array<Vec3<T>, 3> b{bearings_in_cam[0], bearings_in_cam[2], bearings_in_cam[1]};
+      const std::array<Vec3<T>, 3> X{points_in_world[0], points_in_world[2], points_in_world[1]};
+      return solve_careful(b, X, out);
+    }
+    return solve_careful(bearings_in_cam, points_in_world, out);
   }
 }
 
