@@ -62,7 +62,7 @@ def test_the_danger_cylinder_is_decided_in_double_double(delta):
             assert c.count == _exact(sc.bearings, sc.points), sc
 
 
-@pytest.mark.parametrize("d", [1e-3, 1e-5])
+@pytest.mark.parametrize("d", [1e-3, 1e-5, 1e-7, 1e-9])
 @pytest.mark.parametrize("pair", [(0, 1), (0, 2), (1, 2)])
 def test_nearly_coincident_points_are_certified(d, pair):
     # |XY| = d of the scene: all four solutions near one line, Delta below its rounding,
@@ -82,11 +82,13 @@ def test_nearly_coincident_points_are_certified(d, pair):
         s = p3p.solve_certified(b, X)
         assert (s.certificate.count, s.certificate.critical) == (c.count, c.critical)
         exact = _exact(b, X)
-        assert len(p3p.solve(b, X)) == exact, (b, X)  # A next to C: 165 of 191 poses were missed
+        # (A next to C at 1e-5: 165 of 191 poses were missed; any pair at 1e-7: a quarter.)
+        assert len(p3p.solve(b, X)) == exact, (b, X)
         if not c.critical:
             certified += 1
             assert c.count == exact == len(s.poses), (b, X)
-    assert certified >= 98, certified
+    if d >= 1e-5:  # below, the proof in double-double is critical (never wrong)
+        assert certified >= 98, certified
 
 
 def test_batch_rows_equal_single_calls_and_fallback_fills_critical_rows():

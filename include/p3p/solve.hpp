@@ -121,10 +121,13 @@ void prove_count(Careful<T>& C) {
 }
 
 // Stage "complete in double-double": a pose the working precision could not make accurate
-// enough (an ill-conditioned instance the complete solver did not flag), or fewer poses
-// than the certificate proves (a solution lost to rounding: a far camera with nearly
-// parallel bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings): the same
-// solve in double-double, from the rescaled input as given, its poses rounded once.
+// enough (an ill-conditioned instance the complete solver did not flag), fewer poses than
+// the certificate proves (a solution lost to rounding: a far camera with nearly parallel
+// bearings, tests/fuzz/regressions/far_camera_nearly_parallel_bearings), or no proof at
+// all (the count unknown, so no check that none is lost: two world points 1e-7 of the
+// scene apart put the pencil within rounding of conics sharing a line, and the solver in
+// double lost a quarter of the poses): the same solve in double-double, from the rescaled
+// input as given, its poses rounded once.
 template <class T>
 void complete_in_double_double(Careful<T>& C) {
   if constexpr (!std::is_same<T, ddouble>::value) {
@@ -223,7 +226,7 @@ P3P_COLD int solve_careful(const std::array<Vec3<T>, 3>& bearings, const std::ar
   C.m = solve_complete(C.N.bearings, C.N.points, C.poses, &C.tan);
   prove_count(C);
   const int passing = C.check_all();
-  if (!(passing == C.m && passing >= C.certified)) complete_in_double_double(C);
+  if (!(passing == C.m && passing >= C.certified) || C.certified < 0) complete_in_double_double(C);
   const int proved = poses_of_proof(C, out);
   return proved >= 0 ? proved : poses_of_complete(C, out);
 }
@@ -288,6 +291,8 @@ bool ac_is_shortest(const std::array<Vec3<T>, 3>& points) {
 //                                                                                       repeated_pose_of_a_far_camera*
 //   A and C nearly coincident (|AC| the shortest     complete, B and C relabelled      test_certify.py nearly_coincident
 //     side: an ill-conditioned basis of the pencil)
+//   no proof in either precision (two world points  complete in double-double         test_certify.py nearly_coincident
+//     1e-7 of the scene apart, exact double roots)
 //   a proved pose with a depth below 1e-12 of the    any of the above, flagged         test_boundary.cpp
 //     largest (camera next to a world point)           boundary, never dropped
 //   exact double solution (danger cylinder)          complete: one tangent pose        test_generic.cpp exact_double_solution
