@@ -3,6 +3,7 @@
 // here (the messages p3p.camera gives); the pixels' shape by nanobind.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
 #include <cmath>
@@ -17,8 +18,28 @@ namespace nb = nanobind;
 // _core.cpp: the poses of one instance as p3p.Pose objects, or ValueError.
 nb::list solved_poses(const std::array<p3p::Vec3<double>, 3>& b, const std::array<p3p::Vec3<double>, 3>& X);
 
+// The camera of a COLMAP model name and its parameters; std::invalid_argument (ValueError)
+// naming what is wrong. Shared with _ransac.cpp.
+p3p::Camera camera_of(const std::string& model, const std::vector<double>& params) {
+  p3p::CameraModelId id{};
+  if (!p3p::camera_model_of(model, id))
+    throw std::invalid_argument("camera model " + model +
+                                " is not one of SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV, OPENCV_FISHEYE, "
+                                "FULL_OPENCV");
+  const int count = p3p::camera_param_count(id);
+  if (int(params.size()) != count)
+    throw std::invalid_argument("camera model " + model + " takes " + std::to_string(count) + " params, got " +
+                                std::to_string(params.size()));
+  for (double p : params)
+    if (!std::isfinite(p)) throw std::invalid_argument("camera params contain NaN or inf");
+  const p3p::Camera c = p3p::Camera::of(id, params.data());
+  if (!(c.K.fx > 0 && c.K.fy > 0)) throw std::invalid_argument("camera focal lengths must be positive");
+  return c;
+}
+
 namespace {
 
+using Rows3 = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 using Rows2 = nb::ndarray<const double, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>;
 using Mat33 = nb::ndarray<const double, nb::shape<3, 3>, nb::device::cpu>;
 using Coefficients = nb::ndarray<const double, nb::shape<8>, nb::device::cpu>;
@@ -120,6 +141,44 @@ nb::list solve_pixels_one(Rows2 pixels, Mat33 K, const Dist& dist, Mat33 points)
   return solved_poses(b, X);
 }
 
+// (bearings (N,3), ok (N,)) of pixels of a COLMAP camera; a row that is not finite or
+// cannot be undistorted is zero with ok false.
+nb::tuple camera_bearings(Rows2 pixels, const std::string& model, const std::vector<double>& params) {
+  const p3p::Camera camera = camera_of(model, params);
+  const size_t n = pixels.shape(0);
+  auto* b = new double[3 * n + 1];
+  nb::capsule own_b(b, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  auto* ok = new bool[n + 1];
+  nb::capsule own_ok(ok, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
+  const double* px = pixels.data();
+  {
+    nb::gil_scoped_release release;
+    for (size_t i = 0; i < n; ++i) {
+      p3p::Vec3<double> v{};
+      ok[i] = camera.bearing(px[2 * i], px[2 * i + 1], v);
+      for (int k = 0; k < 3; ++k) b[3 * i + k] = ok[i] ? v[k] : 0.0;
+    }
+  }
+  return nb::make_tuple(nb::ndarray<nb::numpy, double>(b, {n, 3}, own_b), nb::ndarray<nb::numpy, bool>(ok, {n}, own_ok));
+}
+
+// (pixels (N,2), ok (N,)) of camera points (N,3) under a COLMAP camera; ok false (row zero)
+// outside the model's valid region.
+nb::tuple camera_pixels(Rows3 points, const std::string& model, const std::vector<double>& params) {
+  const p3p::Camera camera = camera_of(model, params);
+  const size_t n = points.shape(0);
+  auto* px = new double[2 * n + 1];
+  nb::capsule own_px(px, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  auto* ok = new bool[n + 1];
+  nb::capsule own_ok(ok, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
+  const double* c = points.data();
+  for (size_t i = 0; i < n; ++i) {
+    ok[i] = camera.projected({c[3 * i], c[3 * i + 1], c[3 * i + 2]}, px + 2 * i, nullptr);
+    if (!ok[i]) px[2 * i] = px[2 * i + 1] = 0.0;
+  }
+  return nb::make_tuple(nb::ndarray<nb::numpy, double>(px, {n, 2}, own_px), nb::ndarray<nb::numpy, bool>(ok, {n}, own_ok));
+}
+
 }  // namespace
 
 void bind_camera(nb::module_& m) {
@@ -138,4 +197,10 @@ void bind_camera(nb::module_& m) {
         nb::arg("points"), solve_doc);
   m.def("solve_pixels_one", &solve_pixels_one<std::vector<double>>, nb::arg("pixels"), nb::arg("K"), nb::arg("dist"),
         nb::arg("points"), solve_doc);
+  m.def("camera_bearings", &camera_bearings, nb::arg("pixels"), nb::arg("model"), nb::arg("params"),
+        "Unit bearings (N,3) of pixels (N,2) of a COLMAP camera (model name, params), and a mask (N,) of\n"
+        "the pixels that could be undistorted (p3p/camera.hpp, p3p::Camera::bearing).");
+  m.def("camera_pixels", &camera_pixels, nb::arg("points"), nb::arg("model"), nb::arg("params"),
+        "Pixels (N,2) of camera points (N,3) under a COLMAP camera, and a mask (N,) of the points inside\n"
+        "the model's valid region (p3p/camera.hpp, p3p::Camera::projected).");
 }
