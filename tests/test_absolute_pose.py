@@ -196,3 +196,111 @@ def test_solve_pixels_agrees_with_opencv_solvep3p():
         assert any(np.abs(P.R - Rc).max() < 1e-6 for P in poses)
     with pytest.raises(ValueError, match="3 points"):
         p3p.solve_pixels(np.zeros((4, 2)), X, K)
+
+
+def rotation_vector(R):
+    """The log of a rotation (independent of the core's: the axis from the antisymmetric part)."""
+    th = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return v / 2 if th < 1e-12 else v * th / (2 * np.sin(th))
+
+
+def mahalanobis2(est, R, t):
+    """(w, dt) of the true pose, R = exp([w]x) R_est, t = t_est + dt, in est.covariance's metric."""
+    v = np.concatenate([rotation_vector(R @ est.R.T), t - est.t])
+    return v @ np.linalg.solve(est.covariance, v)
+
+
+def test_the_covariance_is_calibrated_at_one_pixel():
+    # chi^2 with 6 degrees of freedom has mean 6; 60 draws put the mean within 6 +- 1.1 at
+    # one standard error of ~0.45 (with sigma estimated a little above 6).
+    d2 = []
+    for k in range(60):
+        px, X, R, t, _ = problem(300 + k, n=100, outliers=0.2, noise=1.0)
+        X = X + [40.0, -25.0, 10.0]  # the world origin far from the points: dt's frame matters
+        t = t - R @ [40.0, -25.0, 10.0]
+        est = p3p.estimate_absolute_pose(px, X, K=K, threshold=4.0, seed=k)
+        assert est.covariance.shape == (6, 6) and np.allclose(est.covariance, est.covariance.T, rtol=1e-9, atol=0)
+        assert np.all(np.linalg.eigvalsh(est.covariance) > 0) and 0.8 < est.sigma < 1.2
+        d2.append(mahalanobis2(est, R, t))
+    assert 3.6 <= np.mean(d2) <= 9.6
+
+
+def test_the_covariance_of_bearings_is_calibrated_in_radians():
+    rng = np.random.default_rng(17)
+    d2 = []
+    for k in range(60):
+        d = rng.normal(size=(80, 3))
+        cam = d / np.linalg.norm(d, axis=1, keepdims=True) * rng.uniform(2, 10, size=(80, 1))
+        R, t = rotation(rng), rng.uniform(-1, 1, size=3)
+        X = (cam - t) @ R
+        b = cam / np.linalg.norm(cam, axis=1, keepdims=True)
+        e = rng.normal(size=b.shape)
+        b = b + 1e-3 * (e - np.sum(e * b, axis=1, keepdims=True) * b)  # 1 mrad per axis of the tangent plane
+        est = p3p.estimate_absolute_pose(b, X, threshold=5e-3, seed=k, sigma=1e-3)
+        assert est.sigma == 1e-3
+        d2.append(mahalanobis2(est, R, t))
+    assert 3.6 <= np.mean(d2) <= 9.6
+
+
+def test_sigma_scales_the_covariance_and_no_refinement_has_none():
+    px, X, *_ = problem(41, n=100, outliers=0.2, noise=1.0)
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=4.0)
+    given = p3p.estimate_absolute_pose(px, X, K=K, threshold=4.0, sigma=2.0)
+    assert np.allclose(given.covariance, est.covariance * (2.0 / est.sigma) ** 2, rtol=1e-9)
+    assert p3p.estimate_absolute_pose(px, X, K=K, threshold=4.0, refine=False).covariance is None
+    with pytest.raises(ValueError, match="sigma"):
+        p3p.estimate_absolute_pose(px, X, K=K, threshold=4.0, sigma=-1.0)
+
+
+def test_the_results_users_reach_for():
+    cv2 = pytest.importorskip("cv2")
+    px, X, R, t, truth = problem(42, n=80, outliers=0.3)
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, seed=2)
+    assert np.array_equal(est.inlier_indices, np.flatnonzero(est.inliers))
+    assert np.allclose(est.quaternion, p3p.Pose(est.R, est.t).quaternion, atol=1e-14)
+    assert est.quaternion[0] >= 0 and abs(np.linalg.norm(est.quaternion) - 1) < 1e-15
+    assert np.allclose(est.camera_centre, -est.R.T @ est.t, atol=1e-14)
+    assert np.abs(cv2.Rodrigues(est.rvec)[0] - est.R).max() < 1e-12
+    ok, rvec, tvec = cv2.solvePnP(X[truth], px[truth], K, None, flags=cv2.SOLVEPNP_ITERATIVE)
+    assert np.abs(rvec.ravel() - est.rvec).max() < 1e-6
+    s = est.statistics
+    assert s.iterations == est.iterations >= 50 and s.refinements >= 2 and s.time > 0
+    assert s.inlier_ratio == est.num_inliers / 80 and s.score == est.score and s.excluded == 0
+
+
+def test_rvec_near_a_half_turn():
+    cv2 = pytest.importorskip("cv2")
+    px, X, R, t, _ = problem(43, n=40, outliers=0.0)
+    flip = rotation_from_quaternion([1e-9, 1, 2, 2])  # a rotation by pi - 2e-9
+    R, t = flip, np.array([0.0, 0.0, 0.0])
+    cam = np.column_stack([rng_uv(40), np.ones(40)]) * np.linspace(3, 6, 40)[:, None]
+    X = (cam - t) @ R
+    est = p3p.estimate_absolute_pose(cam[:, :2] / cam[:, 2:] * [500, 520] + [320, 240], X, K=K, threshold=1.0)
+    assert np.abs(cv2.Rodrigues(est.rvec)[0] - est.R).max() < 1e-9 and np.linalg.norm(est.rvec) <= np.pi
+
+
+def rng_uv(n):
+    return np.random.default_rng(n).uniform(-0.5, 0.5, (n, 2))
+
+
+def test_an_initial_pose_refined_only():
+    px, X, R, t, truth = problem(44, n=100, outliers=0.3, noise=0.5)
+    start = p3p.Pose(rotation_from_quaternion([1, 0.001, -0.001, 0.0005]) @ R, t + 0.005)  # a tracker's last pose
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, initial_pose=start, max_iterations=0, min_iterations=0)
+    assert est.found and est.iterations == 0 and est.sample is None
+    full = p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, seed=0)
+    assert np.abs(est.R - full.R).max() < 1e-9 and np.array_equal(est.inliers, full.inliers)
+    with pytest.raises(ValueError, match=r"max_iterations must be in \[1,"):
+        p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, max_iterations=0)
+
+
+def test_an_initial_pose_seeds_the_sampling():
+    px, X, R, t, truth = problem(45, n=100, outliers=0.3)
+    good = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, initial_pose=(R, t), min_iterations=0)
+    # the stopping rule starts from the initial pose's 70% of inliers: 3 log(1e-4) / log(1 - 0.7^3)
+    assert good.found and good.sample is None and good.iterations == 66
+    assert np.array_equal(good.inliers, truth)
+    wrong = (rotation_from_quaternion([0, 1, 0, 0]) @ R, t + 5)
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, initial_pose=wrong, seed=3)
+    assert est.found and est.sample is not None and np.abs(est.R - R).max() < 1e-9

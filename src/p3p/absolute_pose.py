@@ -280,12 +280,7 @@ def refine_pose(
     ``loss`` of scale ``threshold`` (pixels with ``K`` or ``camera``, radians without), as the final step
     of :func:`estimate_absolute_pose`. Rows with NaN/inf are left out. Returns (R, t), R a
     rotation; the input pose when nothing lowers the cost."""
-    R0 = np.ascontiguousarray(np.asarray(R, dtype=float))
-    t0 = np.ascontiguousarray(np.asarray(t, dtype=float).ravel())
-    if R0.shape != (3, 3) or t0.shape != (3,) or not (np.all(np.isfinite(R0)) and np.all(np.isfinite(t0))):
-        raise ValueError("R must be a finite (3, 3) matrix and t a finite 3-vector")
-    if not np.allclose(R0.T @ R0, np.eye(3), atol=1e-6) or np.linalg.det(R0) <= 0:
-        raise ValueError("R must be a rotation")
+    R0, t0 = _pose_argument((R, t))
     if not (math.isfinite(threshold) and threshold > 0):
         raise ValueError(f"threshold must be a positive finite number, got {threshold!r}")
     if loss not in _LOSSES:
