@@ -254,30 +254,25 @@ struct Camera {
   // at the point only, as a projection is not a check of a user's pixel).
   bool projected(const Vec3<double>& c, double px[2], double J[2][3]) const {
     double xd = 0, yd = 0, D[2][3];
-    if (model == CameraModelId::opencv_fisheye) {
-      const double rho2 = c.x * c.x + c.y * c.y, rho = std::sqrt(rho2), r2 = rho2 + c.z * c.z;
-      if (!(rho > 1e-9 * std::fabs(c.z))) {  // on the axis: the pinhole limit (theta_d ~ theta)
-        if (!(c.z > 0)) return false;
-        const double iz = 1 / c.z;
-        xd = c.x * iz, yd = c.y * iz;
-        D[0][0] = iz, D[0][1] = 0, D[0][2] = -xd * iz, D[1][0] = 0, D[1][1] = iz, D[1][2] = -yd * iz;
-      } else {
-        const double th = std::atan2(rho, c.z);
-        double dth = 0;
-        const double thd = fisheye_distorted(th, dth);
-        if (!(dth > 0)) return false;
-        const double m = thd / rho, ux = c.x / rho, uy = c.y / rho;
-        // dm/drho with dtheta/drho = z / r2; dtheta/dz = -rho / r2.
-        const double dm = (dth * c.z / r2 * rho - thd) / rho2, dz = -dth / r2;
-        xd = m * c.x, yd = m * c.y;
-        D[0][0] = m + c.x * dm * ux, D[0][1] = c.x * dm * uy, D[0][2] = c.x * dz;
-        D[1][0] = c.y * dm * ux, D[1][1] = m + c.y * dm * uy, D[1][2] = c.y * dz;
-      }
-    } else if (!distortion.any()) {  // the pinhole models: the image of the ray, nothing to check
+    const double rho2 = c.x * c.x + c.y * c.y, rho = std::sqrt(rho2);
+    const bool fish = model == CameraModelId::opencv_fisheye;
+    if ((fish && !(rho > 1e-9 * std::fabs(c.z))) || (!fish && !distortion.any())) {
+      // The pinhole models, and the fisheye on its axis (theta_d ~ theta there): x / z.
       if (!(c.z > 0)) return false;
       const double iz = 1 / c.z;
       xd = c.x * iz, yd = c.y * iz;
       D[0][0] = iz, D[0][1] = 0, D[0][2] = -xd * iz, D[1][0] = 0, D[1][1] = iz, D[1][2] = -yd * iz;
+    } else if (fish) {
+      const double r2 = rho2 + c.z * c.z, th = std::atan2(rho, c.z);
+      double dth = 0;
+      const double thd = fisheye_distorted(th, dth);
+      if (!(dth > 0)) return false;
+      const double m = thd / rho, ux = c.x / rho, uy = c.y / rho;
+      // dm/drho with dtheta/drho = z / r2; dtheta/dz = -rho / r2.
+      const double dm = (dth * c.z / r2 * rho - thd) / rho2, dz = -dth / r2;
+      xd = m * c.x, yd = m * c.y;
+      D[0][0] = m + c.x * dm * ux, D[0][1] = c.x * dm * uy, D[0][2] = c.x * dz;
+      D[1][0] = c.y * dm * ux, D[1][1] = m + c.y * dm * uy, D[1][2] = c.y * dz;
     } else {
       if (!(c.z > 0)) return false;
       const double iz = 1 / c.z, x = c.x * iz, y = c.y * iz;

@@ -1,20 +1,22 @@
 // p3p/ransac.hpp — absolute pose from N >= 3 correspondences with outliers: LO-RANSAC around
-// the complete P3P solver, and robust Levenberg–Marquardt refinement of a pose.
+// the complete P3P solver. The observation models, the losses and the Levenberg–Marquardt
+// refinement are p3p/refine.hpp's; the covariance is p3p/covariance.hpp's.
 //
 // Contract.
 //   RansacResult p3p::estimate_absolute_pose(n, observations, points_in_world, options)
 // returns the pose (cam_from_world: lambda_i x_i = R X_i + t, lambda_i > 0) best supported
 // by the n correspondences, its inliers (error below options.threshold), the number of
-// iterations and the MSAC score  sum_i min(e_i^2, threshold^2). `observations` is one of
-//   ImagePoints   — undistorted normalised image coordinates (u, v) with the focal lengths
-//                   (fx, fy): e_i is the reprojection error in pixels, points behind the
-//                   camera are outliers;
-//   BearingPoints — unit bearings: e_i is the chord |R X_i + t|^-1 (R X_i + t) - x_i, the
-//                   threshold an angle in radians (compared as its chord 2 sin(angle/2)).
-// `found` is false (and the pose the identity) when no model has options.min_inliers
-// inliers: with all outliers the answer is "no model", never a made-up pose. The result is
-// a function of the input and options.seed alone (a fixed pseudo-random sequence, no
-// global state), and the returned R is a rotation (re-orthonormalised after refinement).
+// iterations and refinements, the inlier ratio, the MSAC score  sum_i min(e_i^2, threshold^2)
+// and, after refinement, the 6x6 covariance of (w, dt), R_true ~ exp([w]x) R, t_true ~ t + dt.
+// `observations` is an observation model of p3p/refine.hpp: ImagePoints (the threshold in
+// pixels of the undistorted image), CameraPoints (pixels of a COLMAP camera, the threshold
+// in its own pixels) or BearingPoints (the threshold an angle in radians). `found` is false
+// (and the pose the identity) when no model has options.min_inliers inliers: with all
+// outliers the answer is "no model", never a made-up pose. The result is a function of the
+// input and options alone (a fixed pseudo-random sequence from options.seed, no global
+// state, no clock: callers time the call), and the returned R is a rotation
+// (re-orthonormalised after refinement). The accessors quaternion(), camera_centre(),
+// rvec() and inlier_indices() are the pose and inliers in the forms users reach for.
 //
 // Method (Chum, Matas & Kittler 2003, "Locally optimized RANSAC", with MSAC scoring of
 // Torr & Zisserman 2000). Each iteration draws three distinct correspondences; their
@@ -24,14 +26,18 @@
 // sample's pose is locally optimised (the policy of RansacLib and PoseLib): its MSAC score
 // (the truncated loss over all points) minimised by Gauss–Newton with Levenberg damping
 // over the 6 pose parameters, R <- exp([w]x) R, t <- t + dt; it becomes the model if it
-// then beats the best model. The iteration
-// count adapts: it stops after  trials_factor * log(1 - success_probability) / log(1 - w^3)
-// iterations (w the best inlier ratio), within [min_iterations, max_iterations]. Finally the best
-// model's MSAC score is minimised again, then it is refined on its inliers with the chosen
-// loss (Huber or Cauchy with scale threshold), the inliers re-selected and the refinement
-// repeated until they settle (at most 4 rounds); its inliers and score are those of the
-// final pose. World points are centred and scaled to unit RMS radius before any
-// of this and the pose mapped back at the end, so the result is the same at any scale.
+// then beats the best model. options.initial_pose, when given, is offered first as a
+// sample's pose would be (so it seeds the sampling; with max_iterations = 0 it is refined
+// only). The iteration count adapts: it stops after  trials_factor * log(1 -
+// success_probability) / log(1 - w^3) iterations (w the best inlier ratio), within
+// [min_iterations, max_iterations]. This loop runs on the screening model
+// (p3p/refine.hpp's screening_model: a camera's reprojection error to first order, the
+// other models as they are). Finally the best model's MSAC score is minimised again on the
+// observations' own model, then it is refined on its inliers with the chosen loss (Huber or
+// Cauchy with scale threshold), the inliers re-selected and the refinement repeated until
+// they settle (at most 4 rounds); its inliers, score and covariance are those of the final
+// pose. World points are centred and scaled to unit size before any of this and the pose
+// (and covariance) mapped back at the end, so the result is the same at any scale.
 #pragma once
 
 #include <algorithm>
@@ -234,18 +240,21 @@ RansacResult estimate_absolute_pose(int n, const Obs& obs, const double* points_
   SplitMix64 rng{options.seed};
   detail::Search search;
   search.needed = options.max_iterations;
-  if (options.has_initial_pose) search.offer(obs, X, all, world.inside(options.initial_pose), tau2, options, {{-1, -1, -1}});
+  // The hypothesis loop on the screening model (p3p/refine.hpp: the observations' own but for
+  // a camera with tangents), everything after it on the observations' model.
+  const auto& screen = screening_model(obs);
+  if (options.has_initial_pose) search.offer(screen, X, all, world.inside(options.initial_pose), tau2, options, {{-1, -1, -1}});
   int it = 0;
   for (; it < options.max_iterations && (it < options.min_iterations || it < search.needed); ++it) {
     int s[3];
     s[0] = rng.below(n);
     do s[1] = rng.below(n); while (s[1] == s[0]);
     do s[2] = rng.below(n); while (s[2] == s[0] || s[2] == s[1]);
-    const std::array<Vec3<double>, 3> b = {obs.bearing(s[0]), obs.bearing(s[1]), obs.bearing(s[2])};
+    const std::array<Vec3<double>, 3> b = {screen.bearing(s[0]), screen.bearing(s[1]), screen.bearing(s[2])};
     const std::array<Vec3<double>, 3> P = {X[s[0]], X[s[1]], X[s[2]]};
     std::array<Pose<double>, 4> poses;
     const Solutions sol = solve_checked(b, P, poses);
-    for (int k = 0; k < sol.count; ++k) search.offer(obs, X, all, poses[k], tau2, options, {{s[0], s[1], s[2]}});
+    for (int k = 0; k < sol.count; ++k) search.offer(screen, X, all, poses[k], tau2, options, {{s[0], s[1], s[2]}});
   }
   out.iterations = it;
   out.refinements = search.refinements;
@@ -269,13 +278,13 @@ RansacResult estimate_absolute_pose(int n, const Obs& obs, const double* points_
       previous.swap(inl);
       detail::collect_inliers(obs, X.data(), n, best, tau2, inl);
     }
-    best_score = detail::scored(obs, X.data(), n, best, tau2);
     std::array<double, 36> cov{};
     if (pose_covariance(obs, X.data(), inl.data(), int(inl.size()), best, options.sigma, cov, out.sigma)) {
       out.covariance = covariance_moved(cov, best.R, world.centre, world.scale);
       out.has_covariance = true;
     }
   }
+  best_score = detail::scored(obs, X.data(), n, best, tau2);  // by the observations' model
   out.found = true;
   out.sample = search.sample;
   out.score = best_score.score;

@@ -95,11 +95,13 @@ struct BearingPoints {
 };
 
 // Pixels of a camera (row-major n x 2) with their unit bearings (n of them, from
-// Camera::bearing; only rows it could undistort belong here).
+// Camera::bearing; only rows it could undistort belong here), and optionally the Jacobians
+// of the projection at the bearings (camera_tangents) for screening hypotheses.
 struct CameraPoints {
   const Camera* camera = nullptr;
   const double* pixels = nullptr;
   const Vec3<double>* bearings = nullptr;
+  const double* tangents = nullptr;  // n x 6: d pixel / d c at c = bearing i, row-major 2 x 3
 
   Vec3<double> bearing(int i) const { return bearings[i]; }
   double squared_error(const Vec3<double>& c, int i) const {
@@ -120,6 +122,61 @@ struct CameraPoints {
     return true;
   }
 };
+
+// The Jacobians d pixel / d c of n bearings' projections (n x 6), for CameraPoints::tangents;
+// NaN where the camera does not image a bearing (its screening error is then never small).
+inline std::vector<double> camera_tangents(const Camera& camera, const Vec3<double>* bearings, int n) {
+  std::vector<double> out(static_cast<std::size_t>(6) * std::size_t(std::max(n, 0)));
+  for (int i = 0; i < n; ++i) {
+    double px[2], J[2][3];
+    const bool ok = camera.projected(bearings[i], px, J);
+    for (int k = 0; k < 6; ++k) out[6 * i + k] = ok ? J[k / 3][k % 3] : std::numeric_limits<double>::quiet_NaN();
+  }
+  return out;
+}
+
+// The screening model of CameraPoints: the reprojection error to first order about each
+// observation's bearing b, r = J c / (b . c) (J b = 0: the projection depends on the
+// direction alone, and the pixel of b is the observed one), with dr/dc = (J - r b^T) / (b . c):
+// as cheap as ImagePoints. Against the exact error it differs by second-order terms, a
+// small fraction of a pixel at a few pixels of error; estimate_absolute_pose runs the
+// hypothesis loop (scoring and local optimisation) on it and the final refinement, the
+// inliers and the covariance on the exact model.
+struct TangentCameraPoints {
+  const CameraPoints* exact = nullptr;  // used as it is where it has no tangents
+
+  Vec3<double> bearing(int i) const { return exact->bearings[i]; }
+  double squared_threshold(double pixels_) const { return pixels_ * pixels_; }
+  double squared_error(const Vec3<double>& c, int i) const {
+    if (!exact->tangents) return exact->squared_error(c, i);
+    const double d = dot(exact->bearings[i], c);
+    if (!(d > 0)) return std::numeric_limits<double>::infinity();
+    const double* J = exact->tangents + 6 * i;
+    const double ex = (J[0] * c.x + J[1] * c.y + J[2] * c.z) / d, ey = (J[3] * c.x + J[4] * c.y + J[5] * c.z) / d;
+    return ex * ex + ey * ey;
+  }
+  bool linearized(const Vec3<double>& c, int i, double r[3], double drdc[3][3], int& m) const {
+    if (!exact->tangents) return exact->linearized(c, i, r, drdc, m);
+    const Vec3<double> b = exact->bearings[i];
+    const double d = dot(b, c);
+    if (!(d > 0)) return false;
+    const double* J = exact->tangents + 6 * i;
+    m = 2;
+    for (int a = 0; a < 2; ++a) {
+      r[a] = (J[3 * a] * c.x + J[3 * a + 1] * c.y + J[3 * a + 2] * c.z) / d;
+      for (int k = 0; k < 3; ++k) drdc[a][k] = (J[3 * a + k] - r[a] * b[k]) / d;
+    }
+    return true;
+  }
+};
+
+// The model of the hypothesis loop: the observations' own, or (CameraPoints with tangents)
+// the first-order one above.
+template <class Obs>
+const Obs& screening_model(const Obs& obs) {
+  return obs;
+}
+inline TangentCameraPoints screening_model(const CameraPoints& obs) { return {&obs}; }
 
 namespace detail {
 
@@ -289,7 +346,12 @@ Pose<double> refined_pose(const Obs& obs, const Vec3<double>* X, const int* idx,
         cost = c2;
         lambda = std::max(lambda / 10, 1e-12);
         improved = true;
-        if (gain <= 1e-15 * (cost + 1e-300)) it = iterations;  // converged
+        double step = 0;
+        for (double v : d) step = std::max(step, std::fabs(v));
+        // Converged: the cost no longer moves, or the step is below 1e-10 (radians, and units
+        // of the points' spread when they are normalised as estimate_absolute_pose does):
+        // Gauss–Newton's next step would be of the order of its square, below rounding.
+        if (gain <= 1e-15 * (cost + 1e-300) || step <= 1e-10) it = iterations;
       } else {
         lambda *= 10;
       }

@@ -138,7 +138,8 @@ nb::dict ransac_camera(Rows2 pixels, Rows3 bearings, const std::string& model, c
   const p3p::Camera camera = camera_of(model, params);
   const auto* b = reinterpret_cast<const p3p::Vec3<double>*>(bearings.data());
   static_assert(sizeof(p3p::Vec3<double>) == 3 * sizeof(double), "Vec3<double> is three packed doubles");
-  return estimated(p3p::CameraPoints{&camera, pixels.data(), b}, points, options_of(options, initial));
+  const std::vector<double> tangents = p3p::camera_tangents(camera, b, int(bearings.shape(0)));
+  return estimated(p3p::CameraPoints{&camera, pixels.data(), b, tangents.data()}, points, options_of(options, initial));
 }
 
 // The pose refined on all n correspondences (no centring: the Python layer centres).
@@ -200,7 +201,7 @@ void bind_ransac(nb::module_& m) {
          double threshold, int loss, int iterations) {
         check_rows(pixels.shape(0), points.shape(0));
         const p3p::Camera camera = camera_of(model, params);
-        return refined(p3p::CameraPoints{&camera, pixels.data(), nullptr}, R, t.data(), points, threshold, loss, iterations);
+        return refined(p3p::CameraPoints{&camera, pixels.data(), nullptr, nullptr}, R, t.data(), points, threshold, loss, iterations);
       },
       nb::arg("pixels"), nb::arg("model"), nb::arg("params"), nb::arg("points"), nb::arg("R"), nb::arg("t"),
       nb::arg("threshold"), nb::arg("loss"), nb::arg("iterations"),

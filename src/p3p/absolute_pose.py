@@ -22,7 +22,7 @@ from typing import Any, Optional
 import numpy as np
 
 from p3p import _core
-from p3p.camera import camera_bearings, camera_model, intrinsics, is_camera_dict, pixel_rows, undistorted_normalized
+from p3p.camera import camera_model, intrinsics, is_camera_dict, pixel_rows, undistorted_normalized
 from p3p.geometry import int_argument
 
 __all__ = ["AbsolutePose", "PoseStatistics", "estimate_absolute_pose", "refine_pose"]
@@ -107,8 +107,8 @@ def _observations(observations: Any, K: Any, dist: Any, camera: Any = None):
             c = params[1:3] if model == "SIMPLE_PINHOLE" else params[2:4]
             return _observations(observations, np.array([[f[0], 0, c[0]], [0, f[1], c[1]], [0, 0, 1.0]]), None)
         px = np.ascontiguousarray(pixel_rows(observations))
-        rays, ok = camera_bearings(px, camera)
-        return ("camera", np.where(ok[:, None], px, 0.0), rays, model, params, ok)
+        rays, ok = _core.camera_bearings(px, model, params)
+        return ("camera", px if ok.all() else np.where(ok[:, None], px, 0.0), rays, model, params, ok)
     arr = np.asarray(observations, dtype=float)
     if K is None:
         if dist is not None:
@@ -132,7 +132,7 @@ def _observations(observations: Any, K: Any, dist: Any, camera: Any = None):
 
 def _not_undistorted(obs, observations) -> int:
     """Rows whose observation is finite but the camera model could not invert."""
-    if obs[0] == "bearings":
+    if obs[0] == "bearings" or obs[-1].all():
         return 0
     finite = np.all(np.isfinite(pixel_rows(observations)), axis=1)
     return int(np.count_nonzero(finite & ~obs[-1]))

@@ -163,7 +163,8 @@ void fisheye_camera() {
   }
   p3p::RansacOptions o;
   o.threshold = 1.0;
-  const auto r = p3p::estimate_absolute_pose(n, p3p::CameraPoints{&cam, px.data(), b.data()}, X.data(), o);
+  const std::vector<double> tangents = p3p::camera_tangents(cam, b.data(), n);
+  const auto r = p3p::estimate_absolute_pose(n, p3p::CameraPoints{&cam, px.data(), b.data(), tangents.data()}, X.data(), o);
   CHECK(r.found && r.num_inliers == 60 && max_difference(r.cam_from_world, truth) < 1e-9, "fisheye: %d inliers, off by %g",
         r.num_inliers, max_difference(r.cam_from_world, truth));
 }
