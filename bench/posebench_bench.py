@@ -150,7 +150,7 @@ def auc(pos, tau):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--queries", type=int, default=12, help="queries per dataset and outlier share (default 12)")
+    ap.add_argument("--queries", type=int, default=20, help="queries per dataset and outlier share (default 20)")
     ap.add_argument("--quick", action="store_true", help="2 queries per dataset and outlier share (a smoke test)")
     ap.add_argument("--json", type=Path, help="also write every query's errors and times here")
     add_docs_argument(ap)

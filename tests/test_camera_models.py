@@ -155,3 +155,53 @@ def test_fisheye_with_40_percent_outliers_at_least_as_often_as_poselib():
         pose, _ = poselib.estimate_absolute_pose(obs, X, cam, {"max_reproj_error": 4.0, "min_iterations": 100}, {})
         theirs += success(R, t, pose.R, pose.t, depth)
     assert ours >= 0.9 * trials and ours >= theirs
+
+
+def test_p3p_solve_takes_a_camera_file(tmp_path, capsys):
+    import json
+
+    from p3p.cli import main
+
+    cam = camera("OPENCV_FISHEYE")
+    rng = np.random.default_rng(7)
+    rows = []
+    truths = []
+    for _ in range(3):
+        c = camera_points(rng, "OPENCV_FISHEYE", 3)
+        R, t = rotation_from_quaternion(rng.normal(size=4)), rng.uniform(-1, 1, 3)
+        px, _ = camera_pixels(c, cam)
+        rows.append({"pixels": px.tolist(), "points": ((c - t) @ R).tolist()})
+        truths.append((R, t))
+    (tmp_path / "camera.json").write_text(json.dumps(cam))
+    (tmp_path / "problems.json").write_text(json.dumps(rows))
+    assert main(["solve", str(tmp_path / "problems.json"), "--camera", str(tmp_path / "camera.json"), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for record, (R, t) in zip(out, truths):
+        assert any(np.abs(np.array(p["t"]) - t).max() < 1e-8 for p in record["poses"])
+    (tmp_path / "bad.json").write_text(json.dumps({"model": "FISHEYE9", "params": []}))
+    assert main(["solve", str(tmp_path / "problems.json"), "--camera", str(tmp_path / "bad.json")]) == 2
+    assert "not one of" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["solve", str(tmp_path / "problems.json"), "--camera", str(tmp_path / "camera.json"), "--K", "1", "1", "0", "0"])
+
+
+def test_the_posebench_benchmark_runs(tmp_path):
+    # A smoke test of bench/posebench_bench.py --quick: every method answers every query and
+    # the table has a row per dataset and method (its numbers are docs/benchmarks.md's).
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    pytest.importorskip("poselib")
+    pytest.importorskip("cv2")
+    root = Path(__file__).resolve().parents[1]
+    env = dict(os.environ, PYTHONPATH=str(root / "src"))
+    out = subprocess.run([sys.executable, str(root / "bench" / "posebench_bench.py"), "--quick", "--json", str(tmp_path / "r.json")],
+                         capture_output=True, text=True, env=env, timeout=300)
+    assert out.returncode == 0, out.stderr
+    rows = [line.split(" | ")[1] for line in out.stdout.splitlines() if line.startswith("| ") and " cm) | " in line]
+    assert sorted(rows) == sorted(["p3p", "poselib", "opencv AP3P"] * 4)
+    runs = json.loads((tmp_path / "r.json").read_text())
+    assert len(runs) == 4 and all(len(q) == 2 for d in runs.values() for o in d.values() for q in o.values())

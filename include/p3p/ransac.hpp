@@ -127,17 +127,18 @@ Scored scored(const Obs& obs, const Vec3<double>* X, int n, const Pose<double>& 
               double bound = std::numeric_limits<double>::infinity(), int max_outliers = -1) {
   Scored s;
   s.score = 0;
-  int outliers = 0;
-  for (int i = 0; i < n; ++i) {
-    const double e = obs.squared_error(pose.cam_from_world(X[i]), i);
-    if (e < tau2) {
-      s.score += e;
-      ++s.inliers;
-    } else {
-      s.score += tau2;
-      ++outliers;
-      if (s.score > bound && outliers > max_outliers) return s;
+  // Without branches on the inlier test (inliers and outliers interleave at random, and a
+  // mispredicted branch costs more than the error itself); the early exit is tested once
+  // per block of 16 points.
+  for (int start = 0; start < n; start += 16) {
+    const int end = std::min(n, start + 16);
+    for (int i = start; i < end; ++i) {
+      const double e = obs.squared_error(pose.cam_from_world(X[i]), i);
+      const bool inlier = e < tau2;
+      s.score += inlier ? e : tau2;
+      s.inliers += inlier;
     }
+    if (s.score > bound && end - s.inliers > max_outliers) return s;
   }
   return s;
 }

@@ -152,8 +152,8 @@ struct TangentCameraPoints {
     const double d = dot(exact->bearings[i], c);
     if (!(d > 0)) return std::numeric_limits<double>::infinity();
     const double* J = exact->tangents + 6 * i;
-    const double ex = (J[0] * c.x + J[1] * c.y + J[2] * c.z) / d, ey = (J[3] * c.x + J[4] * c.y + J[5] * c.z) / d;
-    return ex * ex + ey * ey;
+    const double ex = J[0] * c.x + J[1] * c.y + J[2] * c.z, ey = J[3] * c.x + J[4] * c.y + J[5] * c.z;
+    return (ex * ex + ey * ey) / (d * d);
   }
   bool linearized(const Vec3<double>& c, int i, double r[3], double drdc[3][3], int& m) const {
     if (!exact->tangents) return exact->linearized(c, i, r, drdc, m);

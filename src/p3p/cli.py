@@ -130,7 +130,7 @@ def _certificate_text(r: dict) -> str:
 def _solve(args) -> int:
     from p3p.io import read_problems, solved_records
 
-    B, X = read_problems(args.file, args.K)
+    B, X = read_problems(args.file, _camera_file(args.camera) if args.camera else args.K)
     certify = args.certify
     rows = solved_records(B, X, certify=certify, exact_fallback=args.exact_fallback,
                           progress=_progress(len(B), "problems") if len(B) > 50_000 else None)
@@ -170,6 +170,18 @@ def _solve(args) -> int:
                                              ("near double", pz.get("near_double"))) if on]
                     print(f"{lead}  q = {q}  t = {t}" + (f"  ({', '.join(notes)})" if notes else ""))
     return 0
+
+
+def _camera_file(path: str) -> dict:
+    """--camera FILE.json: a COLMAP/PoseLib camera dict (p3p.camera), checked."""
+    from p3p.camera import camera_model
+
+    try:
+        camera = json.loads(Path(path).read_text())
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{path}: not JSON ({err.msg}, line {err.lineno})") from None
+    camera_model(camera)
+    return camera
 
 
 def _classify_instances(path: str, K, as_json: bool = False) -> int:
@@ -295,6 +307,7 @@ EXAMPLES = {
     "  p3p classify 1 2 7/5 1/2 1/2 --json\n"
     "  p3p classify --file scene.json   # instances: the float certificate and the exact count",
     "solve": "examples:\n  p3p solve problems.json\n  p3p solve scenes.csv --K 500 500 320 240 --csv > poses.csv\n"
+    "  p3p solve fisheye_pixels.csv --camera camera.json\n"
     "  p3p solve problems.json --certify --exact-fallback\n"
     "  p3p solve batch.npz --json\n\n" + "formats: see p3p.io.problem_files (JSON objects with bearings or pixels+K, CSV columns\n"
     "bAx..bCz or uA vA..vC and XAx..XCz, .npy (N,2,3,3), .npz arrays bearings/pixels/K/dist/points)",
@@ -370,6 +383,9 @@ def _parser() -> argparse.ArgumentParser:
     sol = sub.add_parser("solve", help="every pose of the problems in a file", epilog=EXAMPLES["solve"], formatter_class=fmt)
     sol.add_argument("file", help="a .json, .csv, .npy or .npz file of problems")
     _intrinsics_option(sol, "")
+    sol.add_argument("--camera", metavar="FILE.json",
+                     help='the camera of pixel input instead of --K: a COLMAP/PoseLib camera dict {"model", "width", '
+                          '"height", "params"} (SIMPLE_PINHOLE ... OPENCV_FISHEYE, FULL_OPENCV)')
     out = sol.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="JSON output")
     out.add_argument("--csv", action="store_true", help="CSV output, one row per pose")
@@ -493,6 +509,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command == "classify" and (args.file is None) == (len(args.params) != 5):
         parser.error("classify takes five parameters a b p q r, or --file with instances")
+    if args.command == "solve" and args.camera and args.K is not None:
+        parser.error("give the camera of pixels as --K or as --camera, not both")
     if args.command == "solve" and args.exact_fallback and not args.certify:
         parser.error("--exact-fallback decides critical certificates: give --certify too")
     if args.command == "classify" and args.K is not None and args.file is None:
