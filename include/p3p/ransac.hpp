@@ -243,7 +243,8 @@ RansacResult estimate_absolute_pose(int n, const Obs& obs, const double* points_
   search.needed = options.max_iterations;
   // The hypothesis loop on the screening model (p3p/refine.hpp: the observations' own but for
   // a camera with tangents), everything after it on the observations' model.
-  const auto& screen = screening_model(obs);
+  std::vector<double> tangents;
+  const auto& screen = screening_model(obs, n, tangents);
   if (options.has_initial_pose) search.offer(screen, X, all, world.inside(options.initial_pose), tau2, options, {{-1, -1, -1}});
   int it = 0;
   for (; it < options.max_iterations && (it < options.min_iterations || it < search.needed); ++it) {

@@ -101,7 +101,7 @@ struct CameraPoints {
   const Camera* camera = nullptr;
   const double* pixels = nullptr;
   const Vec3<double>* bearings = nullptr;
-  const double* tangents = nullptr;  // n x 6: d pixel / d c at c = bearing i, row-major 2 x 3
+  const double* tangents = nullptr;  // n x 6: camera_tangents' first-order models (or null)
 
   Vec3<double> bearing(int i) const { return bearings[i]; }
   double squared_error(const Vec3<double>& c, int i) const {
@@ -123,60 +123,97 @@ struct CameraPoints {
   }
 };
 
-// The Jacobians d pixel / d c of n bearings' projections (n x 6), for CameraPoints::tangents;
-// NaN where the camera does not image a bearing (its screening error is then never small).
+// The first-order models of n bearings' projections, for CameraPoints::tangents (n x 6): for
+// the fisheye the Jacobian d pixel / d c at c = bearing (2 x 3, row-major); for the other
+// models the Jacobian A of the pixel with respect to the bearing's undistorted normalised
+// point (x, y) (2 x 2, row-major), then A (x, y). NaN where the camera does not image a bearing (its
+// screening error is then never small).
 inline std::vector<double> camera_tangents(const Camera& camera, const Vec3<double>* bearings, int n) {
   std::vector<double> out(static_cast<std::size_t>(6) * std::size_t(std::max(n, 0)));
+  const bool fisheye = camera.model == CameraModelId::opencv_fisheye;
   for (int i = 0; i < n; ++i) {
-    double px[2], J[2][3];
-    const bool ok = camera.projected(bearings[i], px, J);
-    for (int k = 0; k < 6; ++k) out[6 * i + k] = ok ? J[k / 3][k % 3] : std::numeric_limits<double>::quiet_NaN();
+    double px[2], J[2][3], *o = out.data() + 6 * i;
+    const Vec3<double>& b = bearings[i];
+    const bool ok = camera.projected(b, px, J);
+    if (!ok) {
+      for (int k = 0; k < 6; ++k) o[k] = std::numeric_limits<double>::quiet_NaN();
+    } else if (fisheye) {
+      for (int k = 0; k < 6; ++k) o[k] = J[k / 3][k % 3];
+    } else {
+      // A = d pixel / d(x, y) = z J[:, 0:2] at c = b, stored as A and A (x_b, y_b).
+      const double x = b.x / b.z, y = b.y / b.z;
+      o[0] = J[0][0] * b.z, o[1] = J[0][1] * b.z, o[2] = J[1][0] * b.z, o[3] = J[1][1] * b.z;
+      o[4] = o[0] * x + o[1] * y, o[5] = o[2] * x + o[3] * y;
+    }
   }
   return out;
 }
 
 // The screening model of CameraPoints: the reprojection error to first order about each
-// observation's bearing b, r = J c / (b . c) (J b = 0: the projection depends on the
-// direction alone, and the pixel of b is the observed one), with dr/dc = (J - r b^T) / (b . c):
-// as cheap as ImagePoints. Against the exact error it differs by second-order terms, a
-// small fraction of a pixel at a few pixels of error; estimate_absolute_pose runs the
-// hypothesis loop (scoring and local optimisation) on it and the final refinement, the
-// inliers and the covariance on the exact model.
+// observation's bearing b, whose pixel is the observed one. For the fisheye r = J c / (b . c)
+// with J = d pixel / d c at b (J b = 0: the projection depends on the direction alone) and
+// dr/dc = (J - r b^T) / (b . c); for the other models r = A ((c_x, c_y) / c_z - (x, y)) with
+// (x, y) b's undistorted normalised point and A the pixel's Jacobian there: as cheap as
+// ImagePoints. Against the exact error it differs by second-order terms, a small fraction of
+// a pixel at a few pixels of error; estimate_absolute_pose runs the hypothesis loop
+// (scoring and local optimisation) on it and the final refinement, the inliers and the
+// covariance on the exact model.
 struct TangentCameraPoints {
-  const CameraPoints* exact = nullptr;  // used as it is where it has no tangents
+  const Vec3<double>* bearings = nullptr;
+  const double* tangents = nullptr;  // camera_tangents' n x 6, never null
+  bool fisheye = false;
 
-  Vec3<double> bearing(int i) const { return exact->bearings[i]; }
+  Vec3<double> bearing(int i) const { return bearings[i]; }
   double squared_threshold(double pixels_) const { return pixels_ * pixels_; }
   double squared_error(const Vec3<double>& c, int i) const {
-    if (!exact->tangents) return exact->squared_error(c, i);
-    const double d = dot(exact->bearings[i], c);
+    const double* T = tangents + 6 * i;
+    if (!fisheye) {
+      if (!(c.z > 0)) return std::numeric_limits<double>::infinity();
+      const double iz = 1 / c.z, x = c.x * iz, y = c.y * iz;
+      const double ex = T[0] * x + T[1] * y - T[4], ey = T[2] * x + T[3] * y - T[5];
+      return ex * ex + ey * ey;
+    }
+    const double d = dot(bearings[i], c);
     if (!(d > 0)) return std::numeric_limits<double>::infinity();
-    const double* J = exact->tangents + 6 * i;
-    const double ex = J[0] * c.x + J[1] * c.y + J[2] * c.z, ey = J[3] * c.x + J[4] * c.y + J[5] * c.z;
+    const double ex = T[0] * c.x + T[1] * c.y + T[2] * c.z, ey = T[3] * c.x + T[4] * c.y + T[5] * c.z;
     return (ex * ex + ey * ey) / (d * d);
   }
   bool linearized(const Vec3<double>& c, int i, double r[3], double drdc[3][3], int& m) const {
-    if (!exact->tangents) return exact->linearized(c, i, r, drdc, m);
-    const Vec3<double> b = exact->bearings[i];
+    const double* T = tangents + 6 * i;
+    m = 2;
+    if (!fisheye) {
+      if (!(c.z > 0)) return false;
+      const double iz = 1 / c.z, x = c.x * iz, y = c.y * iz;
+      for (int a = 0; a < 2; ++a) {
+        const double p = T[2 * a], q = T[2 * a + 1];
+        r[a] = p * x + q * y - T[4 + a];
+        drdc[a][0] = p * iz, drdc[a][1] = q * iz, drdc[a][2] = -(p * x + q * y) * iz;
+      }
+      return true;
+    }
+    const Vec3<double> b = bearings[i];
     const double d = dot(b, c);
     if (!(d > 0)) return false;
-    const double* J = exact->tangents + 6 * i;
-    m = 2;
     for (int a = 0; a < 2; ++a) {
-      r[a] = (J[3 * a] * c.x + J[3 * a + 1] * c.y + J[3 * a + 2] * c.z) / d;
-      for (int k = 0; k < 3; ++k) drdc[a][k] = (J[3 * a + k] - r[a] * b[k]) / d;
+      r[a] = (T[3 * a] * c.x + T[3 * a + 1] * c.y + T[3 * a + 2] * c.z) / d;
+      for (int k = 0; k < 3; ++k) drdc[a][k] = (T[3 * a + k] - r[a] * b[k]) / d;
     }
     return true;
   }
 };
 
-// The model of the hypothesis loop: the observations' own, or (CameraPoints with tangents)
-// the first-order one above.
+// The model of the hypothesis loop over n observations: the observations' own, or for
+// CameraPoints the first-order one above (its tangents computed into `storage` when obs has
+// none).
 template <class Obs>
-const Obs& screening_model(const Obs& obs) {
+const Obs& screening_model(const Obs& obs, int, std::vector<double>&) {
   return obs;
 }
-inline TangentCameraPoints screening_model(const CameraPoints& obs) { return {&obs}; }
+inline TangentCameraPoints screening_model(const CameraPoints& obs, int n, std::vector<double>& storage) {
+  if (!obs.tangents) storage = camera_tangents(*obs.camera, obs.bearings, n);
+  return TangentCameraPoints{obs.bearings, obs.tangents ? obs.tangents : storage.data(),
+                             obs.camera->model == CameraModelId::opencv_fisheye};
+}
 
 namespace detail {
 

@@ -138,8 +138,7 @@ nb::dict ransac_camera(Rows2 pixels, Rows3 bearings, const std::string& model, c
   const p3p::Camera camera = camera_of(model, params);
   const auto* b = reinterpret_cast<const p3p::Vec3<double>*>(bearings.data());
   static_assert(sizeof(p3p::Vec3<double>) == 3 * sizeof(double), "Vec3<double> is three packed doubles");
-  const std::vector<double> tangents = p3p::camera_tangents(camera, b, int(bearings.shape(0)));
-  return estimated(p3p::CameraPoints{&camera, pixels.data(), b, tangents.data()}, points, options_of(options, initial));
+  return estimated(p3p::CameraPoints{&camera, pixels.data(), b, nullptr}, points, options_of(options, initial));
 }
 
 // The pose refined on all n correspondences (no centring: the Python layer centres).
