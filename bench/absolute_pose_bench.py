@@ -4,6 +4,9 @@ synthetic problems with the same inlier threshold and iteration budget.
 
     python bench/absolute_pose_bench.py [--problems K] [--quick] [--json FILE] [--write-docs]
 
+The same comparison in PoseBench's form (camera-centre AUC, COLMAP camera dicts, a fisheye) is
+bench/posebench_bench.py.
+
 Problems: a 640×480 pinhole camera (field of view 60° or 120° across the width), N world
 points at depths 4–8 seen inside the image, a random camera pose; pixel noise σ, then a
 share of the observations replaced by uniform random pixels. Plus structured scenes where
