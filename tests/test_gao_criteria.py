@@ -1,10 +1,12 @@
 """Gao et al.'s printed criteria (Theorems 3–6, (13)) and our corrections, checked against the oracle.
 
-Every verdict other than ``correct`` that ``python -m p3p.papers gao-criteria`` reports
-at its default size (docs/errata.md) is pinned here by its rational counterexample and
-re-judged exactly: ``wrong`` — the statement holds there and the count differs;
-``incomplete`` — the count is the stated one and no statement of its group holds. A smaller
-run then must find every other statement correct.
+Each alternative is judged by itself (``python -m p3p.papers gao-criteria``): ``wrong`` —
+pinned here by its rational counterexample and re-judged exactly (it holds there and the
+count differs); ``empty`` — its conditions exclude each other (the proof is in the record,
+and Theorem 3's item 1.2 rests on polynomial identities checked here); ``sound`` otherwise.
+Each part's list is judged for completeness (``gao2003.thm3.part2``): ``incomplete`` parts
+are pinned by a point with the part's count that no alternative covers. A fresh, smaller
+run must then give every verdict again.
 """
 
 from __future__ import annotations
@@ -15,82 +17,94 @@ import pytest
 from flint import fmpq
 
 from p3p.exact import gao
-from p3p.papers.gao_printed_criteria import gao_b1, printed_criteria
 from p3p.exact.system import Params
 from p3p.papers.experiments import gao_criteria
+from p3p.papers.gao_printed_criteria import gao_b1, in_hypothesis, parity_empty, printed_criteria, quantities, thm3_1_2_identities
 
-B24 = ('7/6', '531900/11146037', '-9193/17712', '66334897/33438111', '1/3')
-B36 = ('35/12', '6572115/2231963', '-4327/5760', '1475619/8927852', '-3/2')
-EXPECTED = {
-    "gao2003.thm3.1.1": ("wrong", ('8/3', '43/24', '0', '1/4', '0')),
-    "gao2003.thm3.1.2": ("incomplete", ('13/24', '3/8', '0', '3/2', '0')),
-    "gao2003.thm3.2.1": ("incomplete", ('7/6', '3/2', '0', '-3/8', '0')),
-    "gao2003.thm3.2.2": ("wrong", ('17/24', '41/24', '0', '7/8', '0')),
-    "gao2003.thm3.2.3": ("incomplete", ('7/6', '3/2', '0', '-3/8', '0')),
-    "gao2003.thm3.2.4": ("wrong", ('53/24', '29/24', '0', '0', '0')),
-    "gao2003.thm3.2.5": ("wrong", ('1/24', '161/193', '0', '-190/193', '0')),
-    "gao2003.thm3.2.6": ("wrong", ('1', '7/12', '0', '17/12', '0')),
-    "gao2003.thm3.2.7": ("wrong", ('1/9', '17/24', '0', '29/24', '0')),
-    "gao2003.thm3.2.8": ("incomplete", ('7/6', '3/2', '0', '-3/8', '0')),
-    "gao2003.thm3.2.9": ("incomplete", ('7/6', '3/2', '0', '-3/8', '0')),
-    "gao2003.thm3.2.10": ("incomplete", ('7/6', '3/2', '0', '-3/8', '0')),
-    "gao2003.thm3.2.11": ("wrong", ('15/8', '5/6', '0', '23/24', '0')),
-    "gao2003.thm3.2.12": ("wrong", ('7/12', '71/24', '0', '5/3', '0')),
-    "gao2003.thm3.2.2.corrected": ("incomplete", ('7/6', '3/2', '0', '-3/8', '0')),
-    "gao2003.thm4.2.1": ("incomplete", ('1', '9/4', '-19/24', '-1/8', '3/2')),
-    "gao2003.thm4.2.2": ("incomplete", ('1', '9/4', '-19/24', '-1/8', '3/2')),
-    "gao2003.thm4.2.3": ("incomplete", ('1', '9/4', '-19/24', '-1/8', '3/2')),
-    "gao2003.thm4.2.4": ("incomplete", ('1', '9/4', '-19/24', '-1/8', '3/2')),
-    "gao2003.thm4.3.1": ("wrong", ('1/4', '25/81', '2863/1920', '2935/2187', '-143/90')),
-    "gao2003.thm4.3.2": ("wrong", ('1/4', '25/81', '2863/1920', '2935/2187', '-143/90')),
-    "gao2003.eq13": ("wrong", ('55/24', '3/8', '-2/3', '37/24', '-19/24')),
-    "gao2003.thm5.2.1": ("incomplete", ('29/24', '7/8', '11/12', '5/4', '23/24')),
-    "gao2003.thm5.2.2": ("incomplete", ('29/24', '7/8', '11/12', '5/4', '23/24')),
-    "gao2003.thm5.2.3": ("incomplete", ('29/24', '7/8', '11/12', '5/4', '23/24')),
-    "gao2003.thm6.1": ("incomplete", ('1/8', '279424/551561', '1925/992', '752858/551561', '9/8')),
-    "gao2003.thm6.2.1": ("incomplete", B24),
-    "gao2003.thm6.2.2": ("wrong", ('21/8', '19230208/6166249', '12827/11520', '49135533/49329992', '7/4')),
-    "gao2003.thm6.2.3": ("incomplete", B24),
-    "gao2003.thm6.2.4": ("incomplete", B24),
-    "gao2003.thm6.2.5": ("incomplete", B24),
-    "gao2003.thm6.2.6": ("incomplete", B24),
-    "gao2003.thm6.3.1": ("wrong", B24),
-    "gao2003.thm6.3.2": ("incomplete", B36),
-    "gao2003.thm6.3.3": ("incomplete", B36),
-    "gao2003.thm6.3.4": ("incomplete", B36),
-    "gao2003.thm6.3.5": ("wrong", ('1/6', '5200/9241', '407/216', '30979/27723', '11/12')),
-    "gao2003.thm6.3.6": ("wrong", ('5/8', '7818333696/7823288933', '37387/115200', '195745035403/187758934392', '25/24')),
-    "gao2003.thm6.3.7": ("wrong", ('25/24', '4990464/19018321', '2143/48384', '633737/366324', '-41/24')),
-    "gao2003.thm6.3.8": ("incomplete", B36),
-    "gao2003.thm6.3.9": ("incomplete", B36),
-    "gao2003.thm6.3.10": ("incomplete", B36),
+WRONG = {
+    "gao2003.thm3.1.1": ('3', '2', '0', '9/8', '0'),
+    "gao2003.thm3.2.2": ('1', '2', '0', '3/2', '0'),
+    "gao2003.thm3.2.4": ('8/3', '5/3', '0', '0', '0'),
+    "gao2003.thm3.2.5": ('1/6', '7/30', '0', '48/25', '0'),
+    "gao2003.thm3.2.6": ('4', '3', '0', '1', '0'),
+    "gao2003.thm3.2.7": ('1/16', '5/8', '0', '7/4', '0'),
+    "gao2003.thm3.2.10": ('25/12', '1/4', '0', '47/24', '0'),
+    "gao2003.thm3.2.11": ('73/24', '2', '0', '5/12', '0'),
+    "gao2003.thm3.2.12": ('1', '7/3', '0', '5/24', '0'),
+    "gao2003.thm4.3.1": ('3/4', '3', '7/4', '4/3', '11/6'),
+    "gao2003.thm4.3.2": ('3/4', '3', '7/4', '4/3', '11/6'),
+    "gao2003.eq13": ('1/24', '1/12', '0', '5/3', '7/6'),
+    "gao2003.thm6.2.2": ('5/3', '1833/21416', '2731/1368', '128453/64248', '2'),
+    "gao2003.thm6.3.1": ('1/3', '544/815', '5/12', '407/326', '13/24'),
+    "gao2003.thm6.3.4": ('72/43', '72/43', '-1', '1', '-5/24'),
+    "gao2003.thm6.3.5": ('11/8', '1000/1249', '37/64', '1402/1249', '5/4'),
+    "gao2003.thm6.3.6": ('1/3', '544/815', '5/12', '407/326', '13/24'),
+    "gao2003.thm6.3.7": ('2/3', '3663/8687', '179/192', '148747/104244', '-11/8'),
 }
+INCOMPLETE = {
+    "gao2003.thm3.part1": ('11/12', '1/24', '0', '11/6', '0'),
+    "gao2003.thm3.part2": ('7/3', '3', '0', '-1/3', '0'),
+    "gao2003.thm3.part2.corrected": ('7/3', '3', '0', '-1/3', '0'),
+    "gao2003.thm4.part2": ('1/2', '2', '29/24', '7/12', '3/2'),
+    "gao2003.thm5.part2": ('344/389', '250/227', '4019/3112', '246/227', '1/2'),
+    "gao2003.thm6.part1": ('11/4', '1127/20800', '-31/120', '2453/1248', '5/4'),
+    "gao2003.thm6.part2": ('50/167', '2/7', '923/501', '11/7', '7/6'),
+    "gao2003.thm6.part2.corrected": ('50/167', '2/7', '923/501', '11/7', '7/6'),
+    "gao2003.thm6.part3": ('5/26', '1/2', '24/13', '0', '0'),
+    "gao2003.thm6.part3.corrected": ('15/22', '15/22', '-4/3', '-4/3', '1/6'),
+}
+EMPTY = {"gao2003.thm3.1.2", "gao2003.thm4.2.3", "gao2003.thm5.2.3", "gao2003.thm6.2.1", "gao2003.thm6.2.3",
+         "gao2003.thm6.2.5", "gao2003.thm6.3.2", "gao2003.thm6.3.8", "gao2003.thm6.3.9", "gao2003.thm6.3.10"}
 
 
 def _pt(texts):
     return tuple(fmpq(*map(int, t.split("/"))) if "/" in t else fmpq(int(t)) for t in texts)
 
 
-@pytest.mark.parametrize("sid", sorted(EXPECTED))
-def test_each_non_correct_verdict_at_its_counterexample(sid):
-    found, texts = EXPECTED[sid]
-    j = gao_criteria.judge_point(sid, _pt(texts))
-    assert j["hypothesis"]
-    if found == "wrong":
-        assert j["holds"] and j["count"] != j["stated"], j
-    else:
-        assert j["count"] == j["stated"] and not j["covered"], j
+@pytest.mark.parametrize("sid", sorted(WRONG))
+def test_each_wrong_alternative_at_its_counterexample(sid):
+    j = gao_criteria.judge_point(sid, _pt(WRONG[sid]))
+    assert j["hypothesis"] and j["holds"] and j["count"] != j["stated"], j
 
 
-def test_every_other_statement_is_correct_on_a_fresh_sample():
+@pytest.mark.parametrize("part", sorted(INCOMPLETE))
+def test_each_incomplete_part_at_its_gap(part):
+    j = gao_criteria.judge_point(part, _pt(INCOMPLETE[part]))
+    assert j["hypothesis"] and not j["holds"] and j["count"] == j["stated"], j
+
+
+def test_the_empty_regions_proofs():
+    assert thm3_1_2_identities()
+    assert parity_empty(3, (2, 2, 2)) and parity_empty(4, (3, 3, 3)) and parity_empty(2, (1, 1, 1))
+    assert not parity_empty(4, (3, 3, 4)) and not parity_empty(3, (1, 1, 3))
+    assert {s.id for s in printed_criteria() if s.empty} == EMPTY
+
+
+def test_a_fresh_smaller_sample_gives_the_same_verdicts():
+    """Another seed and n = 300 (the samplers widen until each region is met): every verdict of
+    the default run again, and every region reached but two (their proofs stand)."""
     claims, _ = gao_criteria.run(300, seed=77)
-    for c in claims:
-        if c.id in EXPECTED and EXPECTED[c.id][0] == "wrong":
-            continue
-        if c.id in EXPECTED:  # incomplete at 2,000 points: never contradicted
-            assert c.ours["verdict"] in ("incomplete", "correct"), c
+    by_id = {c.id: c.ours for c in claims}
+    for cid, ours in by_id.items():
+        if cid in WRONG:
+            assert ours["verdict"] == "wrong", cid
+        elif cid in INCOMPLETE:
+            assert ours["verdict"] == "incomplete", cid
+        elif cid in EMPTY:
+            assert ours["verdict"] == "empty", cid
         else:
-            assert c.ours["verdict"] == "correct", c
+            assert ours["verdict"] in ("sound", "complete"), (cid, ours)
+    assert {c for c, o in by_id.items() if "note" in o} == {"gao2003.thm4.3.3", "gao2003.thm6.3.3"}
+
+
+def test_the_samplers_reach_the_special_strata():
+    """Two solutions placed (Theorem 5's rare patterns), a triple root and two double roots of f₁."""
+    rng = random.Random(5)
+    triples = [gao_criteria.triple_point(rng) for _ in range(40)]
+    bitangents = [gao_criteria.bitangent_point(rng) for _ in range(60)]
+    for pts, want in ((triples, "triple"), (bitangents, "H1")):
+        got = [pt for pt in pts if pt is not None and in_hypothesis("thm6", pt)]
+        assert got and all(want in quantities("thm6", pt) for pt in got)
 
 
 def test_the_ids_and_corrections_are_listed():
@@ -101,6 +115,8 @@ def test_the_ids_and_corrections_are_listed():
     for s in printed_criteria():
         if s.replaces:
             assert s.replaces in ids and s.id == s.replaces + ".corrected"
+    assert gao_criteria.part_id("gao2003.thm3.2") == "gao2003.thm3.part2"
+    assert [m.id for m in gao_criteria.part_members("gao2003.thm3.part2.corrected")][1] == "gao2003.thm3.2.2.corrected"
 
 
 def test_the_derived_b1_gives_y_on_the_main_component():
@@ -126,5 +142,5 @@ def test_command_line(capsys):
 
     assert main(["gao-criteria", "--n", "30", "--only", "gao2003.thm3"]) == 0
     out = capsys.readouterr().out
-    assert "gao2003.thm3.2.2" in out and "gao2003.thm4" not in out
+    assert "gao2003.thm3.2.2" in out and "gao2003.thm3.part2" in out and "gao2003.thm4" not in out
     assert main(["gao-criteria", "--n", "0"]) == 2

@@ -56,6 +56,7 @@ class Statement:
     reading: str  # how the text is read ("" where it is used verbatim)
     holds: Callable[[dict], bool] | None  # on the quantities of its theorem at a point
     replaces: str | None = None  # for a corrected statement: the id of the printed one
+    empty: str = ""  # where its conditions contradict each other: the proof (checked by empty_region_holds)
 
 
 def _sgn(v) -> int:
@@ -69,6 +70,20 @@ def _v(f: fmpq_poly, h: fmpq_poly | None = None) -> int:
     if h is None:
         return tarski_query(f, _ONE)
     return card_signs(f, [(h, 1)])
+
+
+def parity_empty(n: int, combo: tuple[int, int, int]) -> str:
+    """The proof that the sign pattern (j_x, j_g, j_xg) of n distinct real roots, none a root of
+    x or g, is impossible, or "" where it is possible: with N₊₊, N₊₋, N₋₊, N₋₋ the roots by
+    the signs of (x, g), j_x + j_g + j_xg − n = 2N₊₊ (formula (7)) is even, and each N ≥ 0."""
+    jx, jg, jxg = combo
+    npp = jx + jg + jxg - n
+    if npp % 2:
+        return f"formula (7): j_x + j_g + j_xg − n = {jx}+{jg}+{jxg}−{n} = {npp} is odd, but it is 2·V(x>0, g>0)"
+    npp //= 2
+    if min(npp, jx - npp, jg - npp, jxg - npp, n - jx - jg + npp) < 0:
+        return f"formula (7): (j_x, j_g, j_xg) = {combo} with n = {n} gives a negative number of roots in a sign class"
+    return ""
 
 
 def _root_of_linear(lin: fmpq_poly) -> fmpq:
@@ -95,9 +110,32 @@ def _thm3(pt) -> dict:
     }
 
 
-def _s3(cid, count, printed, holds, reading=""):
+def _s3(cid, count, printed, holds, reading="", empty=""):
     part = cid.split(".")[0]
-    return Statement(f"gao2003.thm3.{cid}", f"gao2003.thm3.{part}", count, "[p = r = 0, " + printed + "]", reading, holds)
+    return Statement(f"gao2003.thm3.{cid}", f"gao2003.thm3.{part}", count, "[p = r = 0, " + printed + "]", reading, holds,
+                     empty=empty)
+
+
+THM3_1_2_EMPTY = (
+    "with u = q²a, a + b < 1 (so 0 < a < 1): Δ1 > 0 iff u < U1 = 2(a−b+1)(1−a−b)/(1−a), Δ2 < 0 iff u < U2 = (a−b+1)², "
+    "Δ3 > 0 iff u > L = (1−a−b)(1+2a−3a²−b+3ab)/(1−a)²; (1−a)²(L − U1) = −(1−a−b)·((1−a)² − b(1+a)) and "
+    "(1−a)²(L − U2) = −a(a−b−1)·((1−a)² − b(1+a)) with −a(a−b−1) > 0: where L < U1, L > U2, so u < min(U1, U2) ≤ L "
+    "contradicts u > L (the two identities checked exactly)")
+
+
+def thm3_1_2_identities() -> bool:
+    """The identities of THM3_1_2_EMPTY, checked exactly in Q[a, b, q] on Theorem 3's own Δ₁, Δ₂, Δ₃."""
+    from flint import fmpq_mpoly_ctx
+
+    a, b, q = fmpq_mpoly_ctx.get(("a", "b", "q"), "lex").gens()
+    Q, u = _thm3((a, b, 0, q, 0)), q * q * a
+    minus_e = 1 + 2 * a - 3 * a * a - b + 3 * a * b
+    w = (1 - a) ** 2 - b * (1 + a)
+    lu1 = (1 - a - b) * minus_e - 2 * (a - b + 1) * (1 - a - b) * (1 - a)  # (1−a)²(L − U1)
+    lu2 = (1 - a - b) * minus_e - (a - b + 1) ** 2 * (1 - a) ** 2  # (1−a)²(L − U2)
+    linear_in_u = (Q["d1"] == u * (a - 1) + 2 * (a - b + 1) * (1 - a - b) and Q["d2"] == u - (a - b + 1) ** 2
+                   and Q["d3"] == u * (1 - a) ** 2 - (1 - a - b) * minus_e)
+    return linear_in_u and lu1 == -(1 - a - b) * w and lu2 == -a * (a - b - 1) * w
 
 
 def _theorem_3() -> list[Statement]:
@@ -108,7 +146,7 @@ def _theorem_3() -> list[Statement]:
             "printed as item 2.1 of part 1"),
         _s3("1.2", 2, "a+b−1 < 0, q > 0, D13 > 0, Δ1 > 0, Δ2 < 0, Δ3 > 0",
             lambda Q: Q["a"] + Q["b"] - 1 < 0 and Q["q"] > 0 and Q["D13"] > 0 and Q["d1"] > 0 and Q["d2"] < 0 and Q["d3"] > 0,
-            "printed as item 2.2 of part 1"),
+            "printed as item 2.2 of part 1", THM3_1_2_EMPTY),
         _s3("2.1", 1, "a = 1, q + b − 2 < 0", lambda Q: Q["a"] == 1 and Q["q"] + Q["b"] - 2 < 0),
         _s3("2.2", 1, "a − b + 1 = 0, q ≠ 0", lambda Q: Q["a"] - Q["b"] + 1 == 0 and Q["q"] != 0),
         _s3("2.3", 1, "a − b − 1 = 0, q > 0, q²a < 4", lambda Q: Q["a"] - Q["b"] - 1 == 0 and Q["q"] > 0 and Q["q"] ** 2 * Q["a"] < 4),
@@ -161,7 +199,8 @@ def _theorem_4() -> list[Statement]:
     C = "C_f2^(3,{})(x>0), C_f2^(3,{})(g>0), C_f2^(3,{})(xg>0)"
     out = [Statement("gao2003.thm4.1", "gao2003.thm4.1", 3, "[D8 > 0, " + C.format(3, 3, 3) + "]", "", _c3(3, 3, 3))]
     for k, combo in enumerate([(3, 2, 2), (2, 3, 2), (2, 2, 2)], 1):
-        out.append(Statement(f"gao2003.thm4.2.{k}", "gao2003.thm4.2", 2, "[D8 > 0, " + C.format(*combo) + "]", "", _c3(*combo)))
+        out.append(Statement(f"gao2003.thm4.2.{k}", "gao2003.thm4.2", 2, "[D8 > 0, " + C.format(*combo) + "]", "", _c3(*combo),
+                             empty=parity_empty(3, combo)))
     out.append(Statement(
         "gao2003.thm4.2.4", "gao2003.thm4.2", 2,
         "[D8 = 0, D7 ≠ 0, h31/h30 < 0, g(−h31/h30) > 0, q21/q20 < 0, g(−q21/q20) > 0]",
@@ -177,7 +216,8 @@ def _theorem_4() -> list[Statement]:
     out.append(Statement("gao2003.thm4.3.4", "gao2003.thm4.3", 1, "[D8 < 0, " + C.format(1, 1, 1).replace("(3,", "(1,") + "]", "",
                          lambda Q: Q["D8"] < 0 and (Q["x"], Q["g"], Q["xg"]) == (1, 1, 1)))
     for k, combo in enumerate([(3, 1, 1), (2, 2, 1), (2, 1, 2), (1, 3, 1), (1, 2, 2), (1, 1, 3)], 5):
-        out.append(Statement(f"gao2003.thm4.3.{k}", "gao2003.thm4.3", 1, "[D8 > 0, " + C.format(*combo) + "]", "", _c3(*combo)))
+        out.append(Statement(f"gao2003.thm4.3.{k}", "gao2003.thm4.3", 1, "[D8 > 0, " + C.format(*combo) + "]", "", _c3(*combo),
+                             empty=parity_empty(3, combo)))
     return out
 
 
@@ -217,7 +257,11 @@ def _thm56(pt) -> dict:
         H1 = g * D[2]
         hc = [fmpq(c) for c in H1.coeffs()]
         out.update(H1=H1, DH1=_res(H1, H1.derivative()), VH=_v(H1), Hx=_v(H1, _X), Hb=_v(H1, b1), Hxb=_v(H1, _X * b1),
-                   h_ratio=hc[1] / hc[2], b1_h=b1(-hc[1] / hc[2]))
+                   h_ratio=hc[1] / hc[2], b1_h=b1(-hc[1] / hc[2]), H1_disc=hc[1] ** 2 - 4 * hc[2] * hc[0])
+        if out["DH1"] == 0:  # H₁ = D₂(x − α)²: f₁ = c(x − α)³(x − β), a triple root α and a simple root β
+            alpha = -hc[1] / (2 * hc[2])
+            beta = _root_of_linear(f / fmpq_poly([-alpha, 1]) ** 3)
+            out.update(triple=alpha, b1_triple=b1(alpha), simple=beta, b1_simple=b1(beta))
     if D[4] == 0 and D[3] == 0 and D[2] == 0:
         c = [fmpq(v) for v in f.coeffs()]
         out.update(a1_over_a0=c[3] / c[4], b1_a=b1(-c[3] / c[4]))
@@ -260,8 +304,19 @@ def _theorem_5() -> list[Statement]:
             cid = f"gao2003.thm5.{part}" + (f".{k}" if len(items) > 1 else "")
             text = "[" + C.format(*combo, n=n) + "]"
             out.append(Statement(cid, f"gao2003.thm5.{part}", count, text,
-                                 "C^(2) is condition (13) as printed" if n == 2 else "", _t5(n, combo)))
+                                 "C^(2) is condition (13) as printed" if n == 2 else "", _t5(n, combo), empty=parity_empty(n, combo)))
     return out
+
+
+_DQ1_EMPTY = (
+    "D4 = 0 and D3 ≠ 0 say that gcd(f1, f1′) has degree exactly 1 (the subresultant theorem), f1 = c·Q1·(x − α)²: D_Q1 = resultant(Q1, Q1′) = −q10·disc(Q1) = 0 would make Q1 = q10(x − γ)², and (x − α)(x − γ) "
+    "(γ ≠ α) or (x − α)² (γ = α) would divide gcd(f1, f1′), of degree 2: D3 ≠ 0 and D_Q1 = 0 exclude each other")
+
+
+_DH1_EMPTY = (
+    "H1 = D2·h with h = gcd(f1, f1′) monic: D_H1 = resultant(H1, H1′) = −D2³·disc(h); C_H1^(2,·) asks for two distinct real "
+    "roots of H1 (disc(h) > 0), and then f1 = c·h² has two distinct real roots, so D2 > 0 by the revised sign list "
+    "[D1, D2, 0, 0] (D1 = 4·a0² > 0): D_H1 < 0 wherever the rest holds")
 
 
 def _theorem_6() -> list[Statement]:
@@ -283,23 +338,23 @@ def _theorem_6() -> list[Statement]:
           lambda Q: dbl(Q) and q1(2, 2, 2)(Q)),
         S("gao2003.thm6.2.1", "gao2003.thm6.2", 2, "[D3 ≠ 0, D_Q1 = 0, q11/q10 < 0, b1(−q11/q10), D̄3/D3 < 0, b1(−D̄3/D3)]",
           qread + "; the two b₁ conditions have lost their '> 0' in the text and are read with it",
-          lambda Q: "Q1" in Q and Q["DQ1"] == 0 and Q["q11"] / Q["q10"] < 0 and Q["b1_q"] > 0 and dbl(Q)),
+          lambda Q: "Q1" in Q and Q["DQ1"] == 0 and Q["q11"] / Q["q10"] < 0 and Q["b1_q"] > 0 and dbl(Q), empty=_DQ1_EMPTY),
         S("gao2003.thm6.2.2", "gao2003.thm6.2", 2, "[D3 ≠ 0, D_Q1 > 0, C_Q1^(2,2)(x>0), C_Q1^(2,2)(b1>0), C_Q1^(2,2)(xb1>0)]", qread,
           q1(2, 2, 2)),
         S("gao2003.thm6.2.3", "gao2003.thm6.2", 2, "[D3 = 0, D2 ≠ 0, D_H1 > 0, C_H1^(2,2)(x>0), C_H1^(2,2)(b1>0), C_H2^(2,2)(xb1>0)]",
-          hread, h1(2, 2, 2)),
+          hread, h1(2, 2, 2), empty=_DH1_EMPTY),
         S("gao2003.thm6.2.4", "gao2003.thm6.2", 2,
           "[D3 ≠ 0, D_Q1 > 0, D̄3/D3 < 0, b1(−D̄3/D3) > 0, C_Q1^(2,2)(x>0), C_Q1^(2,1)(b1>0), C_Q1^(2,1)(xb1>0)]", qread,
           lambda Q: dbl(Q) and q1(2, 1, 1)(Q)),
         S("gao2003.thm6.2.5", "gao2003.thm6.2", 2,
           "[D3 ≠ 0, D_Q1 > 0, D̄3/D3 < 0, b1(−D̄3/D3) > 0, C_Q1^(2,1)(x>0), C_Q1^(2,1)(b1>0), C_Q1^(2,1)(xb1>0)]", qread,
-          lambda Q: dbl(Q) and q1(1, 1, 1)(Q)),
+          lambda Q: dbl(Q) and q1(1, 1, 1)(Q), empty=parity_empty(2, (1, 1, 1))),
         S("gao2003.thm6.2.6", "gao2003.thm6.2", 2,
           "[D3 ≠ 0, D_Q1 > 0, D̄3/D3 < 0, b1(−D̄3/D3) > 0, C_Q1^(2,1)(x>0), C_Q1^(2,1)(b1>0), C_Q1^(2,2)(xb1>0)]", qread,
           lambda Q: dbl(Q) and q1(1, 1, 2)(Q)),
         S("gao2003.thm6.3.1", "gao2003.thm6.3", 1, "[D3 ≠ 0, D̄3/D3 < 0, b1(−D̄3/D3) > 0]", "", dbl),
         S("gao2003.thm6.3.2", "gao2003.thm6.3", 1, "[D3 ≠ 0, D_Q1 = 0, −q11/q10 > 0, b1(−q11/q10) > 0]", qread,
-          lambda Q: "Q1" in Q and Q["DQ1"] == 0 and -Q["q11"] / Q["q10"] > 0 and Q["b1_q"] > 0),
+          lambda Q: "Q1" in Q and Q["DQ1"] == 0 and -Q["q11"] / Q["q10"] > 0 and Q["b1_q"] > 0, empty=_DQ1_EMPTY),
         S("gao2003.thm6.3.3", "gao2003.thm6.3", 1, "[D3 = 0, D2 = 0, D1 ≠ 0, a1/a0 < 0, b1(−a1/a0) > 0]",
           "a₀, a₁ are the two leading coefficients of f₁; b₁ is evaluated at −a₁/a₀ as printed",
           lambda Q: "a1_over_a0" in Q and Q["D1"] != 0 and Q["a1_over_a0"] < 0 and Q["b1_a"] > 0),
@@ -313,11 +368,11 @@ def _theorem_6() -> list[Statement]:
         S("gao2003.thm6.3.7", "gao2003.thm6.3", 1, "[D3 ≠ 0, D_Q1 > 0, C_Q1^(2,1)(x>0), C_Q1^(2,1)(b1>0), C_Q1^(2,2)(xb1>0)]", qread,
           q1(1, 1, 2)),
         S("gao2003.thm6.3.8", "gao2003.thm6.3", 1, "[D3 = 0, D2 ≠ 0, D_H1 > 0, C_H1^(2,2)(x>0), C_H1^(2,1)(b1>0), C_H2^(2,1)(xb1>0)]",
-          hread, h1(2, 1, 1)),
+          hread, h1(2, 1, 1), empty=_DH1_EMPTY),
         S("gao2003.thm6.3.9", "gao2003.thm6.3", 1, "[D3 = 0, D2 ≠ 0, D_H1 > 0, C_H1^(2,1)(x>0), C_H1^(2,2)(b1>0), C_H2^(2,1)(xb1>0)]",
-          hread, h1(1, 2, 1)),
+          hread, h1(1, 2, 1), empty=_DH1_EMPTY),
         S("gao2003.thm6.3.10", "gao2003.thm6.3", 1, "[D3 = 0, D2 ≠ 0, D_H1 > 0, C_H1^(2,1)(x>0), C_H1^(2,1)(b1>0), C_H2^(2,2)(xb1>0)]",
-          hread, h1(1, 1, 2)),
+          hread, h1(1, 1, 2), empty=_DH1_EMPTY),
     ]
 
 
@@ -377,6 +432,9 @@ def _corrections() -> list[Statement]:
     def q1_disc(jx, jb, jxb):  # D_Q1 read as the discriminant of Q₁ (two distinct real roots)
         return lambda Q: "Q1" in Q and Q["Q1_disc"] > 0 and (Q["Qx"], Q["Qb"], Q["Qxb"]) == (jx, jb, jxb)
 
+    def h1_disc(jx, jb, jxb):  # D_H1 read as the discriminant of H₁ (two distinct real roots)
+        return lambda Q: "H1" in Q and Q["H1_disc"] > 0 and (Q["Hx"], Q["Hb"], Q["Hxb"]) == (jx, jb, jxb)
+
     dbl = lambda Q: "alpha" in Q and Q["alpha"] > 0 and Q["b1_alpha"] > 0  # noqa: E731
     return [
         S("gao2003.thm3.2.2.corrected", "gao2003.thm3.2", 1, "[p = r = 0, a − b + 1 = 0, q < 0]",
@@ -393,6 +451,21 @@ def _corrections() -> list[Statement]:
           "[D8 = 0, D7 ≠ 0, h31/h30 < 0, g(−h31/h30) > 0, not (q21/q20 < 0 and g(−q21/q20) > 0)]",
           "the simple root must not be physical too", lambda Q: "alpha" in Q and Q["alpha"] > 0 and Q["g_alpha"] > 0
           and not (Q["beta"] > 0 and Q["g_beta"] > 0), "gao2003.thm4.3.2"),
+        S("gao2003.thm6.2.3.corrected", "gao2003.thm6.2", 2,
+          "[D3 = 0, D2 ≠ 0, disc(H1) > 0, C_H1^(2,2)(x>0), C_H1^(2,2)(b1>0), C_H1^(2,2)(xb1>0)]",
+          "D_H1 = resultant(H1, H1′) = −D2³·disc(H1/D2) is negative wherever H1 has two real roots: read as disc(H1) > 0",
+          h1_disc(2, 2, 2), "gao2003.thm6.2.3"),
+    ] + [
+        S(f"gao2003.thm6.3.{k}.corrected", "gao2003.thm6.3", 1,
+          f"[D3 = 0, D2 ≠ 0, disc(H1) > 0, C_H1^(2,{jx})(x>0), C_H1^(2,{jb})(b1>0), C_H1^(2,{jxb})(xb1>0)]",
+          "D_H1 read as disc(H1), as in thm6.2.3", h1_disc(jx, jb, jxb), f"gao2003.thm6.3.{k}")
+        for k, (jx, jb, jxb) in ((8, (2, 1, 1)), (9, (1, 2, 1)), (10, (1, 1, 2)))
+    ] + [
+        S("gao2003.thm6.3.4.corrected", "gao2003.thm6.3", 1,
+          "[D3 = 0, D2 ≠ 0, D_H1 = 0, −D̄2/(2D2) > 0, b1(−D̄2/(2D2)) > 0, not (β > 0 and b1(β) > 0)]",
+          "H₁ = D₂(x − α)² where D_H1 = 0, so the triple root is α = −D̄2/(2D2), not −D̄2/D2; β, the simple root of f₁, must "
+          "not be physical too", lambda Q: "triple" in Q and Q["triple"] > 0 and Q["b1_triple"] > 0
+          and not (Q["simple"] > 0 and Q["b1_simple"] > 0), "gao2003.thm6.3.4"),
         S("gao2003.eq13.corrected", "gao2003.eq13", 2, "V_f1 = 2 iff D4 < 0", "D4 > 0 gives 0 or 4 real roots, never 2",
           lambda Q: Q["D4"] < 0, "gao2003.eq13"),
         S("gao2003.thm5.2.3.corrected", "gao2003.thm5.2", 3, "[C_f1^(4,3)(x>0), C_f1^(4,3)(b1>0), C_f1^(4,4)(xb1>0), C_f1^(4)]",

@@ -21,15 +21,16 @@ oracle's number of physical solutions (for (13): the number of distinct real roo
 
 from __future__ import annotations
 
+import math
 import random
 from collections import Counter
 
-from flint import fmpq, fmpq_poly, nmod_poly
+from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly, nmod_poly
 
 from p3p.exact import cgs, count_physical_solutions
-from p3p.papers.gao_printed_criteria import HYPOTHESES, in_hypothesis, printed_criteria, quantities
+from p3p.papers.gao_printed_criteria import HYPOTHESES, in_hypothesis, printed_criteria, quantities, thm3_1_2_identities
 from p3p.exact.system import Params
-from p3p.papers.claims import Claim, verdict
+from p3p.papers.claims import Claim
 
 SOURCE = "Gao et al. 2003, Section 3"
 
@@ -68,7 +69,34 @@ def _thm3_point(rng: random.Random, kind: int):
             return None
         a = s * s
         q = (a - b + 1) / s
+    elif kind == 7:  # a sign cell of (D13, Δ1, Δ2, Δ3) in q², drawn by construction
+        a, b = _rat(rng, 0, 4), _rat(rng, 0, 3)
+        q = _q_in_a_cell(rng, a, b)
+        if q is None:
+            return None
     return _valid((a, b, 0, q, 0))
+
+
+def _q_in_a_cell(rng: random.Random, a: fmpq, b: fmpq) -> fmpq | None:
+    """At fixed (a, b), D13, Δ1, Δ2, Δ3 are linear in u = q²: their roots cut (0, 4) into
+    cells of constant signs; a rational q > 0 (or < 0) with q² inside a cell chosen at
+    random (every cell alike, however thin), or None where the cell holds no such q."""
+    from p3p.papers.gao_printed_criteria import _thm3
+
+    q0, q1 = _thm3((a, b, 0, fmpq(0), 0)), _thm3((a, b, 0, fmpq(1), 0))
+    cuts = {fmpq(0), fmpq(4)}
+    for name in ("D13", "d1", "d2", "d3"):
+        slope = q1[name] - q0[name]
+        if slope != 0 and 0 < -q0[name] / slope < 4:
+            cuts.add(-q0[name] / slope)
+    cuts = sorted(cuts)
+    k = rng.randrange(len(cuts) - 1)
+    lo, hi = cuts[k], cuts[k + 1]
+    for den in (24, 240, 2400, 24000):  # the first rational of denominator den with q² in (lo, hi)
+        q = fmpq(math.isqrt(int(lo * den * den)) + 1, den)
+        if lo < q * q < hi:
+            return q * rng.choice((1, -1))
+    return None
 
 
 def tangent_point(rng: random.Random):
@@ -170,29 +198,158 @@ def _branch_7_point(rng: random.Random):
     return None if pt is None else _valid(pt)
 
 
+def _a0_quadrant_point(rng: random.Random):
+    """A point of a₀ = (a + b − 1)² − a b r² = 0 (b = a t², r = ±(a + b − 1)/(a t)) with a
+    solution placed in a quadrant chosen at random (p1, p2 are linear in p, q)."""
+    a, t = _rat(rng, 0, 3), _rat(rng, 0, 2, 6)
+    if a == 0 or t == 0:
+        return None
+    b = a * t * t
+    r = rng.choice((1, -1)) * (a + b - 1) / (a * t)
+    x1, y1 = (rng.choice((1, -1)) * fmpq(rng.randint(1, 24), 8) for _ in range(2))
+    p = ((1 - a) * y1 * y1 - a * x1 * x1 + a * r * x1 * y1 + 1) / y1
+    q = ((1 - b) * x1 * x1 - b * y1 * y1 + b * r * x1 * y1 + 1) / x1
+    return _valid((a, b, p, q, r))
+
+
+def two_solutions_point(rng: random.Random):
+    """Solutions placed at two points in quadrants chosen at random (at a random r, p1 is
+    linear in (a, p) and p2 in (b, q): p3p.papers.experiments.zw_criteria.prescribed); the
+    other two solutions fall where they fall, so every sign pattern of Theorem 5 is met."""
+    from p3p.papers.experiments.zw_criteria import prescribed
+
+    s = [(rng.choice((1, -1)) * fmpq(rng.randint(1, 24), 8), rng.choice((1, -1)) * fmpq(rng.randint(1, 24), 8))
+         for _ in range(2)]
+    pt = prescribed(_rat(rng, -2, 2), *s)
+    return None if pt is None else _valid(pt)
+
+
+_AR = fmpq_mpoly_ctx.get(("y", "e", "a", "r"), "lex")
+
+
+def _tangent_family(x0: fmpq, y0: fmpq) -> list:
+    """On the double-solution family of :func:`tangent_parameters` at (x₀, y₀), with a and r
+    free: f₁(x₀ + e) = e²·(T₂ + T₃e + T₄e²) up to a factor; [T₂, T₃, T₄] as polynomials in (a, r)."""
+    y, e, a, r = _AR.gens()
+    k = r * x0 * y0 - x0 * x0 - y0 * y0
+    p = (y0 * y0 + 1 + a * k) / y0
+    p1x, p1y = -2 * a * x0 + a * r * y0, 2 * (1 - a) * y0 - p + a * r * x0
+    m21 = p1x * (r * x0 - 2 * y0) - p1y * (r * y0 - 2 * x0)
+    det = k * p1y + x0 * m21
+    bn, qn = -(x0 * x0 + 1) * p1y + x0 * 2 * x0 * p1y, k * 2 * x0 * p1y + (x0 * x0 + 1) * m21  # b·det, q·det
+    x = e + x0
+    p1 = (1 - a) * y * y - a * x * x - p * y + a * r * x * y + 1
+    p2 = (det - bn) * x * x - bn * y * y - qn * x + bn * r * x * y + det  # det·p2
+    res = p1.resultant(p2, "y").to_dict()
+    return [_AR.from_dict({(0, 0, m[2], m[3]): c for m, c in res.items() if m[1] == j} or {(0, 0, 0, 0): 0})
+            for j in (2, 3, 4)]
+
+
+def _in_r(poly) -> dict[int, fmpq_poly]:
+    """A polynomial in (a, r) as {degree in a: its coefficient, a polynomial in r}."""
+    out: dict[int, fmpq_poly] = {}
+    for m, c in poly.to_dict().items():
+        out[m[2]] = out.get(m[2], fmpq_poly([0])) + fmpq_poly([0] * m[3] + [c])
+    return out
+
+
+def triple_point(rng: random.Random):
+    """A triple solution at (x₀, y₀): a factor of T₂ (:func:`_tangent_family`) linear in a,
+    α(r)·a + β(r), gives a = −β(r)/α(r) at a random r."""
+    x0, y0 = _rat(rng, -3, 3, 6), _rat(rng, -3, 3, 6)
+    if x0 == 0 or y0 == 0:
+        return None
+    t2 = _tangent_family(x0, y0)[0]
+    linear = [] if t2.is_zero() else [f for f, _ in t2.factor()[1] if f.degrees()[2] == 1]
+    if not linear:
+        return None
+    c = _in_r(rng.choice(linear))
+    rv = _rat(rng, -2, 2)
+    if c[1](rv) == 0:
+        return None
+    pt = tangent_parameters(x0, y0, rv, -c.get(0, fmpq_poly([0]))(rv) / c[1](rv))
+    return None if pt is None else _valid(pt)
+
+
+def _rational_sqrt(v: fmpq) -> fmpq | None:
+    if v < 0:
+        return None
+    n, d = int(v.p), int(v.q)
+    sn, sd = math.isqrt(n), math.isqrt(d)
+    return fmpq(sn, sd) if sn * sn == n and sd * sd == d else None
+
+
+def bitangent_point(rng: random.Random):
+    """Two double solutions, one at (x₀, y₀): the second double root of f₁ is a root of
+    T₃² − 4T₂T₄ (:func:`_tangent_family`), whose factors quadratic in a have a discriminant
+    (in a) of the form c·s(r)²·w(r), w of degree ≤ 2; a rational point of the conic
+    z² = c·w(r) (one found among small r, the others by the lines through it) gives r, and a
+    is then rational."""
+    x0, y0 = _rat(rng, -3, 3, 6), _rat(rng, -3, 3, 6)
+    if x0 == 0 or y0 == 0:
+        return None
+    t2, t3, t4 = _tangent_family(x0, y0)
+    d = t3 * t3 - 4 * t2 * t4
+    if d.is_zero():
+        return None
+    for factor, _ in d.factor()[1]:
+        if factor.degrees()[2] != 2 or factor.degrees()[3] == 0:
+            continue
+        c = _in_r(factor)
+        a2, a1, a0 = c[2], c.get(1, fmpq_poly([0])), c.get(0, fmpq_poly([0]))
+        disc = a1 * a1 - 4 * a2 * a0
+        content, parts = disc.factor()
+        w = fmpq_poly([content])
+        for g, m in parts:
+            w = w * g if m % 2 else w
+        if w.degree() > 2:
+            continue
+        start = next(((fmpq(k, den), z) for den in (1, 2, 3, 4, 6, 8, 12) for k in range(-2 * den, 2 * den + 1)
+                      for z in [_rational_sqrt(w(fmpq(k, den)))] if z), None)
+        if start is None:
+            continue
+        r0, z0 = start
+        w2 = fmpq(w.coeffs()[2]) if w.degree() == 2 else fmpq(0)
+        slope = _rat(rng, -6, 6, 6)
+        if slope * slope == w2:
+            continue
+        rv = r0 + (w.derivative()(r0) - 2 * z0 * slope) / (slope * slope - w2)  # the line z = z₀ + slope·(r − r₀)
+        root = _rational_sqrt(disc(rv))
+        if root is None or a2(rv) == 0:
+            continue
+        pt = tangent_parameters(x0, y0, rv, (-a1(rv) + rng.choice((1, -1)) * root) / (2 * a2(rv)))
+        if pt is not None:
+            return _valid(pt)
+    return None
+
+
 # Per theorem: (share of the sample, how a point is drawn).
 STRATA = {
-    "thm3": [(1 / 7, lambda rng, k=k: _thm3_point(rng, k)) for k in range(7)],
-    "thm4": [(0.3, tangent_on_a0_point), (0.7, _branch_7_point)],
-    "thm5": [(1.0, _random_point)],
+    "thm3": [(1 / 8, lambda rng, k=k: _thm3_point(rng, k)) for k in range(8)],  # kind 7: every sign cell
+    "thm4": [(0.3, tangent_on_a0_point), (0.4, _branch_7_point), (0.3, _a0_quadrant_point)],
+    "thm5": [(0.5, _random_point), (0.5, two_solutions_point)],
     "eq13": [(0.2, axis_point), (0.8, _random_point)],
-    "thm6": [(1.0, tangent_point)],
+    "thm6": [(0.75, tangent_point), (0.1, triple_point), (0.15, bitangent_point)],
 }
 
 
 def sample(theorem: str, n: int, seed: int) -> list[tuple]:
-    """n exact points where ``theorem``'s hypothesis holds, each stratum its share."""
-    rng = random.Random(seed)
+    """n exact points where ``theorem``'s hypothesis holds, each stratum its share (at least 3).
+
+    Each stratum draws from its own random stream (seeded by the theorem, the stratum and
+    ``seed``), so the points of a smaller n are among those of a larger one: a statement
+    found wrong at one size stays wrong at every larger size."""
     out: list[tuple] = []
-    strata = STRATA[theorem]
-    for i, (share, draw) in enumerate(strata):
-        want = n if i == len(strata) - 1 else len(out) + max(1, round(share * n))
-        for _ in range(2000 * (want - len(out))):
-            if len(out) >= min(want, n):
+    for i, (share, draw) in enumerate(STRATA[theorem]):
+        rng = random.Random(f"{theorem}:{i}:{seed}")
+        want, got = max(3, round(share * n)), 0
+        for _ in range(2000 * want):
+            if got >= want:
                 break
             pt = draw(rng)
             if pt is not None and in_hypothesis(theorem, pt):
                 out.append(pt)
+                got += 1
     return out
 
 
@@ -202,66 +359,153 @@ def _truth(theorem: str, pt, Q) -> int:
     return count_physical_solutions(Params.unchecked(*pt)).count
 
 
-def group_members(statement_id: str) -> list:
-    """The statements a statement's completeness is judged with: its printed group, with our
-    corrections in place of the statements they replace when it is itself a correction."""
-    statements = [s for s in printed_criteria() if s.holds is not None]
-    me = next(s for s in statements if s.id == statement_id)
-    replaced = {s.replaces: s for s in statements if s.replaces and s.group == me.group}
-    members = [s for s in statements if s.group == me.group and not s.replaces]
-    return [replaced.get(s.id, s) for s in members] if me.replaces else members
+def part_members(part: str) -> list:
+    """The alternatives of a part's list (``gao2003.thm3.part2``; ``….corrected``: with our
+    corrections in place of the statements they replace)."""
+    corrected = part.endswith(".corrected")
+    head = part[: -len(".corrected")] if corrected else part
+    group = head[: -len(".complete")] if head.endswith(".complete") else head.replace(".part", ".")
+    statements = [s for s in printed_criteria() if s.holds is not None and s.group == group]
+    fixes = {s.replaces: s for s in statements if s.replaces} if corrected else {}
+    members = [fixes.get(s.id, s) for s in statements if not s.replaces]
+    if not members:
+        raise ValueError(f"no part {part!r}")
+    return members
 
 
-def judge_point(statement_id: str, pt) -> dict:
-    """At one point: whether the statement and its group hold, its hypothesis, the count."""
-    me = next(s for s in printed_criteria() if s.id == statement_id)
-    theorem = statement_id.split(".")[1]
+def judge_point(claim_id: str, pt) -> dict:
+    """At one point: the hypothesis, the exact count, whether the statement holds (a part:
+    whether one of its alternatives does) and the count it states."""
+    theorem = claim_id.split(".")[1]
     Q = quantities(theorem, pt)
-    return {"hypothesis": in_hypothesis(theorem, pt), "holds": bool(me.holds(Q)),
-            "covered": any(s.holds(Q) for s in group_members(statement_id)),
-            "count": _truth(theorem, pt, Q), "stated": me.count}
+    if ".part" in claim_id or ".complete" in claim_id:
+        members = part_members(claim_id)
+        holds, stated = any(m.holds(Q) for m in members), members[0].count
+    else:
+        me = next(s for s in printed_criteria() if s.id == claim_id)
+        holds, stated = bool(me.holds(Q)), me.count
+    return {"hypothesis": in_hypothesis(theorem, pt), "holds": holds, "count": _truth(theorem, pt, Q), "stated": stated}
 
 
 def _fmt(pt) -> dict:
     return dict(zip("abpqr", (str(v) for v in pt)))
 
 
+def _judge_alone(s, holds: list[bool], counts: list) -> dict:
+    """An alternative by itself: ``wrong`` (it holds where the count differs: the smallest such
+    point), ``empty`` (its conditions exclude each other: the proof, and no point meets it) or
+    ``sound`` (the count is the stated one wherever it holds; exercised at least once)."""
+    where = [c for h, c in zip(holds, counts) if h]
+    bad = sorted((c for c in where if c[1] != s.count), key=lambda c: sum(len(str(v)) for v in c[0]))
+    out = {"points": len(counts), "points_where_it_holds": len(where),
+           "counts_seen": {str(k): m for k, m in sorted(Counter(c for _, c in where).items())}}
+    if bad:
+        out.update(verdict="wrong", counterexample={**_fmt(bad[0][0]), "count": bad[0][1]}, _ce=bad[0])
+    elif s.empty:
+        if where:
+            raise AssertionError(f"{s.id}: empty by proof, yet it holds at {where[0][0]}")
+        if s.id == "gao2003.thm3.1.2" and not thm3_1_2_identities():
+            raise AssertionError("the identities of Theorem 3's item 1.2 fail")
+        out.update(verdict="empty", proof=s.empty)
+    elif where:
+        out["verdict"] = "sound"
+    elif s.id in NOT_REACHED:
+        out.update(verdict="sound", proof=NOT_REACHED[s.id],
+                   note="its region is not reached by the samplers: sound by the proof alone")
+    else:  # not a verdict: the samplers must be widened until it is exercised
+        out.update(verdict="unexercised", note="its region was not reached at 32 times the sample size")
+    return out
+
+
+def _judge_part(members: list, holds: dict, counts: list) -> dict:
+    """A part's list: ``complete`` (every point with the part's count meets an alternative) or
+    ``incomplete`` (the smallest point with that count that none covers)."""
+    stated = members[0].count
+    having = [i for i, c in enumerate(counts) if c[1] == stated]
+    gaps = sorted((counts[i] for i in having if not any(holds[m.id][i] for m in members)),
+                  key=lambda c: sum(len(str(v)) for v in c[0]))
+    out = {"points": len(counts), "points_where_it_holds": len(having), "members": [m.id for m in members]}
+    if gaps:
+        out.update(verdict="incomplete", counterexample={**_fmt(gaps[0][0]), "count": gaps[0][1]}, _ce=gaps[0],
+                   uncovered=len(gaps))
+    else:
+        out["verdict"] = "complete"
+    return out
+
+
+# The statements no sampler reaches, and why each is sound all the same: on the component
+# (a root of f₁ or f₂ gives one solution, y from b₁ or g) a real root is physical iff x > 0 and
+# b₁ > 0 (g > 0) there, and formula (7) counts those roots from the printed (j_x, j_b, j_xb).
+NOT_REACHED = {
+    "gao2003.thm4.3.3": "a triple root α of f₂ is one solution, physical iff α > 0 and g(α) > 0: the count is 1",
+    "gao2003.thm6.3.3": "a quadruple root of f₁ is one solution, physical iff it is > 0 with b₁ > 0 there: the count is 1",
+}
+
+
+def _exercised(theorem: str, group: list, n: int, seed: int):
+    """The points of ``theorem`` (with their quantities, counts and where each statement
+    holds): n of them, and more, doubling up to 32n, until every statement that is not empty
+    by proof (or listed in NOT_REACHED) holds somewhere. The strata's streams make each
+    sample contain the smaller ones, so the verdicts do not depend on n once each region is met."""
+    known: dict = {}
+    size = n
+    while True:
+        pts = sample(theorem, size, seed)
+        for pt in pts:
+            if pt not in known:
+                Q = quantities(theorem, pt)
+                known[pt] = (Q, _truth(theorem, pt, Q))
+        Qs = [known[pt][0] for pt in pts]
+        holds = {s.id: [bool(s.holds(Q)) for Q in Qs] for s in group}
+        idle = [s.id for s in group if not s.empty and s.id not in NOT_REACHED and not any(holds[s.id])]
+        if not idle or size >= 32 * n:
+            return pts, Qs, [(pt, known[pt][1]) for pt in pts], holds
+        size *= 2
+
+
+def part_id(group: str) -> str:
+    """The claim id of a part's completeness: gao2003.thm3.2 → gao2003.thm3.part2 (eq13: gao2003.eq13.complete)."""
+    head, _, part = group.rpartition(".")
+    return group + ".complete" if not part.isdigit() or head == "gao2003" else f"{head}.part{part}"
+
+
 def run(n: int = 2000, seed: int = 2003, theorems: tuple[str, ...] | None = None) -> tuple[list[Claim], dict]:
     """Every printed statement of the theorems (all, or ``theorems``: e.g. ``("thm4",)``),
-    judged on n points of each theorem's hypothesis. A theorem's points depend on ``seed`` and
-    its place among all theorems only, so a run of some gives their claims as a run of all."""
+    judged by itself on n points of each theorem's hypothesis (``sound``, ``wrong`` or
+    ``empty``), and each part's list judged for completeness (``gao2003.thm3.part2``:
+    ``complete`` or ``incomplete``), printed and corrected (``….part2.corrected``). A
+    theorem's points depend on ``seed`` and its place among all theorems only, so a run of
+    some gives their claims as a run of all."""
     statements = [s for s in printed_criteria() if s.holds is not None]
     by_theorem: dict[str, list] = {}
     for s in statements:
         by_theorem.setdefault(s.id.split(".")[1], []).append(s)
     claims, detail = [], {}
+
+    def add(cid, statement, paper, ours, default_command):
+        ce = ours.pop("_ce", None)
+        command = f"p3p classify {' '.join(str(v) for v in ce[0])}" if ce is not None else default_command
+        agrees = ours["verdict"] in ("sound", "empty", "complete")
+        claims.append(Claim(cid, SOURCE, statement, paper, ours, agrees, command))
+        detail[cid] = ours
+
     for k, (theorem, group) in enumerate(by_theorem.items()):
         if theorems is not None and theorem not in theorems:
             continue
-        pts = sample(theorem, n, seed + k)
-        Qs = [quantities(theorem, pt) for pt in pts]
-        counts = [(pt, _truth(theorem, pt, Q)) for pt, Q in zip(pts, Qs)]
-        holds = {s.id: [bool(s.holds(Q)) for Q in Qs] for s in group}
+        pts, Qs, counts, holds = _exercised(theorem, group, n, seed + k)
+        noun = "real roots" if theorem == "eq13" else "physical solutions"
         for s in group:
-            members = [m.id for m in group_members(s.id)]  # a correction: within the corrected group
-            covered = [any(holds[m][i] for m in members) for i in range(len(pts))]
-            found, ce = verdict(holds[s.id], counts, s.count, covered)
-            seen = Counter(c for h, (_, c) in zip(holds[s.id], counts) if h)
-            ours = {
-                "verdict": found,
-                "hypothesis": HYPOTHESES[theorem][0],
-                "points": len(pts),
-                "points_where_it_holds": sum(holds[s.id]),
-                "counts_seen": {str(c): m for c, m in sorted(seen.items())},
-            }
-            if not ours["points_where_it_holds"]:
-                ours["note"] = "it holds at no sampled point"
-            if ce is not None:
-                ours["counterexample"] = {**_fmt(ce[0]), "count": ce[1]}
-            command = (f"p3p classify {' '.join(str(v) for v in ce[0])}" if ce is not None
-                       else f"python -m p3p.papers gao-criteria --only {s.id}")
-            claims.append(Claim(s.id, SOURCE, f"{s.count} {'real roots' if theorem == 'eq13' else 'physical solutions'} "
-                                f"iff {s.printed}" + (f" (read: {s.reading})" if s.reading else ""),
-                                s.count, ours, found == "correct", command))
-            detail[s.id] = ours
+            ours = dict(_judge_alone(s, holds[s.id], counts), hypothesis=HYPOTHESES[theorem][0])
+            add(s.id, f"{s.count} {noun} wherever {s.printed} holds" + (f" (read: {s.reading})" if s.reading else ""),
+                s.count, ours, f"python -m p3p.papers gao-criteria --only {s.id}")
+        parts = {}
+        for s in group:
+            parts.setdefault(s.group, None)
+        for g in parts:
+            lists = [part_id(g)] + ([part_id(g) + ".corrected"] if any(s.group == g and s.replaces for s in group) else [])
+            for cid in lists:
+                members = part_members(cid)
+                ours = dict(_judge_part(members, holds, counts), hypothesis=HYPOTHESES[theorem][0])
+                add(cid, f"{members[0].count} {noun} only if one of {', '.join(m.id for m in members)} holds",
+                    members[0].count, ours, f"python -m p3p.papers gao-criteria --only {cid}")
     return claims, detail

@@ -56,6 +56,31 @@ QUOTED_SIGN_LISTS = {
 }
 
 
+# Where the extracted text, not the paper, is at fault: the lists the paper prints, as read,
+# with the evidence (docs/errata.md, "Quoted sign lists"). Checked in example_claims: the
+# evidence must hold, or the OCR reading stands.
+EXTRACTION_DAMAGE = {
+    ("5.5", "P1"): ({"GDL(f,x)": [1, -1, -1], "GDL(f,g)": [1, 1, -1]},
+                    "the OCR line reads 'RSGDL(f11, g11)|P1 = [1, −1, −1] [1,1,−1] and …': two lists where one is printed "
+                    "(at P2 the same sentence carries the list twice, '[1,1,1] [1,1,1]'); the first copy repeats the "
+                    "list just before it, RSGDL(f11, x), the second is the exact list and gives the paper's own "
+                    "conclusion C^(2,1)(g̃11 > 0)"),
+    ("5.11", "P2"): ({"GDL(f,1)": [1, 1, 1, 1, 1], "GDL(f,x)": [1, -1, -1, -1, 1], "GDL(f,xg)": [1, 1, 1, 1, -1]},
+                     "the OCR sentence has three lists where P1, P3 and P4 have four, and no '… and RSGDL(f8, x·g̃8)': "
+                     "the list it labels RSGDL(f8, g̃8), [1, 1, 1, 1, −1], is exactly the revised sign list of "
+                     "(f8, x·g̃8); the g̃8-list and the label between were lost in the extraction"),
+}
+
+
+def _damage_evidence(ex: str, pt: str, exact: dict) -> bool:
+    """The evidence of EXTRACTION_DAMAGE, recomputed: the list the OCR line also carries (5.5 P1)
+    or the x·g̃ list the quoted one is (5.11 P2) is the exact one."""
+    read, _ = EXTRACTION_DAMAGE[(ex, pt)]
+    if (ex, pt) == ("5.11", "P2"):
+        return QUOTED_SIGN_LISTS[(ex, pt)]["GDL(f,g)"] == exact["GDL(f,xg)"] == read["GDL(f,xg)"]
+    return read["GDL(f,g)"] == exact["GDL(f,g)"] and QUOTED_SIGN_LISTS[(ex, pt)]["GDL(f,g)"] == exact["GDL(f,x)"]
+
+
 def _fmt(params) -> str:
     return " ".join(str(v) for v in params)
 
@@ -76,7 +101,19 @@ def example_claims() -> list[Claim]:
         if quoted:
             # The lists are invariant under f -> -f and positive multiples of g̃ (each minor
             # takes as many rows of f as of f'g̃), so ours, of the same f and g̃ = y, are the truth.
-            ours = {k: c.sign_lists.get(k) for k in quoted}
+            exact = dict(c.sign_lists)
+            if (ex, pt) in EXTRACTION_DAMAGE and _damage_evidence(ex, pt, exact):
+                read, evidence = EXTRACTION_DAMAGE[(ex, pt)]
+                ours = {k: exact.get(k) for k in read}
+                out.append(Claim(f"zw2016.ex{ex}.{pt}.signs", f"{SOURCE}, Example {ex}",
+                                 f"the revised sign lists RSGDL(f, h) at {pt} as printed (the OCR text damaged: "
+                                 "docs/errata.md)", read, ours, ours == read, cmd))
+                out.append(Claim(f"zw2016.ex{ex}.{pt}.signs.extraction", f"{SOURCE}, Example {ex}",
+                                 f"the OCR's lists at {pt} differ from the exact ones by damage of the text extraction, "
+                                 "not by a misprint of the paper", {"ocr": quoted, "read": read},
+                                 {"class": "extraction damage", "evidence": evidence, "exact": ours}, True, cmd))
+                continue
+            ours = {k: exact.get(k) for k in quoted}
             out.append(Claim(f"zw2016.ex{ex}.{pt}.signs", f"{SOURCE}, Example {ex}",
                              f"the revised sign lists RSGDL(f, h) at {pt}, h = 1, x, g̃, x·g̃ as quoted", quoted, ours,
                              ours == quoted, cmd))
