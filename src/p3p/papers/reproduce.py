@@ -22,8 +22,8 @@ from p3p.papers.claims import readable
 __all__ = ["reproduce"]
 
 SIZES = {  # quick: a first look; full: a few minutes (both timed in docs/benchmarks.md)
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150, zw_n=20),
-    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000, zw_n=300),
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150, zw_n=20, slice_n=2000, slice_scenes=200),
+    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000, zw_n=300, slice_n=8000, slice_scenes=2000),
 }
 _EXPERIMENTS = "p3p.papers.experiments."
 # The longest steps start first, so that the side-by-side run ends soonest (their order in
@@ -45,6 +45,10 @@ def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
         (("gao2003.fig2",), "Gao Fig. 2 / Section 3.4", "fig2.run", {"res": z["fig2_res"], "out_dir": out, "jobs": 1}),
         (("gao2003.sec3.4", "gao2003.eq16", "gao2003.eq17"), "Gao Section 3.4 statements", "gao_section_3_4.run",
          {"n": z["sec34_n"]}),
+        (("gao2003.eq15", "gao2003.eq17.component", "gao2003.eq16.one.complete", "gao2003.table2",
+          "gao2003.fig2.likelihood.scenes", "gao2003.residual.cassc"),
+         "Gao Section 3.4: (15), (16), (17), Table 2, Fig. 2's remarks; CASSC's residual", "gao_slice.run",
+         {"n": z["slice_n"], "scenes": z["slice_scenes"]}),
         # Theorem 4's hypothesis is the slowest to sample: its own step, beside the others.
         (("gao2003.thm3",), "Gao Theorem 3", "gao_criteria.run", {"n": z["criteria_n"], "theorems": ("thm3",)}),
         (("gao2003.thm4",), "Gao Theorem 4", "gao_criteria.run", {"n": z["criteria_n"], "theorems": ("thm4",)}),

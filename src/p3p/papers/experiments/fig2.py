@@ -70,6 +70,7 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
     cmap = count_map(s, jobs=jobs)
     differ = []
     checked = 0
+    inside: list[int] = []  # the exact counts of the cells under the paper's reality conditions
     for j in range(res):
         p = s.coordinate("y", j)
         for i in range(res):
@@ -78,6 +79,7 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
             if pc is None:
                 continue
             checked += 1
+            inside.append(int(cmap.counts[j, i]))
             if pc != int(cmap.counts[j, i]):
                 differ.append((str(q), str(p), pc, int(cmap.counts[j, i])))
     # The region boundaries themselves (the statements with p = 1, p = L1, p <= L3, q <= 1):
@@ -119,5 +121,13 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
         "" if not differ else f", e.g. (q, p) = ({differ[0][0]}, {differ[0][1]}): paper {differ[0][2]}, exact {differ[0][3]}")
     claim = Claim("gao2003.fig2", f"{SOURCE}, Section 3.4 and Fig. 2", statement, "the classification of Section 3.4",
                   ours, not differ, f"p3p map --res {res} --out fig2.png")
-    return [claim], summary
+    from p3p.papers.experiments.gao_slice import likelihood_on_slice
+
+    shares = likelihood_on_slice(np.array(inside))
+    likely = Claim("gao2003.fig2.likelihood", f"{SOURCE}, Section 3.4 (Fig. 2)",
+                   "on the slice a = b = 1, q = r the P3P problem most probably has one solution; two, three and four are "
+                   "less likely in that order (shares of the slice's area under the reality conditions, exact counts)",
+                   "1 > 2 > 3 > 4", {**shares, "cells": len(inside)}, shares["1 most likely, then 2, 3, 4"],
+                   "p3p reproduce --only gao2003.fig2.likelihood")
+    return [claim, likely], summary
 

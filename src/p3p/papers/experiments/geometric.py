@@ -121,6 +121,11 @@ def counts(n: int = 50_000, seed: int = 9) -> tuple[list[Claim], dict]:
           lambda pt: "A" in geometric.lemma_8_holds(pt), {1, 3}, "1 or 3", existing=True)
     judge("gao2003.lemma8.corrected", "Lemma 8 corrected (checked, not proven): under its hypothesis, one or two solutions",
           lambda pt: bool(geometric.lemma_8_holds(pt)), {1, 2}, "1 or 2", existing=True)
+    others = {"A": "BC", "B": "CA", "C": "AB"}
+    judge("gao2003.lemma8.repaired", "Lemma 8 with B < β and C < γ added (each rotation alike): β, γ obtuse and α > A, "
+          "β > B, γ > C give one or three solutions", lambda pt: any(
+              all(geometric.exceeds_triangle_angle(pt, o) for o in others[v]) for v in geometric.lemma_8_holds(pt)),
+          {1, 3}, "1 or 3 (the hypothesis the issue asks about)", existing=True)
     return claims, detail
 
 
