@@ -54,8 +54,10 @@ def test_the_verdicts_are_the_exact_ones(claims):
     assert {"gao2003.lemma8", "gao2003.lemma8.A"} <= wrong and claims["gao2003.lemma8"]["ours"]["counterexample"]["count"] == 2
     assert claims["gao2003.thm9"]["agrees"] and claims["gao2003.thm9.unique"]["agrees"]
     assert not {i for i in wrong if i.startswith("zw2016.thm4.1") or i.endswith(".branch")}
-    assert {i for i in wrong if i.endswith(".signs")} == {
-        "zw2016.ex5.5.P1.signs", "zw2016.ex5.8.P1.signs", "zw2016.ex5.8.P2.signs", "zw2016.ex5.11.P2.signs"}
+    # Of the four sign-list differences of the OCR text, 5.5 P1 and 5.11 P2 are damage by the
+    # text extraction (their evidence recomputed), 5.8 P1 and P2 misprints of the paper.
+    assert {i for i in wrong if i.endswith(".signs")} == {"zw2016.ex5.8.P1.signs", "zw2016.ex5.8.P2.signs"}
+    assert all(claims[f"zw2016.ex{e}.signs.extraction"]["agrees"] for e in ("5.5.P1", "5.11.P2"))
     assert claims["zw2016.ex5.8.P1"]["ours"] == 0 and claims["zw2016.ex5.11.P4"]["ours"] == 4
     assert {"zw2016.cor5.7.3.1.a", "zw2016.cor5.9.iv.4", "zw2016.cor5.10.3.2.a", "zw2016.cor5.9.iv.complete",
             "zw2016.thm5.12.ii.complete", "zw2016.ex5.13.P3.x2"} <= wrong
@@ -80,3 +82,25 @@ def test_gao_criteria_cassc_and_the_margin_are_in(claims):
         assert claims[f"gao2003.{name}.{verdict}"]["agrees"]
     assert {"gao2003.cassc.S1", "gao2003.cassc.S2"} <= wrong  # the float rules pick wrong components and counts
     assert claims["p3p.margin.sound"]["agrees"] and claims["p3p.margin.border"]["agrees"]
+
+
+def test_each_alternative_and_each_part_has_one_verdict(claims):
+    """Gao's alternatives are sound, wrong or empty; their lists' completeness is a claim per part."""
+    for cid, c in claims.items():
+        if cid.startswith(("gao2003.thm3", "gao2003.thm4", "gao2003.thm5", "gao2003.thm6")) and "verdict" in c["ours"]:
+            kinds = ("complete", "incomplete") if ".part" in cid else ("sound", "wrong", "empty")
+            assert c["ours"]["verdict"] in kinds, (cid, c["ours"]["verdict"])
+            assert c["agrees"] == (c["ours"]["verdict"] in ("sound", "empty", "complete"))
+    assert claims["gao2003.thm3.2.10"]["ours"]["verdict"] == "wrong"
+    assert claims["gao2003.thm3.1.2"]["ours"]["verdict"] == "empty"
+    assert {f"gao2003.thm3.part{k}" for k in (1, 2)} | {f"gao2003.thm6.part{k}" for k in (1, 2, 3)} <= set(claims)
+    for cid in ("gao2003.thm3.2.1", "gao2003.thm3.2.3", "gao2003.thm3.2.8", "gao2003.thm3.2.9"):
+        assert claims[cid]["agrees"], cid
+
+
+def test_section_3_4_and_4_statements(claims):
+    wrong = {i for i, c in claims.items() if not c["agrees"]}
+    assert {"gao2003.eq15", "gao2003.eq17.component", "gao2003.table2", "gao2003.fig2.likelihood.scenes"} <= wrong
+    assert not wrong & {"gao2003.eq16.one.complete", "gao2003.fig2.likelihood", "gao2003.residual.cassc",
+                        "gao2003.lemma8.repaired"}
+    assert claims["gao2003.table2"]["ours"]["regenerated"]["2 (1 < q < 2, L1 < p < 2)"] == "(17)"

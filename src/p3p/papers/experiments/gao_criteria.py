@@ -326,7 +326,7 @@ def bitangent_point(rng: random.Random):
 # Per theorem: (share of the sample, how a point is drawn).
 STRATA = {
     "thm3": [(1 / 8, lambda rng, k=k: _thm3_point(rng, k)) for k in range(8)],  # kind 7: every sign cell
-    "thm4": [(0.3, tangent_on_a0_point), (0.4, _branch_7_point), (0.3, _a0_quadrant_point)],
+    "thm4": [(0.15, tangent_on_a0_point), (0.45, _branch_7_point), (0.4, _a0_quadrant_point)],
     "thm5": [(0.5, _random_point), (0.5, two_solutions_point)],
     "eq13": [(0.2, axis_point), (0.8, _random_point)],
     "thm6": [(0.75, tangent_point), (0.1, triple_point), (0.15, bitangent_point)],
