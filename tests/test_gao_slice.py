@@ -33,7 +33,9 @@ def test_table_2_regenerated():
 def test_likelihood_and_residual():
     import numpy as np
 
-    shares = gao_slice.likelihood_on_slice(np.array([[1, 1, 1, 2], [-1, 3, 1, 4]]))
+    from p3p.papers.experiments.fig2 import likelihood_on_slice
+
+    shares = likelihood_on_slice(np.array([[1, 1, 1, 2], [-1, 3, 1, 4]]))
     assert shares["shares"][1] == round(4 / 7, 4) and shares["1 most likely, then 2, 3, 4"] is False  # 2, 3, 4 tie
     scenes = gao_slice.likelihood_on_scenes(60, 1, 60.0)
     assert abs(sum(scenes["shares"].values()) - 1) < 1e-9 and scenes["shares"][2] > scenes["shares"][1]

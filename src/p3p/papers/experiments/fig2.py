@@ -9,6 +9,7 @@ statement covers is predicted to have no solution. Square roots are compared exa
 
 from __future__ import annotations
 
+from collections import Counter
 from fractions import Fraction
 from pathlib import Path
 from typing import Optional
@@ -63,6 +64,15 @@ def paper_count(p: Fraction, q: Fraction) -> Optional[int]:
     if len(held) > 1:
         return -len(held)  # the statements overlap here (never seen on the grids used)
     return held[0] if held else 0
+
+
+def likelihood_on_slice(counts: np.ndarray) -> dict:
+    """Shares of 0 … 4 solutions among the cells of Fig. 2's slice where a camera exists
+    (negative counts mark cells without one), and whether 1, 2, 3, 4 decrease in that order."""
+    seen = Counter(int(c) for c in np.asarray(counts).ravel() if c >= 0)
+    total = sum(seen.values())
+    shares = {k: round(seen.get(k, 0) / total, 4) for k in range(5)}
+    return {"shares": shares, "1 most likely, then 2, 3, 4": shares[1] > shares[2] > shares[3] > shares[4]}
 
 
 def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) -> tuple[list[Claim], dict]:
@@ -121,8 +131,6 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
         "" if not differ else f", e.g. (q, p) = ({differ[0][0]}, {differ[0][1]}): paper {differ[0][2]}, exact {differ[0][3]}")
     claim = Claim("gao2003.fig2", f"{SOURCE}, Section 3.4 and Fig. 2", statement, "the classification of Section 3.4",
                   ours, not differ, f"p3p map --res {res} --out fig2.png")
-    from p3p.papers.experiments.gao_slice import likelihood_on_slice
-
     shares = likelihood_on_slice(np.array(inside))
     likely = Claim("gao2003.fig2.likelihood", f"{SOURCE}, Section 3.4 (Fig. 2)",
                    "on the slice a = b = 1, q = r the P3P problem most probably has one solution; two, three and four are "

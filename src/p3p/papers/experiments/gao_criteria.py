@@ -81,9 +81,7 @@ def _q_in_a_cell(rng: random.Random, a: fmpq, b: fmpq) -> fmpq | None:
     """At fixed (a, b), D13, Δ1, Δ2, Δ3 are linear in u = q²: their roots cut (0, 4) into
     cells of constant signs; a rational q > 0 (or < 0) with q² inside a cell chosen at
     random (every cell alike, however thin), or None where the cell holds no such q."""
-    from p3p.papers.gao_printed_criteria import _thm3
-
-    q0, q1 = _thm3((a, b, 0, fmpq(0), 0)), _thm3((a, b, 0, fmpq(1), 0))
+    q0, q1 = quantities("thm3", (a, b, 0, fmpq(0), 0)), quantities("thm3", (a, b, 0, fmpq(1), 0))
     cuts = {fmpq(0), fmpq(4)}
     for name in ("D13", "d1", "d2", "d3"):
         slope = q1[name] - q0[name]
@@ -212,12 +210,26 @@ def _a0_quadrant_point(rng: random.Random):
     return _valid((a, b, p, q, r))
 
 
+def prescribed(r, s1, s2):
+    """The parameters with solutions s1 = (x1, y1), s2 = (x2, y2) at this r: p1 is linear in
+    (a, p) and p2 in (b, q): a(rxy − x² − y²) − p y = −(y² + 1), b(rxy − x² − y²) − q x = −(x² + 1)."""
+    (x1, y1), (x2, y2) = s1, s2
+    k1, k2 = r * x1 * y1 - x1 * x1 - y1 * y1, r * x2 * y2 - x2 * x2 - y2 * y2
+    d_ap = -k1 * y2 + k2 * y1  # det [[k1, −y1], [k2, −y2]]
+    d_bq = -k1 * x2 + k2 * x1
+    if d_ap == 0 or d_bq == 0:
+        return None
+    c1, c2 = -(y1 * y1 + 1), -(y2 * y2 + 1)
+    a, p = (c1 * -y2 + y1 * c2) / d_ap, (k1 * c2 - k2 * c1) / d_ap
+    e1, e2 = -(x1 * x1 + 1), -(x2 * x2 + 1)
+    b, q = (e1 * -x2 + x1 * e2) / d_bq, (k1 * e2 - k2 * e1) / d_bq
+    return a, b, p, q, r
+
+
 def two_solutions_point(rng: random.Random):
     """Solutions placed at two points in quadrants chosen at random (at a random r, p1 is
-    linear in (a, p) and p2 in (b, q): p3p.papers.experiments.zw_criteria.prescribed); the
+    linear in (a, p) and p2 in (b, q): :func:`prescribed`); the
     other two solutions fall where they fall, so every sign pattern of Theorem 5 is met."""
-    from p3p.papers.experiments.zw_criteria import prescribed
-
     s = [(rng.choice((1, -1)) * fmpq(rng.randint(1, 24), 8), rng.choice((1, -1)) * fmpq(rng.randint(1, 24), 8))
          for _ in range(2)]
     pt = prescribed(_rat(rng, -2, 2), *s)

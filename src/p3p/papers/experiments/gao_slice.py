@@ -151,15 +151,6 @@ def _table_2_claim(n: int, seed: int) -> Claim:
                  "p3p reproduce --only gao2003.table2")
 
 
-def likelihood_on_slice(counts: np.ndarray) -> dict:
-    """Shares of 0 … 4 solutions among the cells of Fig. 2's slice where a camera exists
-    (negative counts mark cells without one), and whether 1, 2, 3, 4 decrease in that order."""
-    seen = Counter(int(c) for c in np.asarray(counts).ravel() if c >= 0)
-    total = sum(seen.values())
-    shares = {k: round(seen.get(k, 0) / total, 4) for k in range(5)}
-    return {"shares": shares, "1 most likely, then 2, 3, 4": shares[1] > shares[2] > shares[3] > shares[4]}
-
-
 def likelihood_on_scenes(n: int, seed: int, fov_deg: float) -> dict:
     """Shares of 0 … 4 physical solutions (the oracle on each scene's exact parameters) on n random scenes."""
     from p3p.exact.margin import instance_point

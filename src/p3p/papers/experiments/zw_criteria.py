@@ -31,7 +31,7 @@ from p3p.exact.polytext import parse
 from p3p.exact.sequences import card_signs, rsgdl, sign_changes, tarski_query
 from p3p.exact.system import Params
 from p3p.papers.claims import Claim
-from p3p.papers.experiments.gao_criteria import tangent_parameters
+from p3p.papers.experiments.gao_criteria import prescribed, tangent_parameters
 from p3p.papers.zw_printed_criteria import TRUNCATED, Statement, missing_patterns, statements
 
 SOURCE = "Zhou & Wang 2016, Section 5"
@@ -171,22 +171,6 @@ def _branch7_point(rng, kind):
         p = ((1 - a) * y1 * y1 - a * x1 * x1 + a * r * x1 * y1 + 1) / y1
         q = ((1 - b) * x1 * x1 - b * y1 * y1 + b * r * x1 * y1 + 1) / x1
     return _valid((a, b, p, q, r), 7)
-
-
-def prescribed(r, s1, s2):
-    """The parameters with solutions s1 = (x1, y1), s2 = (x2, y2) at this r: p1 is linear in
-    (a, p) and p2 in (b, q): a(rxy − x² − y²) − p y = −(y² + 1), b(rxy − x² − y²) − q x = −(x² + 1)."""
-    (x1, y1), (x2, y2) = s1, s2
-    k1, k2 = r * x1 * y1 - x1 * x1 - y1 * y1, r * x2 * y2 - x2 * x2 - y2 * y2
-    d_ap = -k1 * y2 + k2 * y1  # det [[k1, −y1], [k2, −y2]]
-    d_bq = -k1 * x2 + k2 * x1
-    if d_ap == 0 or d_bq == 0:
-        return None
-    c1, c2 = -(y1 * y1 + 1), -(y2 * y2 + 1)
-    a, p = (c1 * -y2 + y1 * c2) / d_ap, (k1 * c2 - k2 * c1) / d_ap
-    e1, e2 = -(x1 * x1 + 1), -(x2 * x2 + 1)
-    b, q = (e1 * -x2 + x1 * e2) / d_bq, (k1 * e2 - k2 * e1) / d_bq
-    return a, b, p, q, r
 
 
 def _quadrant_point(rng, signs=None):
