@@ -13,7 +13,7 @@ def claims(tmp_path_factory):
     assert main(["reproduce", "--quick", "--out", str(out)]) == 0
     data = json.loads((out / "claims.json").read_text())
     assert (out / "report.md").is_file()
-    for png in ("gao2003_fig2.png", "gao2003_fig3a.png", "gao2003_fig3b.png", "gao2003_counts.png"):
+    for png in ("gao2003_fig2.png", "gao2003_fig2_regions.png", "gao2003_fig3a.png", "gao2003_fig3b.png", "gao2003_counts.png"):
         assert (out / png).stat().st_size > 10_000
     return {c["id"]: c for c in data}
 

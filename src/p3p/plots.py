@@ -8,7 +8,7 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["require_matplotlib", "saved", "plot_count_map", "plot_count_histogram", "plot_scene"]
+__all__ = ["require_matplotlib", "saved", "plot_count_map", "plot_region_labels", "plot_count_histogram", "plot_scene"]
 
 # One colour per count, ordered light to dark along viridis (readable with every common colour
 # vision deficiency, and in grey): 0 near white, 4 darkest; infinitely many black.
@@ -86,6 +86,39 @@ def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.nd
     grid = f"Each cell: the exact count at its centre, {s.res}×{s.res} cells (the steps along the curves are the grid's)."
     fig.text(0.01, 0.005, grid + ("\n" + note if note else ""), fontsize=8, color="#333333", va="bottom")
     return saved(fig, path, bottom=0.06 if note else 0.035)
+
+
+def plot_region_labels(cmap, path: Path, regions: Sequence[tuple[str, float, float, str]],
+                       curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = (), reading: str = "") -> Path:
+    """PNG of a count map (as :func:`plot_count_map`, without its legend) with a label written
+    at each region: ``regions`` are (label, x, y, component) — e.g. ("2", 1.5, 1.9, "(17)") —
+    drawn as "label: component" at (x, y); ``reading`` (the source's own table, say) is
+    printed beside the map, so that the two can be read side by side."""
+    plt = require_matplotlib()
+    from matplotlib.colors import to_rgb
+
+    s = cmap.slice
+    x0, x1 = (float(v) for v in s.x_range)
+    y0, y1 = (float(v) for v in s.y_range)
+    rgb = np.array([[to_rgb(COUNT_COLOURS.get(int(c), "#777777")) for c in row] for row in cmap.counts])
+    rgb[~cmap.realizable] = PALE + (1 - PALE) * rgb[~cmap.realizable]
+    fig, ax = plt.subplots(figsize=(9.6, 6), dpi=120)
+    ax.imshow(rgb, origin="lower", extent=(x0, x1, y0, y1), aspect="auto", interpolation="nearest")
+    xs = np.linspace(x0, x1, 800)
+    for (label, f), style in zip(curves, ["-", "--", ":", "-."]):
+        with np.errstate(all="ignore"):
+            ys = f(xs)
+        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#222222", lw=1.0, label=label)
+    for label, x, y, component in regions:
+        ax.annotate(f"{label}: {component}", (x, y), fontsize=8, ha="center", va="center",
+                    bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="#444444", lw=0.6, alpha=0.9))
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.95, borderaxespad=0)
+    if reading:
+        ax.text(1.02, 0.62, reading, transform=ax.transAxes, fontsize=8, va="top", family="monospace")
+    ax.set_xlabel(s.x)
+    ax.set_ylabel(s.y)
+    ax.set_title("Regions: the exact count and the component(s) supplying it", fontsize=10)
+    return saved(fig, path)
 
 
 def plot_count_histogram(counts: Sequence[int], path: Path, title: str, geometric: Optional[Sequence[bool]] = None) -> Path:

@@ -131,6 +131,8 @@ _CELL_LIMIT = 400  # characters of a report cell; claims.json holds every value 
 CAPTIONS = {
     "gao2003_fig2.png": "Gao et al.'s Fig. 2 slice (a = b = 1, r = q) with exact counts; pale where no real camera has "
                         "the parameters; crosses where Section 3.4's regions give another count.",
+    "gao2003_fig2_regions.png": "The same slice with each region of Section 3.4 labelled by its exact count and the "
+                                "component(s), (16) or (17), that supply its solutions, beside Table 2 as printed.",
     "gao2003_fig3a.png": "Fig. 3a with exact counts: the paper's relative sets error over the trials (left) and the share "
                          "of noisy copies the certified margin proves unchanged (right).",
     "gao2003_fig3b.png": "Fig. 3b with exact counts: the share of noisy copies of S1, S2, S3 whose count changes, with "

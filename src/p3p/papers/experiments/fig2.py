@@ -125,6 +125,12 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
         path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves, note, marks,
                               "exact count ≠ Section 3.4's")
         summary["figure"] = path.name
+        from p3p.papers.experiments.gao_slice import TABLE_2, region_labels
+        from p3p.plots import plot_region_labels
+
+        reading = "Table 2 as printed:\n" + "\n".join(f"  {k:>2}: {v}" for k, v in TABLE_2.items())
+        labelled = plot_region_labels(cmap, Path(out_dir) / "gao2003_fig2_regions.png", region_labels(), curves, reading)
+        summary["figures"] = [labelled.name]
     statement = ("the count map of a = b = 1, q = r is the four-region classification of Section 3.4 "
                  "(bounded by L1: p = (4+q²)/4, L2: p = q² − 2, L3: p = 3 − 4/q²)")
     ours = f"{len(differ)} of {checked} grid points differ" + (

@@ -138,6 +138,24 @@ def table_2(n: int, seed: int) -> dict[str, Counter]:
     return sources
 
 
+# A point inside each region of REGIONS (checked by region_labels), where its label is drawn.
+_LABEL_AT = {"1": (F(-1, 2), F(0)), "2 (0 < q ≤ 1, 1 < p < L1)": (F(7, 10), F(21, 20)),
+             "2 (1 < q < 2, L1 < p < 2)": (F(13, 10), F(19, 10)), "2 (√2 < q < 2, 1 < p ≤ L3)": (F(19, 10), F(7, 4)),
+             "3": (F(6, 5), F(3, 4)), "4": (F(3, 2), F(3, 2))}
+
+
+def region_labels() -> list[tuple[str, float, float, str]]:
+    """(label, q, p, the components supplying its solutions there, exact) for each region of
+    Fig. 2, at a point of the region (a ValueError if a point has left its region)."""
+    out = []
+    for name, (q, p) in _LABEL_AT.items():
+        if not REGIONS[name](p, q):
+            raise ValueError(f"the label point of region {name} is outside it")
+        supply = " and ".join(s for s, k in (("(16)", count_16(p, q)), ("(17)", count_17(p, q))) if k)
+        out.append((name.split(" ")[0], float(q), float(p), supply))
+    return out
+
+
 def _table_2_claim(n: int, seed: int) -> Claim:
     sources = table_2(n, seed)
     single = {k: (next(iter(v)) if len(v) == 1 else "mixed") for k, v in sources.items()}
