@@ -36,6 +36,7 @@ WRONG = {
     "gao2003.eq13": ('1/24', '1/12', '0', '5/3', '7/6'),
     "gao2003.thm6.2.2": ('5/3', '1833/21416', '2731/1368', '128453/64248', '2'),
     "gao2003.thm6.3.1": ('1/3', '544/815', '5/12', '407/326', '13/24'),
+    "gao2003.thm6.3.3": ('416/125', '117/125', '-6/5', '8/5', '-24/13'),
     "gao2003.thm6.3.4": ('72/43', '72/43', '-1', '1', '-5/24'),
     "gao2003.thm6.3.5": ('11/8', '1000/1249', '37/64', '1402/1249', '5/4'),
     "gao2003.thm6.3.6": ('1/3', '544/815', '5/12', '407/326', '13/24'),
@@ -82,7 +83,7 @@ def test_the_empty_regions_proofs():
 
 def test_a_fresh_smaller_sample_gives_the_same_verdicts():
     """Another seed and n = 300 (the samplers widen until each region is met): every verdict of
-    the default run again, and every region reached but two (their proofs stand)."""
+    the default run again, and every region reached but one (its proof stands)."""
     claims, _ = gao_criteria.run(300, seed=77)
     by_id = {c.id: c.ours for c in claims}
     for cid, ours in by_id.items():
@@ -94,15 +95,16 @@ def test_a_fresh_smaller_sample_gives_the_same_verdicts():
             assert ours["verdict"] == "empty", cid
         else:
             assert ours["verdict"] in ("sound", "complete"), (cid, ours)
-    assert {c for c, o in by_id.items() if "note" in o} == {"gao2003.thm4.3.3", "gao2003.thm6.3.3"}
+    assert {c for c, o in by_id.items() if "note" in o} == {"gao2003.thm4.3.3"}
 
 
 def test_the_samplers_reach_the_special_strata():
-    """Two solutions placed (Theorem 5's rare patterns), a triple root and two double roots of f₁."""
+    """A triple root, two double roots and a quadruple root of f₁."""
     rng = random.Random(5)
     triples = [gao_criteria.triple_point(rng) for _ in range(40)]
     bitangents = [gao_criteria.bitangent_point(rng) for _ in range(60)]
-    for pts, want in ((triples, "triple"), (bitangents, "H1")):
+    quadruples = [gao_criteria.quadruple_point(rng) for _ in range(40)]
+    for pts, want in ((triples, "triple"), (bitangents, "H1"), (quadruples, "a1_over_a0")):
         got = [pt for pt in pts if pt is not None and in_hypothesis("thm6", pt)]
         assert got and all(want in quantities("thm6", pt) for pt in got)
 

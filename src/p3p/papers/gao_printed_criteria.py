@@ -264,7 +264,7 @@ def _thm56(pt) -> dict:
             out.update(triple=alpha, b1_triple=b1(alpha), simple=beta, b1_simple=b1(beta))
     if D[4] == 0 and D[3] == 0 and D[2] == 0:
         c = [fmpq(v) for v in f.coeffs()]
-        out.update(a1_over_a0=c[3] / c[4], b1_a=b1(-c[3] / c[4]))
+        out.update(a1_over_a0=c[3] / c[4], b1_a=b1(-c[3] / c[4]), b1_quad=b1(-c[3] / (4 * c[4])))
     return out
 
 
@@ -461,6 +461,10 @@ def _corrections() -> list[Statement]:
           "D_H1 read as disc(H1), as in thm6.2.3", h1_disc(jx, jb, jxb), f"gao2003.thm6.3.{k}")
         for k, (jx, jb, jxb) in ((8, (2, 1, 1)), (9, (1, 2, 1)), (10, (1, 1, 2)))
     ] + [
+        S("gao2003.thm6.3.3.corrected", "gao2003.thm6.3", 1, "[D3 = 0, D2 = 0, D1 ≠ 0, a1/a0 < 0, b1(−a1/(4a0)) > 0]",
+          "f₁ = c·H₂⁴ with H₂ = 4a0·x + a1, as the paper itself writes before Theorem 6: the quadruple root is −a1/(4a0), "
+          "not −a1/a0", lambda Q: "a1_over_a0" in Q and Q["D1"] != 0 and Q["a1_over_a0"] < 0 and Q["b1_quad"] > 0,
+          "gao2003.thm6.3.3"),
         S("gao2003.thm6.3.4.corrected", "gao2003.thm6.3", 1,
           "[D3 = 0, D2 ≠ 0, D_H1 = 0, −D̄2/(2D2) > 0, b1(−D̄2/(2D2)) > 0, not (β > 0 and b1(β) > 0)]",
           "H₁ = D₂(x − α)² where D_H1 = 0, so the triple root is α = −D̄2/(2D2), not −D̄2/D2; β, the simple root of f₁, must "

@@ -1,10 +1,11 @@
 """Gao et al. 2003, Fig. 2 and Section 3.4: the slice a = b = 1, r = q over (q, p), the
 exact count at every grid point against the paper's four region statements.
 
-The statements are encoded as printed (Section 3.4, "Combining the above conditions"),
-under the paper's reality conditions −2 < p < 2, −2 < q < 2, q² − 2 < p; a point that no
-statement covers is predicted to have no solution. Square roots are compared exactly
-(q < √2 as q² < 2 with the sign of q).
+The statements are encoded as printed in p3p.papers.experiments.gao_section_3_4.paper_count
+(Section 3.4, "Combining the above conditions", under the paper's reality conditions); a
+point that no statement covers is predicted to have no solution. Also: the shares of the
+counts on the slice (Fig. 2's likelihood remark) and the slice drawn with each region's
+count and component beside Table 2 as printed.
 """
 
 from __future__ import annotations
@@ -18,52 +19,9 @@ import numpy as np
 
 from p3p.scale.countmap import Slice, count_map
 from p3p.papers.claims import Claim
+from p3p.papers.experiments.gao_section_3_4 import paper_count
 
 SOURCE = "Gao et al. 2003"
-
-
-def lt_sqrt(q: Fraction, n: int) -> bool:
-    """q < √n."""
-    return q < 0 or q * q < n
-
-
-def gt_sqrt(q: Fraction, n: int) -> bool:
-    """q > √n."""
-    return q > 0 and q * q > n
-
-
-def ge_sqrt(q: Fraction, n: int) -> bool:
-    """q ≥ √n."""
-    return q > 0 and q * q >= n
-
-
-def gt_neg_sqrt(q: Fraction, n: int) -> bool:
-    """q > −√n."""
-    return q > 0 or q * q < n
-
-
-def paper_count(p: Fraction, q: Fraction) -> Optional[int]:
-    """The count Section 3.4 assigns to (p, q) with a = b = 1, r = q; None outside the
-    paper's reality conditions."""
-    if not (-2 < p < 2 and -2 < q < 2 and q * q - 2 < p):
-        return None
-    L1 = (4 + q * q) / 4
-    L3 = 3 - 4 / (q * q) if q != 0 else None
-    four = 1 < q < 2 and 1 < p < L1 and L3 is not None and p > L3
-    three = (1 < q and lt_sqrt(q, 2) and L3 is not None and L3 < p <= 1) or (1 < q < 2 and p == L1)
-    two = ((0 < q <= 1) and 1 < p < L1) or (1 < q < 2 and L1 < p < 2) or (
-        gt_sqrt(q, 2) and q < 2 and L3 is not None and 1 < p <= L3 and p > q * q - 2
-    )
-    one = (
-        ((gt_neg_sqrt(q, 3) and q < 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and q * q - 2 < p < 1
-        or (1 < q and lt_sqrt(q, 2) and L3 is not None and q * q - 2 < p <= L3)
-        or ((0 < q <= 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and p == 1
-        or (0 < q <= 1 and p == L1)
-    )
-    held = [n for n, c in ((4, four), (3, three), (2, two), (1, one)) if c]
-    if len(held) > 1:
-        return -len(held)  # the statements overlap here (never seen on the grids used)
-    return held[0] if held else 0
 
 
 def likelihood_on_slice(counts: np.ndarray) -> dict:

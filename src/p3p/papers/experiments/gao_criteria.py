@@ -283,6 +283,35 @@ def triple_point(rng: random.Random):
     return None if pt is None else _valid(pt)
 
 
+def quadruple_point(rng: random.Random):
+    """A quadruple solution at (x₀, y₀): on a triple family a = −β(r)/α(r) (:func:`triple_point`),
+    T₃ becomes a polynomial in r, and its rational roots in (−2, 2) (its linear factors) give
+    f₁ = c(x − x₀)⁴."""
+    x0, y0 = _rat(rng, -3, 3, 6), _rat(rng, -3, 3, 6)
+    if x0 == 0 or y0 == 0:
+        return None
+    t2, t3, _ = _tangent_family(x0, y0)
+    linear = [] if t2.is_zero() else [f for f, _ in t2.factor()[1] if f.degrees()[2] == 1]
+    rng.shuffle(linear)
+    for factor in linear:
+        c = _in_r(factor)
+        alpha, beta = c[1], c.get(0, fmpq_poly([0]))
+        by_a = _in_r(t3)
+        top = max(by_a)
+        t3_on_family = sum((v * (-beta) ** k * alpha ** (top - k) for k, v in by_a.items()), fmpq_poly([0]))
+        if t3_on_family.is_zero():
+            continue
+        for g, _ in t3_on_family.factor()[1]:
+            if g.degree() != 1:
+                continue
+            rv = -fmpq(g.coeffs()[0]) / fmpq(g.coeffs()[1])
+            if -2 < rv < 2 and alpha(rv) != 0:
+                pt = tangent_parameters(x0, y0, rv, -beta(rv) / alpha(rv))
+                if pt is not None and _valid(pt) is not None:
+                    return _valid(pt)
+    return None
+
+
 def _rational_sqrt(v: fmpq) -> fmpq | None:
     if v < 0:
         return None
@@ -341,7 +370,7 @@ STRATA = {
     "thm4": [(0.15, tangent_on_a0_point), (0.45, _branch_7_point), (0.4, _a0_quadrant_point)],
     "thm5": [(0.5, _random_point), (0.5, two_solutions_point)],
     "eq13": [(0.2, axis_point), (0.8, _random_point)],
-    "thm6": [(0.75, tangent_point), (0.1, triple_point), (0.15, bitangent_point)],
+    "thm6": [(0.7, tangent_point), (0.1, triple_point), (0.15, bitangent_point), (0.05, quadruple_point)],
 }
 
 
@@ -450,7 +479,6 @@ def _judge_part(members: list, holds: dict, counts: list) -> dict:
 # b₁ > 0 (g > 0) there, and formula (7) counts those roots from the printed (j_x, j_b, j_xb).
 NOT_REACHED = {
     "gao2003.thm4.3.3": "a triple root α of f₂ is one solution, physical iff α > 0 and g(α) > 0: the count is 1",
-    "gao2003.thm6.3.3": "a quadruple root of f₁ is one solution, physical iff it is > 0 with b₁ > 0 there: the count is 1",
 }
 
 

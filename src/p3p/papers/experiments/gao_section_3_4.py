@@ -23,9 +23,52 @@ from typing import Callable, Optional
 
 from p3p.exact import count_physical_solutions
 from p3p.papers.claims import Claim, verdict
-from p3p.papers.experiments.fig2 import ge_sqrt, gt_neg_sqrt, gt_sqrt, lt_sqrt, paper_count
 
 SOURCE = "Gao et al. 2003, Section 3.4"
+
+
+def lt_sqrt(q: F, n: int) -> bool:
+    """q < √n."""
+    return q < 0 or q * q < n
+
+
+def gt_sqrt(q: F, n: int) -> bool:
+    """q > √n."""
+    return q > 0 and q * q > n
+
+
+def ge_sqrt(q: F, n: int) -> bool:
+    """q ≥ √n."""
+    return q > 0 and q * q >= n
+
+
+def gt_neg_sqrt(q: F, n: int) -> bool:
+    """q > −√n."""
+    return q > 0 or q * q < n
+
+
+def paper_count(p: F, q: F) -> Optional[int]:
+    """The count Section 3.4 assigns to (p, q) with a = b = 1, r = q; None outside the
+    paper's reality conditions."""
+    if not (-2 < p < 2 and -2 < q < 2 and q * q - 2 < p):
+        return None
+    L1 = (4 + q * q) / 4
+    L3 = 3 - 4 / (q * q) if q != 0 else None
+    four = 1 < q < 2 and 1 < p < L1 and L3 is not None and p > L3
+    three = (1 < q and lt_sqrt(q, 2) and L3 is not None and L3 < p <= 1) or (1 < q < 2 and p == L1)
+    two = ((0 < q <= 1) and 1 < p < L1) or (1 < q < 2 and L1 < p < 2) or (
+        gt_sqrt(q, 2) and q < 2 and L3 is not None and 1 < p <= L3 and p > q * q - 2
+    )
+    one = (
+        ((gt_neg_sqrt(q, 3) and q < 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and q * q - 2 < p < 1
+        or (1 < q and lt_sqrt(q, 2) and L3 is not None and q * q - 2 < p <= L3)
+        or ((0 < q <= 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and p == 1
+        or (0 < q <= 1 and p == L1)
+    )
+    held = [n for n, c in ((4, four), (3, three), (2, two), (1, one)) if c]
+    if len(held) > 1:
+        return -len(held)  # the statements overlap here (never seen on the grids used)
+    return held[0] if held else 0
 
 
 def _sign(u: F, v: F, D: F) -> int:

@@ -20,8 +20,7 @@ from flint import fmpq_mpoly_ctx
 
 from p3p.exact import count_physical_solutions
 from p3p.papers.claims import Claim
-from p3p.papers.experiments.fig2 import paper_count
-from p3p.papers.experiments.gao_section_3_4 import count_16, count_17
+from p3p.papers.experiments.gao_section_3_4 import count_16, count_17, paper_count
 
 SOURCE = "Gao et al. 2003, Section 3.4"
 _R = fmpq_mpoly_ctx.get(("x", "y", "t", "p", "q"), "lex")
