@@ -40,3 +40,14 @@ def test_likelihood_and_residual():
     scenes = gao_slice.likelihood_on_scenes(60, 1, 60.0)
     assert abs(sum(scenes["shares"].values()) - 1) < 1e-9 and scenes["shares"][2] > scenes["shares"][1]
     assert gao_slice._residual_claim(10, 2).ours["parameter_sets"] == 10
+
+
+def test_the_appendix_coefficients_term_by_term():
+    from p3p.papers.experiments import appendix_polys
+
+    claims = {c.id: c for c in appendix_polys.run()[0]}
+    assert all(claims[f"gao2003.appendix.{k}"].agrees for k in ("a0", "a1", "a3", "a4", "b0"))
+    a2 = claims["gao2003.appendix.a2"].ours
+    assert not a2["equal"] and sorted(a2["derived, not printed"]) == ["-1·b·p·q·r", "1·b^2·p^2"]
+    assert a2["class"].startswith("ambiguous")
+    assert appendix_polys.with_products("br^2a+2(a-b)q") == "b*r^2*a+2*(a-b)*q"

@@ -104,3 +104,4 @@ def test_section_3_4_and_4_statements(claims):
     assert not wrong & {"gao2003.eq16.one.complete", "gao2003.fig2.likelihood", "gao2003.residual.cassc",
                         "gao2003.lemma8.repaired"}
     assert claims["gao2003.table2"]["ours"]["regenerated"]["2 (1 < q < 2, L1 < p < 2)"] == "(17)"
+    assert {i for i in wrong if i.startswith("gao2003.appendix.")} == {"gao2003.appendix.a2"}

@@ -49,6 +49,7 @@ def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
           "gao2003.fig2.likelihood.scenes", "gao2003.residual.cassc"),
          "Gao Section 3.4: (15), (16), (17), Table 2, Fig. 2's remarks; CASSC's residual", "gao_slice.run",
          {"n": z["slice_n"], "scenes": z["slice_scenes"]}),
+        (("gao2003.appendix",), "Gao Appendix A: TS₁'s printed coefficients, term by term", "appendix_polys.run", {}),
         # Theorem 4's hypothesis is the slowest to sample: its own step, beside the others.
         (("gao2003.thm3",), "Gao Theorem 3", "gao_criteria.run", {"n": z["criteria_n"], "theorems": ("thm3",)}),
         (("gao2003.thm4",), "Gao Theorem 4", "gao_criteria.run", {"n": z["criteria_n"], "theorems": ("thm4",)}),
