@@ -1,14 +1,16 @@
 """Gao et al. 2003, Fig. 2 and Section 3.4: the slice a = b = 1, r = q over (q, p), the
 exact count at every grid point against the paper's four region statements.
 
-The statements are encoded as printed (Section 3.4, "Combining the above conditions"),
-under the paper's reality conditions −2 < p < 2, −2 < q < 2, q² − 2 < p; a point that no
-statement covers is predicted to have no solution. Square roots are compared exactly
-(q < √2 as q² < 2 with the sign of q).
+The statements are encoded as printed in p3p.papers.experiments.gao_section_3_4.paper_count
+(Section 3.4, "Combining the above conditions", under the paper's reality conditions); a
+point that no statement covers is predicted to have no solution. Also: the shares of the
+counts on the slice (Fig. 2's likelihood remark) and the slice drawn with each region's
+count and component beside Table 2 as printed.
 """
 
 from __future__ import annotations
 
+from collections import Counter
 from fractions import Fraction
 from pathlib import Path
 from typing import Optional
@@ -17,52 +19,18 @@ import numpy as np
 
 from p3p.scale.countmap import Slice, count_map
 from p3p.papers.claims import Claim
+from p3p.papers.experiments.gao_section_3_4 import paper_count
 
 SOURCE = "Gao et al. 2003"
 
 
-def lt_sqrt(q: Fraction, n: int) -> bool:
-    """q < √n."""
-    return q < 0 or q * q < n
-
-
-def gt_sqrt(q: Fraction, n: int) -> bool:
-    """q > √n."""
-    return q > 0 and q * q > n
-
-
-def ge_sqrt(q: Fraction, n: int) -> bool:
-    """q ≥ √n."""
-    return q > 0 and q * q >= n
-
-
-def gt_neg_sqrt(q: Fraction, n: int) -> bool:
-    """q > −√n."""
-    return q > 0 or q * q < n
-
-
-def paper_count(p: Fraction, q: Fraction) -> Optional[int]:
-    """The count Section 3.4 assigns to (p, q) with a = b = 1, r = q; None outside the
-    paper's reality conditions."""
-    if not (-2 < p < 2 and -2 < q < 2 and q * q - 2 < p):
-        return None
-    L1 = (4 + q * q) / 4
-    L3 = 3 - 4 / (q * q) if q != 0 else None
-    four = 1 < q < 2 and 1 < p < L1 and L3 is not None and p > L3
-    three = (1 < q and lt_sqrt(q, 2) and L3 is not None and L3 < p <= 1) or (1 < q < 2 and p == L1)
-    two = ((0 < q <= 1) and 1 < p < L1) or (1 < q < 2 and L1 < p < 2) or (
-        gt_sqrt(q, 2) and q < 2 and L3 is not None and 1 < p <= L3 and p > q * q - 2
-    )
-    one = (
-        ((gt_neg_sqrt(q, 3) and q < 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and q * q - 2 < p < 1
-        or (1 < q and lt_sqrt(q, 2) and L3 is not None and q * q - 2 < p <= L3)
-        or ((0 < q <= 1) or (ge_sqrt(q, 2) and lt_sqrt(q, 3))) and p == 1
-        or (0 < q <= 1 and p == L1)
-    )
-    held = [n for n, c in ((4, four), (3, three), (2, two), (1, one)) if c]
-    if len(held) > 1:
-        return -len(held)  # the statements overlap here (never seen on the grids used)
-    return held[0] if held else 0
+def likelihood_on_slice(counts: np.ndarray) -> dict:
+    """Shares of 0 … 4 solutions among the cells of Fig. 2's slice where a camera exists
+    (negative counts mark cells without one), and whether 1, 2, 3, 4 decrease in that order."""
+    seen = Counter(int(c) for c in np.asarray(counts).ravel() if c >= 0)
+    total = sum(seen.values())
+    shares = {k: round(seen.get(k, 0) / total, 4) for k in range(5)}
+    return {"shares": shares, "1 most likely, then 2, 3, 4": shares[1] > shares[2] > shares[3] > shares[4]}
 
 
 def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) -> tuple[list[Claim], dict]:
@@ -70,6 +38,7 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
     cmap = count_map(s, jobs=jobs)
     differ = []
     checked = 0
+    inside: list[int] = []  # the exact counts of the cells under the paper's reality conditions
     for j in range(res):
         p = s.coordinate("y", j)
         for i in range(res):
@@ -78,6 +47,7 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
             if pc is None:
                 continue
             checked += 1
+            inside.append(int(cmap.counts[j, i]))
             if pc != int(cmap.counts[j, i]):
                 differ.append((str(q), str(p), pc, int(cmap.counts[j, i])))
     # The region boundaries themselves (the statements with p = 1, p = L1, p <= L3, q <= 1):
@@ -113,11 +83,23 @@ def run(res: int, out_dir: Optional[Path] = None, jobs: Optional[int] = None) ->
         path = plot_count_map(cmap, Path(out_dir) / "gao2003_fig2.png", curves, note, marks,
                               "exact count ≠ Section 3.4's")
         summary["figure"] = path.name
+        from p3p.papers.experiments.gao_slice import TABLE_2, region_labels
+        from p3p.plots import plot_region_labels
+
+        reading = "Table 2 as printed:\n" + "\n".join(f"  {k:>2}: {v}" for k, v in TABLE_2.items())
+        labelled = plot_region_labels(cmap, Path(out_dir) / "gao2003_fig2_regions.png", region_labels(), curves, reading)
+        summary["figures"] = [labelled.name]
     statement = ("the count map of a = b = 1, q = r is the four-region classification of Section 3.4 "
                  "(bounded by L1: p = (4+q²)/4, L2: p = q² − 2, L3: p = 3 − 4/q²)")
     ours = f"{len(differ)} of {checked} grid points differ" + (
         "" if not differ else f", e.g. (q, p) = ({differ[0][0]}, {differ[0][1]}): paper {differ[0][2]}, exact {differ[0][3]}")
     claim = Claim("gao2003.fig2", f"{SOURCE}, Section 3.4 and Fig. 2", statement, "the classification of Section 3.4",
                   ours, not differ, f"p3p map --res {res} --out fig2.png")
-    return [claim], summary
+    shares = likelihood_on_slice(np.array(inside))
+    likely = Claim("gao2003.fig2.likelihood", f"{SOURCE}, Section 3.4 (Fig. 2)",
+                   "on the slice a = b = 1, q = r the P3P problem most probably has one solution; two, three and four are "
+                   "less likely in that order (shares of the slice's area under the reality conditions, exact counts)",
+                   "1 > 2 > 3 > 4", {**shares, "cells": len(inside)}, shares["1 most likely, then 2, 3, 4"],
+                   "p3p reproduce --only gao2003.fig2.likelihood")
+    return [claim, likely], summary
 
