@@ -33,7 +33,7 @@ if(SKBUILD)
                   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT)
   find_package(nanobind CONFIG REQUIRED)
   # NOMINSIZE: nanobind would otherwise add -Os, which halves the solver's speed.
-  nanobind_add_module(_core NB_STATIC NOMINSIZE src/p3p/_core.cpp src/p3p/_ransac.cpp src/p3p/_sweep.cpp src/p3p/_camera.cpp)
+  nanobind_add_module(_core NB_STATIC NOMINSIZE src/p3p/_core.cpp src/p3p/_ransac.cpp src/p3p/_sweep.cpp src/p3p/_camera.cpp src/p3p/_noise.cpp)
   target_link_libraries(_core PRIVATE p3p::p3p)
   install(TARGETS _core LIBRARY DESTINATION p3p)
   # Type stubs for editors (nanobind's stubgen imports the built module).

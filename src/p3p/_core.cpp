@@ -385,6 +385,7 @@ nb::dict codes_by_name() {
 void bind_ransac(nb::module_& m);  // _ransac.cpp
 void bind_sweep(nb::module_& m);   // _sweep.cpp
 void bind_camera(nb::module_& m);  // _camera.cpp
+void bind_noise(nb::module_& m);   // _noise.cpp
 
 NB_MODULE(_core, m) {
   m.doc() = "Compiled core of p3p (header-only C++17 library bound with nanobind).";
@@ -457,4 +458,5 @@ NB_MODULE(_core, m) {
   bind_ransac(m);
   bind_sweep(m);
   bind_camera(m);
+  bind_noise(m);
 }

@@ -15,6 +15,8 @@ Certificate(count=2, critical=False, reason=Critical.NONE, exact=False, status=S
 from __future__ import annotations
 
 import enum
+import math
+import numbers
 import os
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, NamedTuple
@@ -26,7 +28,8 @@ from p3p.exact import InfiniteSolutions
 from p3p.geometry import Pose, batch_arguments, exact_pose_count, instance_arrays
 from p3p.solver import Status
 
-__all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "certify", "certify_batch", "solve_certified"]
+__all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "StabilityRadius", "certify", "certify_batch",
+           "noise_argument", "solve_certified", "stability_radius", "stability_radius_pixels"]
 
 
 Critical = enum.IntEnum("Critical", {name.upper(): code for name, code in _core.critical_codes().items()},
@@ -136,11 +139,22 @@ def _checked_core_call(core_call, bearings: Any, points: Any):
         return core_call(b, X), b, X
 
 
-def certify(bearings: Any, points: Any, *, exact_fallback: bool = False) -> Certificate:
+def certify(bearings: Any, points: Any, *, exact_fallback: bool = False, noise: float = 0.0,
+            point_noise: float = 0.0) -> Certificate:
     """The certified number of physical solutions of one instance (bearings, points (3,3)).
+
+    With ``noise`` (radians: the largest angle between a given bearing and the true one)
+    or ``point_noise`` (world units: the largest error of a world point's coordinate), the
+    count is certified for *every* instance within that noise (include/p3p/noise.hpp), or
+    the certificate is critical with the reason: ``NEAR_DOUBLE`` (two solutions may meet,
+    or a complex pair turn real), ``DEPTH_NEAR_ZERO`` / ``NEAR_INFINITY`` (a depth may reach
+    0), ``UNVERIFIED`` (a side may shrink to 0). ``noise=0`` is the certificate of the
+    instance as given. ``exact_fallback`` decides one instance, so it takes no noise.
 
     Raises ValueError for input that is not an instance, as :func:`p3p.solve` does.
     """
+    if noise != 0 or point_noise != 0:
+        return _certify_under_noise(bearings, points, noise, point_noise, exact_fallback)
     (count, reason, status), b, X = _checked_core_call(_core.certify_one, bearings, points)
     if status not in _VALID:
         raise ValueError(_core.instance_problem(b, X, status))
@@ -150,6 +164,29 @@ def certify(bearings: Any, points: Any, *, exact_fallback: bool = False) -> Cert
 
 
 _NEAR_CIRCUMCIRCLE = int(Critical.NEAR_CIRCUMCIRCLE)
+
+
+def noise_argument(name: str, value: Any) -> float:
+    """A noise level as a float >= 0 (TypeError for a non-number or a bool, ValueError for
+    a negative, NaN or infinite one)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
+    v = float(value)
+    if not (math.isfinite(v) and v >= 0):
+        raise ValueError(f"{name} must be finite and >= 0, got {value}")
+    return v
+
+
+def _certify_under_noise(bearings: Any, points: Any, noise: Any, point_noise: Any, exact_fallback: Any) -> Certificate:
+    """:func:`certify` with noise: the core's certificate of every instance within it."""
+    sigma, s = noise_argument("noise", noise), noise_argument("point_noise", point_noise)
+    if exact_fallback is not False:
+        raise ValueError("exact_fallback decides the instance as given; it takes no noise")
+    b, X = instance_arrays(bearings, points)
+    count, reason, status = _core.certify_noise_one(b, X, sigma, s)
+    if status not in _VALID:
+        raise ValueError(_core.instance_problem(b, X, status))
+    return _certificate(count, reason, status, b, X, False)
 
 
 def _on_the_circumcircle(b, X) -> bool:
@@ -191,6 +228,18 @@ _INFINITE = int(Status.INFINITE_SOLUTIONS)
 _new_tuple = tuple.__new__  # a named tuple from its fields without its __new__'s argument parsing
 
 
+def _noise_column(name: str, value: Any, n: int) -> np.ndarray:
+    """A noise level per row: a number or an (n,) array, each finite and >= 0."""
+    if np.isscalar(value):
+        return np.full(n, noise_argument(name, value))
+    a = np.ascontiguousarray(value, dtype=np.float64)
+    if a.shape != (n,):
+        raise ValueError(f"{name} must be a number or an array of shape ({n},), got shape {a.shape}")
+    if not (np.all(np.isfinite(a)) and np.all(a >= 0)):
+        raise ValueError(f"{name} must be finite and >= 0")
+    return a
+
+
 def _exact_counts(rows: tuple[np.ndarray, np.ndarray]) -> list[int]:
     """Worker: exact counts of a chunk of rows (-1 for an infinite set)."""
     out = []
@@ -207,13 +256,25 @@ def _exact_counts(rows: tuple[np.ndarray, np.ndarray]) -> list[int]:
 _POOL_MIN_ROWS = 64
 
 
-def certify_batch(bearings: Any, points: Any, *, exact_fallback: bool = False, threads: int | None = None) -> BatchCertificate:
+def certify_batch(bearings: Any, points: Any, *, exact_fallback: bool = False, threads: int | None = None,
+                  noise: Any = 0.0, point_noise: Any = 0.0) -> BatchCertificate:
     """Certificates of N instances (arrays (N,3,3), float32 or float64): all cores, GIL
     released. With ``exact_fallback`` the critical rows (only those) are decided by the
-    exact oracle, in parallel over ``threads`` processes (default: all cores)."""
+    exact oracle, in parallel over ``threads`` processes (default: all cores).
+
+    ``noise`` / ``point_noise``: as in :func:`certify`, a number or an (N,) array (one
+    level per row); each row's count then holds for every instance within its noise
+    (``exact_fallback`` takes no noise)."""
     if exact_fallback is not False and exact_fallback is not True:
         raise TypeError(f"exact_fallback must be True or False, got {type(exact_fallback).__name__}")
     b, X, nthreads = batch_arguments(bearings, points, threads)
+    if not (np.isscalar(noise) and noise == 0 and np.isscalar(point_noise) and point_noise == 0):
+        if exact_fallback:
+            raise ValueError("exact_fallback decides the instances as given; it takes no noise")
+        angle, coordinate = _noise_column("noise", noise, len(b)), _noise_column("point_noise", point_noise, len(b))
+        counts, reasons, status = _core.certify_noise_batch(b.astype(np.float64), X.astype(np.float64), angle,
+                                                            coordinate, nthreads)
+        return BatchCertificate(counts, reasons, status, np.zeros(len(counts), dtype=bool))
     counts, reasons, status = _core.certify_batch(b, X, nthreads)
     near = np.flatnonzero(reasons == _NEAR_CIRCUMCIRCLE)
     if len(near):  # the solver's exact test says which of these are on the circumcircle

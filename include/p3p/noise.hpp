@@ -1,0 +1,561 @@
+// p3p/noise.hpp — the number of poses certified for every instance within the given noise.
+//
+// Contract.
+//   Certificate p3p::certify_under_noise(bearings_in_cam, points_in_world, Noise noise,
+//                                        NoiseSolutions* solutions = nullptr)
+// says how many physical solutions EVERY instance has whose bearings are each within the
+// angle noise.bearing_angle (radians) of the given ones and whose world points are each
+// within noise.point_coordinate (world units, per coordinate) of the given ones; or, as
+// Certificate::count = -1 with a Critical reason, why that could not be proved: a pair of
+// solutions that may meet within the noise (near_double: a double root, or a complex pair
+// that may turn real, is within reach), a depth of A or B that may reach 0
+// (depth_near_zero), a depth of C that may (near_infinity), or a side that may shrink to 0
+// under the point noise (unverified). Noise {0, 0} is certify() itself (certify.hpp),
+// unchanged. Invalid input, or noise that is negative or not finite, gives
+// Critical::invalid_input (Status as input_status says, ok for bad noise). A certified
+// count holds for every instance in the set, never only for most of them.
+//
+// Method (derived for p3p). In x = |PA|/|PC|, y = |PB|/|PC| the law of cosines in the
+// three triangles P-A-B, P-B-C, P-A-C, divided by |PC|^2 and by |AB|^2, is
+//     F1 = (1-a) y^2 - a x^2 - p y + a r x y + 1 = 0,
+//     F2 = (1-b) x^2 - b y^2 - q x + b r x y + 1 = 0          (params.hpp, docs/conventions.md)
+// and a real solution with x > 0, y > 0 is a pose (|PC|^2 = |BC|^2 / (y^2 - p y + 1) > 0).
+//  1. The noise set lies in a box of parameters (noise_box): an angle between two bearings
+//     moves by at most 2 sigma, so p = 2 cos(angle) by at most 4 sigma |sin| + 4 sigma^2
+//     (Taylor with |cos''| <= 1); a side moves by at most 2 sqrt(3) s, and a, b lie between
+//     the quotients of the sides' extreme values. Every bound is rounded outward (below).
+//  2. No solution at infinity anywhere in the box: the leading forms of F1 and F2 have the
+//     resultant (1-a-b)^2 - a b r^2 (also the x^4 coefficient of Res_y(F1, F2)); it is kept
+//     away from 0 over the box (else near_infinity). Then, by Bezout, every instance of
+//     the box has exactly 4 solutions in C^2 counted with multiplicity.
+//  3. The four solutions of the centre instance: the quartic Res_y(F1, F2) = U^2 - V W in x
+//     (U = b F1 + (1-a) F2 without its y term, V its y coefficient, quartic_in_x), its roots
+//     by Ferrari's resolvent, y = -U(x) / V(x), and complex Newton steps on (F1, F2).
+//  4. Each solution z~ is proved over the whole box by a Krawczyk-type contraction in the
+//     polydisc B = {|x - x~| <= rho, |y - y~| <= rho} of C^2 (prove_disc): with Y ~ J(z~)^-1
+//     and, for every parameter in the box and z in B, |Y F(z~)| <= eta and
+//     ||I - Y J(z)|| <= k0 + k1 rho (max-norm), eta + (k0 + k1 rho) rho <= rho and
+//     k0 + k1 rho < 1 make z -> z - Y F(z) a contraction of B into itself: exactly one
+//     solution in B, simple (Y J invertible), for every instance of the box.
+//     A disc with a real centre is symmetric under conjugation, and the system is real: its
+//     one solution is real. A disc with |Im x~| or |Im y~| > rho holds a non-real solution,
+//     and its conjugate disc the conjugate one (only one of each pair is proved).
+//  5. Four pairwise disjoint proved discs hold all four solutions (step 2), for every
+//     instance: the count of the real ones with x > rho-clear of 0 and y likewise is the
+//     count of each. A real disc reaching x = 0 or y = 0 (where the other coordinate is not
+//     surely negative) is depth_near_zero; a disc not proved, not disjoint, or neither
+//     real-centred nor clear of the real plane is near_double.
+// Rounding (IEEE double, round to nearest; u = 2^-53, eps = 2u). No rounding-mode switch:
+// a bound is computed in round to nearest from non-negative terms and then widened
+// (up(), a relative 64 eps and an absolute DBL_MIN, far more than the at most 30
+// roundings of any bound, each relative u). The parameters of the given instance as
+// computed: p, q, r within 12 eps (certify.hpp's 12u per cosine, doubled), a, b within
+// 16u relative (differences, squares, sums, a division); 16 eps and 8 eps relative are
+// used. F and J at the centre: each a sum of at most 6 products of at most 3 complex
+// factors with at most 10 roundings (complex products within sqrt(5) u each), so within
+// 64 eps of the sum of the moduli of their terms (Fmag, Jmag). The point noise is scaled
+// by the exact power of two input.hpp scales the points by (normalized_instance).
+// Cost: about 1.5 certify() calls (bench/noise_bench.py measures it; docs/benchmarks.md).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+
+#include "p3p/certify.hpp"
+#include "p3p/circumcircle.hpp"
+#include "p3p/input.hpp"
+#include "p3p/params.hpp"
+#include "p3p/roots.hpp"
+
+namespace p3p {
+
+// The noise of an instance: the largest angle (radians) between a given bearing and the
+// true one, and the largest error of a world point's coordinate (world units).
+struct Noise {
+  double bearing_angle = 0;
+  double point_coordinate = 0;
+};
+
+// What a proved disc holds (NoiseSolutions).
+enum class DiscKind : unsigned char {
+  physical = 0,         // real, x > 0 and y > 0 for every instance of the box
+  unphysical = 1,       // real, x < 0 or y < 0 for every instance
+  depth_near_zero = 2,  // real, x or y may reach 0 within the noise
+  complex_pair = 3,     // a non-real solution and its conjugate (counted once here)
+  near_real_pair = 4,   // a non-real candidate whose disc meets the real plane (not proved)
+  unproved = 5,         // a candidate the contraction test could not prove
+};
+
+// One solution of the centre instance and its disc: every instance of the box has its
+// solution there (proved kinds) or may have a pose near it (near_real_pair, unproved). The
+// centre is the depths (|PA|, |PB|, |PC|) up to a common factor, in the chart where
+// coordinate `chart` is 1 (the largest); the disc bounds the other two by `radius`.
+struct NoiseDisc {
+  double re[3] = {0, 0, 0}, im[3] = {0, 0, 0};
+  int chart = 2;
+  double radius = -1;  // -1: not proved
+  DiscKind kind = DiscKind::unproved;
+};
+
+// The discs of certify_under_noise (one of each conjugate pair), in no particular order.
+struct NoiseSolutions {
+  std::array<NoiseDisc, 4> disc;
+  int n = 0;
+};
+
+// The box of parameters holding every instance within the noise: centre +- half-width.
+struct ParamBox {
+  double a = 0, b = 0, p = 0, q = 0, r = 0;
+  double da = 0, db = 0, dp = 0, dq = 0, dr = 0;
+};
+
+namespace detail {
+
+// Complex numbers in rectangular form: std::complex's product checks for inf/NaN per call
+// (Annex G), which costs more than the whole proof's arithmetic; every value here is finite.
+struct Cplx {
+  double re, im;
+};
+P3P_INLINE Cplx operator+(Cplx u, Cplx v) { return {u.re + v.re, u.im + v.im}; }
+P3P_INLINE Cplx operator-(Cplx u, Cplx v) { return {u.re - v.re, u.im - v.im}; }
+P3P_INLINE Cplx operator*(Cplx u, Cplx v) { return {u.re * v.re - u.im * v.im, u.re * v.im + u.im * v.re}; }
+P3P_INLINE Cplx operator*(double s, Cplx v) { return {s * v.re, s * v.im}; }
+P3P_INLINE Cplx operator+(Cplx u, double s) { return {u.re + s, u.im}; }
+P3P_INLINE double modulus(Cplx u) { return std::sqrt(u.re * u.re + u.im * u.im); }
+P3P_INLINE Cplx divided(Cplx u, Cplx v) {
+  const double d = 1.0 / (v.re * v.re + v.im * v.im);
+  return {(u.re * v.re + u.im * v.im) * d, (u.im * v.re - u.re * v.im) * d};
+}
+// The principal square root, without cancellation.
+P3P_INLINE Cplx complex_sqrt(Cplx z) {
+  const double m = modulus(z);
+  if (m == 0.0) return {0.0, 0.0};
+  if (z.re >= 0.0) {
+    const double t = std::sqrt((m + z.re) / 2);
+    return {t, z.im / (2 * t)};
+  }
+  const double t = std::sqrt((m - z.re) / 2);
+  return {std::fabs(z.im) / (2 * t), std::copysign(t, z.im)};
+}
+
+constexpr double noise_eps = DBL_EPSILON;
+
+// A bound computed in round to nearest from non-negative terms, widened past its rounding.
+P3P_INLINE double up(double v) { return v * (1.0 + 64 * noise_eps) + DBL_MIN; }
+
+// The two conics of the box, F_m(v) = v^T C_m v in the depths v = (X, Y, Z) ~ (x, y, 1):
+// C_1 = [-a, ar/2, 0; ar/2, 1-a, -p/2; 0, -p/2, 1], C_2 = [1-b, br/2, -q/2; br/2, -b, 0;
+// -q/2, 0, 1] at the centre (c), and half-widths (d) holding every instance of the box and
+// the rounding of c's entries (4 eps relative). F and J are linear in these entries, so
+// their variation over the box is bounded by d exactly.
+struct ConicBox {
+  double c[2][3][3], d[2][3][3];
+};
+
+P3P_INLINE ConicBox conics_of(const ParamBox& B) {
+  ConicBox K{};
+  const double A = std::fabs(B.a), Bb = std::fabs(B.b), R = std::fabs(B.r);
+  const double dar = B.da * R + A * B.dr + B.da * B.dr, dbr = B.db * R + Bb * B.dr + B.db * B.dr;
+  const auto set = [&K](int m, int i, int j, double value, double half_width) {
+    K.c[m][i][j] = K.c[m][j][i] = value;
+    K.d[m][i][j] = K.d[m][j][i] = up(half_width + 4 * noise_eps * std::fabs(value));
+  };
+  set(0, 0, 0, -B.a, B.da), set(0, 0, 1, B.a * B.r / 2, dar / 2), set(0, 1, 1, 1 - B.a, B.da);
+  set(0, 1, 2, -B.p / 2, B.dp / 2), set(0, 2, 2, 1.0, 0.0);
+  set(1, 0, 0, 1 - B.b, B.db), set(1, 0, 1, B.b * B.r / 2, dbr / 2), set(1, 0, 2, -B.q / 2, B.dq / 2);
+  set(1, 1, 1, -B.b, B.db), set(1, 2, 2, 1.0, 0.0);
+  return K;
+}
+
+// A point of P^2 in the chart where coordinate k is 1; f: the two free coordinates.
+struct ChartPoint {
+  Cplx v[3];
+  int k, f[2];
+};
+
+P3P_INLINE ChartPoint in_largest_chart(const Cplx v[3]) {
+  int k = 0;
+  double best = -1;
+  for (int i = 0; i < 3; ++i) {
+    const double m = v[i].re * v[i].re + v[i].im * v[i].im;
+    if (m > best) best = m, k = i;
+  }
+  ChartPoint P;
+  for (int i = 0; i < 3; ++i) P.v[i] = i == k ? Cplx{1.0, 0.0} : divided(v[i], v[k]);
+  P.k = k, P.f[0] = k == 0 ? 1 : 0, P.f[1] = k == 2 ? 1 : 2;
+  return P;
+}
+
+// F_m and J[m][c] = dF_m / dv_{f[c]} = 2 (C_m v)_{f[c]} at the centre conics.
+struct ChartSystem {
+  Cplx F[2], J[2][2];
+};
+
+P3P_INLINE ChartSystem chart_system(const ConicBox& K, const ChartPoint& P) {
+  ChartSystem s;
+  for (int m = 0; m < 2; ++m) {
+    Cplx w[3];
+    for (int i = 0; i < 3; ++i) w[i] = K.c[m][i][0] * P.v[0] + K.c[m][i][1] * P.v[1] + K.c[m][i][2] * P.v[2];
+    s.F[m] = P.v[0] * w[0] + P.v[1] * w[1] + P.v[2] * w[2];
+    s.J[m][0] = 2.0 * w[P.f[0]], s.J[m][1] = 2.0 * w[P.f[1]];
+  }
+  return s;
+}
+
+// Newton steps in the chart (the candidates' accuracy matters for the proof's yield only:
+// the proof is of the disc about whatever centre it is given).
+P3P_INLINE void newton_steps(const ConicBox& K, ChartPoint& P, int steps) {
+  for (int it = 0; it < steps; ++it) {
+    const ChartSystem s = chart_system(K, P);
+    const Cplx det = s.J[0][0] * s.J[1][1] - s.J[0][1] * s.J[1][0];
+    if (!(det.re * det.re + det.im * det.im > 0)) return;
+    P.v[P.f[0]] = P.v[P.f[0]] - divided(s.J[1][1] * s.F[0] - s.J[0][1] * s.F[1], det);
+    P.v[P.f[1]] = P.v[P.f[1]] - divided(s.J[0][0] * s.F[1] - s.J[1][0] * s.F[0], det);
+  }
+}
+
+}  // namespace detail
+
+// The parameter box of every instance within `noise` of the given one (step 1 of the
+// contract), on the exactly rescaled instance (input.hpp). Precondition: valid input
+// (input_status ok), noise finite and >= 0. False where a side may shrink to 0.
+inline bool noise_box(const std::array<Vec3<double>, 3>& bearings, const std::array<Vec3<double>, 3>& points,
+                      Noise noise, ParamBox& box) {
+  using detail::up;
+  constexpr double eps = detail::noise_eps;
+  const detail::NormalizedInstance<double> N = detail::normalized_instance(bearings, points);
+  const Params<double> c = params_from_correspondences(N.bearings, N.points);
+  box.a = c.a, box.b = c.b, box.p = c.p, box.q = c.q, box.r = c.r;
+  // The cosines: |d(2 cos)| <= 2 (|sin| h + h^2 / 2) for an angle moved by h = 2 sigma; |sin|
+  // bounded from the rounded cosine (its error below 16 eps moves 1 - p^2/4 by < 16 eps).
+  const double h = 2 * noise.bearing_angle;
+  const auto cosine_width = [&](double v) {
+    const double sine = std::fmin(1.0, up(std::sqrt(std::fmax(0.0, 1 - v * v / 4) + 16 * eps)));
+    return up(2 * h * sine + h * h + 16 * eps);
+  };
+  box.dp = cosine_width(c.p), box.dq = cosine_width(c.q), box.dr = cosine_width(c.r);
+  const double s = std::ldexp(noise.point_coordinate, -N.exponent);
+  if (!(s > 0)) {
+    box.da = up(8 * eps * c.a), box.db = up(8 * eps * c.b);
+    return true;
+  }
+  // Sides within 2 sqrt(3) s of the given ones (each point moves by <= sqrt(3) s); the
+  // given sides as computed within 8 eps relative.
+  const double e = up(2 * std::sqrt(3.0) * s);
+  const auto side = [&](int i, int j) { return std::sqrt(dot(N.points[j] - N.points[i], N.points[j] - N.points[i])); };
+  const double ab = side(0, 1), bc = side(1, 2), ac = side(0, 2);
+  const auto low = [&](double d) { return d * (1 - 8 * eps) - e; };
+  const auto high = [&](double d) { return up(d * (1 + 8 * eps) + e); };
+  if (!(low(ab) > 0)) return false;
+  const auto ratio_width = [&](double num, double centre) {
+    const double lo = std::fmax(0.0, low(num)), hi = high(num), den_lo = low(ab), den_hi = high(ab);
+    const double r_lo = (lo * lo) / (den_hi * den_hi) * (1 - 8 * eps), r_hi = up((hi * hi) / (den_lo * den_lo));
+    return up(std::fmax(r_hi - centre, centre - r_lo));
+  };
+  box.da = ratio_width(bc, c.a), box.db = ratio_width(ac, c.b);
+  return std::isfinite(box.da) && std::isfinite(box.db);
+}
+
+// Whether no instance of the box has a solution at infinity (step 2): the leading forms'
+// resultant (1-a-b)^2 - a b r^2, kept from 0 by more than its variation over the box and
+// its rounding (products telescoped: uvw - u0 v0 w0 = du v w + u0 dv w + u0 v0 dw).
+inline bool no_solution_at_infinity(const ParamBox& B) {
+  using detail::up;
+  const double s = 1 - B.a - B.b, ds = B.da + B.db, w = B.r * B.r, dw = 2 * std::fabs(B.r) * B.dr + B.dr * B.dr;
+  const double value = s * s - B.a * B.b * w;
+  const double A = std::fabs(B.a), Bb = std::fabs(B.b);
+  const double rounding = 8 * detail::noise_eps * ((1 + A + Bb) * (1 + A + Bb) + A * Bb * w);
+  const double variation = 2 * std::fabs(s) * ds + ds * ds + B.da * (Bb + B.db) * (w + dw) + A * B.db * (w + dw) + A * Bb * dw;
+  return std::fabs(value) > up(rounding + variation);
+}
+
+// The quartic Res_y(F1, F2) = U^2 - V W in x at the box's centre (step 3), coefficients of
+// x^4 ... x^0: with U = (1-a-b) x^2 - (1-a) q x + (1-a+b) and V = b (r x - p), the sum
+// b F1 + (1-a) F2 = V y + U has no y^2 term, and W = B G - E C is the third Sylvester minor.
+inline std::array<double, 5> quartic_in_x(const ParamBox& B) {
+  const double a = B.a, b = B.b, p = B.p, q = B.q, r = B.r;
+  const double u2 = 1 - a - b, u1 = -(1 - a) * q, u0 = 1 - a + b;
+  const double v1 = b * r, v0 = -b * p;
+  const double w3 = a * r, w2 = -a * r * q - p * (1 - b), w1 = a * r + p * q - b * r, w0 = -p;
+  return {u2 * u2 - v1 * w3, 2 * u2 * u1 - (v1 * w2 + v0 * w3), u1 * u1 + 2 * u2 * u0 - (v1 * w1 + v0 * w2),
+          2 * u1 * u0 - (v1 * w0 + v0 * w1), u0 * u0 - v0 * w0};
+}
+
+// The roots of c[0] x^4 + ... + c[4] (c[0] != 0) by Ferrari's resolvent: conjugate pairs
+// come out exactly conjugate (each of two real quadratics gives two real roots or a pair).
+// Accuracy is for Newton to finish; nothing is proved here. Writes 4 roots.
+inline void quartic_roots(const std::array<double, 5>& c, detail::Cplx roots[4]) {
+  const double A = c[1] / c[0], B = c[2] / c[0], C = c[3] / c[0], D = c[4] / c[0];
+  const double shift = A / 4;
+  const double P = B - 6 * shift * shift;
+  const double Q = C - 2 * B * shift + 8 * shift * shift * shift;
+  const double R = D - C * shift + B * shift * shift - 3 * shift * shift * shift * shift;
+  // m^3 + P m^2 + (P^2/4 - R) m - Q^2/8 = 0 makes (t^2 + P/2 + m)^2 - 2m (t - Q/(4m))^2 the
+  // depressed quartic; its largest root is >= 0.
+  double m_roots[3];
+  const int n = real_roots_cubic(1.0, P, P * P / 4 - R, -Q * Q / 8, m_roots);
+  double m = m_roots[0];
+  for (int k = 1; k < n; ++k) m = std::fmax(m, m_roots[k]);
+  // The two quadratics t^2 + beta t + gamma.
+  double beta[2], gamma[2];
+  const double s = m > 0 ? std::sqrt(2 * m) : 0.0;
+  const bool biquadratic = !(s > 1e-8 * (std::fabs(P) + std::sqrt(std::fabs(R)) + 1e-300));
+  if (!biquadratic) {
+    beta[0] = -s, gamma[0] = P / 2 + m + Q / (2 * s);
+    beta[1] = s, gamma[1] = P / 2 + m - Q / (2 * s);
+  }
+  int k = 0;
+  if (biquadratic) {
+    // t^4 + P t^2 + R (Q ~ 0): t = +- sqrt of the roots of u^2 + P u + R.
+    const detail::Cplx d = detail::complex_sqrt({P * P - 4 * R, 0.0});
+    const detail::Cplx u[2] = {{(-P + d.re) / 2, d.im / 2}, {(-P - d.re) / 2, -d.im / 2}};
+    for (const detail::Cplx& v : u) {
+      const detail::Cplx t = detail::complex_sqrt(v);
+      roots[k++] = {t.re - shift, t.im};
+      roots[k++] = {-t.re - shift, -t.im};
+    }
+    return;
+  }
+  for (int j = 0; j < 2; ++j) {
+    const double disc = beta[j] * beta[j] - 4 * gamma[j];
+    if (disc >= 0) {
+      const double sq = std::sqrt(disc);
+      const double qq = beta[j] >= 0 ? -(beta[j] + sq) / 2 : -(beta[j] - sq) / 2;
+      roots[k++] = {qq - shift, 0.0};
+      roots[k++] = {(qq != 0 ? gamma[j] / qq : qq) - shift, 0.0};
+    } else {
+      const double im = std::sqrt(-disc) / 2;
+      roots[k++] = {-beta[j] / 2 - shift, im};
+      roots[k++] = {-beta[j] / 2 - shift, -im};
+    }
+  }
+}
+
+// y of the solution above x: -U(x) / V(x), or where V is near 0 the root of F2 (a
+// quadratic in y) with the smaller |F1|.
+inline detail::Cplx y_above(const ParamBox& B, detail::Cplx x) {
+  using namespace detail;
+  const Cplx U = (1 - B.a - B.b) * (x * x) - ((1 - B.a) * B.q) * x + (1 - B.a + B.b);
+  const Cplx V = (B.b * B.r) * x + (-B.b * B.p);
+  if (modulus(V) > 1e-6 * (std::fabs(B.b) * (std::fabs(B.r) * modulus(x) + std::fabs(B.p)) + 1e-300)) {
+    const Cplx y = divided(U, V);
+    return {-y.re, -y.im};
+  }
+  // b y^2 - b r x y - G(x) = 0, G = (1-b) x^2 - q x + 1.
+  const Cplx G = (1 - B.b) * (x * x) - B.q * x + 1.0;
+  const Cplx brx = (B.b * B.r) * x;
+  const Cplx d = complex_sqrt(brx * brx + (4 * B.b) * G);
+  const Cplx y0 = divided(brx + d, {2 * B.b, 0.0}), y1 = divided(brx - d, {2 * B.b, 0.0});
+  const auto f1 = [&](Cplx y) { return modulus((1 - B.a) * (y * y) - B.a * (x * x) - B.p * y + (B.a * B.r) * (x * y) + 1.0); };
+  return f1(y0) <= f1(y1) ? y0 : y1;
+}
+
+// The radius of a polydisc about the chart point P holding exactly one solution of every
+// instance of the box (step 4 of the contract), or -1 where the test fails. By rows i of
+// Y ~ J^-1: eta_i = sum_m |Y_im| (|F_m| + e_m), e_m = F's rounding (64 eps of the moduli of
+// its terms) + its variation over the box (d at |v|); k0_i = |E_i0| + |E_i1| +
+// sum_m |Y_im| G_m, E = I - Y J as computed, G_m the row sum of J's rounding and variation
+// at the centre; k1_i = sum_{d, c} |(Y J_d)_ic| + sum_m |Y_im| (the variation and rounding
+// of J_d's row m), with J_d = dJ / dv_{f[d]} = [2 C_m[f[c]][f[d]]]_{m, c} (J is linear in v).
+inline double prove_disc(const detail::ConicBox& K, const detail::ChartPoint& P) {
+  using namespace detail;
+  constexpr double eps = noise_eps;
+  const ChartSystem s = chart_system(K, P);
+  const double X[3] = {modulus(P.v[0]), modulus(P.v[1]), modulus(P.v[2])};
+  double e[2], g[2], lip_var[2];
+  for (int m = 0; m < 2; ++m) {
+    double cv[3], dv[3];
+    for (int i = 0; i < 3; ++i) {
+      cv[i] = std::fabs(K.c[m][i][0]) * X[0] + std::fabs(K.c[m][i][1]) * X[1] + std::fabs(K.c[m][i][2]) * X[2];
+      dv[i] = K.d[m][i][0] * X[0] + K.d[m][i][1] * X[1] + K.d[m][i][2] * X[2];
+    }
+    e[m] = 64 * eps * (X[0] * cv[0] + X[1] * cv[1] + X[2] * cv[2]) + (X[0] * dv[0] + X[1] * dv[1] + X[2] * dv[2]);
+    g[m] = 2 * (64 * eps * (cv[P.f[0]] + cv[P.f[1]]) + dv[P.f[0]] + dv[P.f[1]]);
+    lip_var[m] = 0;
+    for (int c = 0; c < 2; ++c)
+      for (int d = 0; d < 2; ++d)
+        lip_var[m] += 2 * (K.d[m][P.f[c]][P.f[d]] + 64 * eps * std::fabs(K.c[m][P.f[c]][P.f[d]]));
+  }
+  const Cplx det = s.J[0][0] * s.J[1][1] - s.J[0][1] * s.J[1][0];
+  if (!(det.re * det.re + det.im * det.im > 0)) return -1;
+  const Cplx id = divided({1.0, 0.0}, det);
+  const Cplx Y[2][2] = {{s.J[1][1] * id, (-1.0) * (s.J[0][1] * id)}, {(-1.0) * (s.J[1][0] * id), s.J[0][0] * id}};
+  double eta = 0, k0 = 0, k1 = 0;
+  for (int i = 0; i < 2; ++i) {
+    const double y0 = modulus(Y[i][0]), y1 = modulus(Y[i][1]);
+    const Cplx E0 = (Y[i][0] * s.J[0][0] + Y[i][1] * s.J[1][0]) + (i == 0 ? -1.0 : 0.0);
+    const Cplx E1 = (Y[i][0] * s.J[0][1] + Y[i][1] * s.J[1][1]) + (i == 1 ? -1.0 : 0.0);
+    double lip = y0 * lip_var[0] + y1 * lip_var[1];
+    for (int d = 0; d < 2; ++d)
+      for (int c = 0; c < 2; ++c)
+        lip += modulus(2 * K.c[0][P.f[c]][P.f[d]] * Y[i][0] + 2 * K.c[1][P.f[c]][P.f[d]] * Y[i][1]);
+    eta = std::fmax(eta, y0 * (modulus(s.F[0]) + e[0]) + y1 * (modulus(s.F[1]) + e[1]));
+    k0 = std::fmax(k0, modulus(E0) + modulus(E1) + y0 * g[0] + y1 * g[1]);
+    k1 = std::fmax(k1, lip);
+  }
+  eta = up(eta), k0 = up(k0), k1 = up(k1);
+  if (!(k0 < 1) || !std::isfinite(eta + k1)) return -1;
+  const double gap = 1 - k0, disc = gap * gap - 4 * k1 * eta;
+  if (!(disc > 0)) return -1;
+  // The smaller root of k1 rho^2 - gap rho + eta, enlarged a little, then checked as is.
+  const double rho = up(2 * eta / (gap + std::sqrt(disc))) * (1 + 1e-9);
+  const double kappa = up(k0 + k1 * rho);
+  if (!(kappa < 1) || !(up(eta + kappa * rho) <= rho)) return -1;
+  return rho;
+}
+
+namespace detail {
+
+// A proved disc: centre, radius, real centre or not.
+struct ProvedDisc {
+  ChartPoint P;
+  double rho;
+};
+
+// Whether two proved discs (in any charts) are disjoint. Same chart: the centres further
+// apart than the radii in a free coordinate. Else with chart k of D and l of E: a common
+// point has coordinate l in chart k and coordinate k in chart l of product 1, impossible
+// when (|D.v_l| + D.rho)(|E.v_k| + E.rho) < 1; otherwise E is moved into chart k, where its
+// points w / w_k lie within rho (|w~_k| + 1) / ((|w~_k| - rho) |w~_k|) of w~ / w~_k
+// (|w_e - w~_e| <= rho, |w~_e| <= 1), or D into chart l.
+inline bool disjoint_discs(const ProvedDisc& D, const ProvedDisc& E, bool swapped = false) {
+  constexpr double lo = 1 - 8 * noise_eps;
+  const int k = D.P.k, l = E.P.k;
+  if (k == l) {
+    const double dist = std::fmax(modulus(D.P.v[D.P.f[0]] - E.P.v[D.P.f[0]]), modulus(D.P.v[D.P.f[1]] - E.P.v[D.P.f[1]]));
+    return dist * lo > up(D.rho + E.rho);
+  }
+  if (up(up(modulus(D.P.v[l]) + D.rho) * up(modulus(E.P.v[k]) + E.rho)) < lo) return true;
+  const double wk = modulus(E.P.v[k]) * lo;
+  if (wk > up(E.rho) * 2) {
+    ChartPoint moved = D.P;
+    for (int i = 0; i < 3; ++i) moved.v[i] = i == k ? Cplx{1.0, 0.0} : divided(E.P.v[i], E.P.v[k]);
+    const double size = std::fmax(modulus(moved.v[D.P.f[0]]), modulus(moved.v[D.P.f[1]]));
+    const double rho = up(E.rho * (wk + 1) / ((wk - up(E.rho)) * wk) + 8 * noise_eps * size);
+    return disjoint_discs(D, ProvedDisc{moved, rho});
+  }
+  return !swapped && disjoint_discs(E, D, true);
+}
+
+// Steps 3-5: the certificate and the discs.
+inline Certificate count_over_box(const ParamBox& B, NoiseSolutions& S) {
+  Certificate cert;
+  S.n = 0;
+  const ConicBox K = conics_of(B);
+  Cplx xs[4];
+  quartic_roots(quartic_in_x(B), xs);
+  // Every candidate, conjugate pairs once (Ferrari gives them exactly conjugate).
+  ProvedDisc discs[4];
+  int nd = 0;
+  bool near_double = false;
+  for (int j = 0; j < 4; ++j) {
+    if (xs[j].im < 0) continue;
+    const bool real = xs[j].im == 0;
+    const Cplx v[3] = {xs[j], y_above(B, xs[j]), {1.0, 0.0}};
+    ChartPoint P = in_largest_chart(v);
+    newton_steps(K, P, 3);
+    if (real)
+      for (Cplx& c : P.v) c.im = 0;
+    const bool finite = std::isfinite(P.v[0].re + P.v[0].im + P.v[1].re + P.v[1].im + P.v[2].re + P.v[2].im);
+    const double rho = finite ? prove_disc(K, P) : -1;
+    NoiseDisc& d = S.disc[S.n++];
+    for (int i = 0; i < 3; ++i) d.re[i] = P.v[i].re, d.im[i] = P.v[i].im;
+    d.chart = P.k, d.radius = rho;
+    const double im_free = std::fmax(std::fabs(P.v[P.f[0]].im), std::fabs(P.v[P.f[1]].im));
+    if (rho < 0 || (!real && !(im_free > rho))) {
+      d.kind = rho < 0 ? DiscKind::unproved : DiscKind::near_real_pair;
+      near_double = true;
+      continue;
+    }
+    if (real) {
+      // The chart coordinate is 1 > 0: physical iff both free ones are surely positive.
+      const double u0 = P.v[P.f[0]].re, u1 = P.v[P.f[1]].re;
+      const bool pos = u0 > rho && u1 > rho, neg = u0 < -rho || u1 < -rho;
+      d.kind = pos ? DiscKind::physical : neg ? DiscKind::unphysical : DiscKind::depth_near_zero;
+    } else {
+      d.kind = DiscKind::complex_pair;
+    }
+    discs[nd++] = {P, rho};
+    if (!real) {
+      discs[nd] = discs[nd - 1];
+      for (Cplx& c : discs[nd].P.v) c.im = -c.im;
+      ++nd;
+    }
+  }
+  if (near_double || nd != 4) {
+    cert.reason = Critical::near_double;
+    return cert;
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (!disjoint_discs(discs[i], discs[j])) {
+        cert.reason = Critical::near_double;
+        return cert;
+      }
+  cert.count = 0;
+  for (int k = 0; k < S.n; ++k) {
+    if (S.disc[k].kind == DiscKind::depth_near_zero) {
+      // Which depth may reach 0: that of C (the coordinate Z) is a solution near infinity.
+      const NoiseDisc& d = S.disc[k];
+      const int z_free = d.chart != 2;
+      cert.count = -1;
+      cert.reason = z_free && std::fabs(d.re[2]) <= d.radius ? Critical::near_infinity : Critical::depth_near_zero;
+      return cert;
+    }
+    cert.count += S.disc[k].kind == DiscKind::physical;
+  }
+  cert.reason = Critical::none;
+  return cert;
+}
+
+}  // namespace detail
+
+// The certificate of every instance within `noise` (see the contract at the top), with the
+// discs of the centre instance's solutions in `solutions` where given (not filled for
+// noise {0, 0}, invalid input, a side that may vanish or a solution that may reach
+// infinity).
+inline Certificate certify_under_noise(const std::array<Vec3<double>, 3>& bearings_in_cam,
+                                       const std::array<Vec3<double>, 3>& points_in_world, Noise noise,
+                                       NoiseSolutions* solutions = nullptr) {
+  NoiseSolutions local;
+  NoiseSolutions& S = solutions ? *solutions : local;
+  S.n = 0;
+  Certificate cert;
+  if (!(noise.bearing_angle >= 0 && noise.point_coordinate >= 0 && std::isfinite(noise.bearing_angle) &&
+        std::isfinite(noise.point_coordinate))) {
+    cert.reason = Critical::invalid_input;
+    return cert;
+  }
+  if (noise.bearing_angle == 0 && noise.point_coordinate == 0) return certify(bearings_in_cam, points_in_world);
+  cert.status = input_status(bearings_in_cam, points_in_world);
+  if (cert.status != Status::ok) {
+    cert.reason = Critical::invalid_input;
+    return cert;
+  }
+#ifdef __FAST_MATH__
+  cert.reason = Critical::unverified;  // as certify(): nothing is proved under -ffast-math
+  return cert;
+#endif
+  ParamBox B;
+  if (!noise_box(bearings_in_cam, points_in_world, noise, B)) {
+    cert.reason = Critical::unverified;
+    return cert;
+  }
+  if (!no_solution_at_infinity(B)) {
+    const detail::NormalizedInstance<double> N = detail::normalized_instance(bearings_in_cam, points_in_world);
+    if (camera_on_circumcircle(N.bearings, N.points)) {
+      cert.status = Status::infinite_solutions;
+      cert.reason = Critical::near_circumcircle;
+    } else {
+      cert.reason = Critical::near_infinity;
+    }
+    return cert;
+  }
+  Certificate counted = detail::count_over_box(B, S);
+  counted.status = Status::ok;
+  return counted;
+}
+
+}  // namespace p3p
