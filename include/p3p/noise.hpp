@@ -19,41 +19,46 @@
 // three triangles P-A-B, P-B-C, P-A-C, divided by |PC|^2 and by |AB|^2, is
 //     F1 = (1-a) y^2 - a x^2 - p y + a r x y + 1 = 0,
 //     F2 = (1-b) x^2 - b y^2 - q x + b r x y + 1 = 0          (params.hpp, docs/conventions.md)
-// and a real solution with x > 0, y > 0 is a pose (|PC|^2 = |BC|^2 / (y^2 - p y + 1) > 0).
+// and, homogenised in the depths v = (X, Y, Z) ~ (x, y, 1), two conics v^T C_m v = 0 of
+// P^2 (ConicBox). A real point with all three coordinates of one sign is a pose.
 //  1. The noise set lies in a box of parameters (noise_box): an angle between two bearings
 //     moves by at most 2 sigma, so p = 2 cos(angle) by at most 4 sigma |sin| + 4 sigma^2
 //     (Taylor with |cos''| <= 1); a side moves by at most 2 sqrt(3) s, and a, b lie between
 //     the quotients of the sides' extreme values. Every bound is rounded outward (below).
-//  2. No solution at infinity anywhere in the box: the leading forms of F1 and F2 have the
-//     resultant (1-a-b)^2 - a b r^2 (also the x^4 coefficient of Res_y(F1, F2)); it is kept
-//     away from 0 over the box (else near_infinity). Then, by Bezout, every instance of
-//     the box has exactly 4 solutions in C^2 counted with multiplicity.
-//  3. The four solutions of the centre instance: the quartic Res_y(F1, F2) = U^2 - V W in x
+//     The conics' entries are then intervals c +- d (F and J are linear in them).
+//  2. The four solutions of the centre instance: the quartic Res_y(F1, F2) = U^2 - V W in x
 //     (U = b F1 + (1-a) F2 without its y term, V its y coefficient, quartic_in_x), its roots
-//     by Ferrari's resolvent, y = -U(x) / V(x), and complex Newton steps on (F1, F2).
-//  4. Each solution z~ is proved over the whole box by a Krawczyk-type contraction in the
-//     polydisc B = {|x - x~| <= rho, |y - y~| <= rho} of C^2 (prove_disc): with Y ~ J(z~)^-1
-//     and, for every parameter in the box and z in B, |Y F(z~)| <= eta and
-//     ||I - Y J(z)|| <= k0 + k1 rho (max-norm), eta + (k0 + k1 rho) rho <= rho and
-//     k0 + k1 rho < 1 make z -> z - Y F(z) a contraction of B into itself: exactly one
-//     solution in B, simple (Y J invertible), for every instance of the box.
-//     A disc with a real centre is symmetric under conjugation, and the system is real: its
-//     one solution is real. A disc with |Im x~| or |Im y~| > rho holds a non-real solution,
-//     and its conjugate disc the conjugate one (only one of each pair is proved).
-//  5. Four pairwise disjoint proved discs hold all four solutions (step 2), for every
-//     instance: the count of the real ones with x > rho-clear of 0 and y likewise is the
-//     count of each. A real disc reaching x = 0 or y = 0 (where the other coordinate is not
-//     surely negative) is depth_near_zero; a disc not proved, not disjoint, or neither
-//     real-centred nor clear of the real plane is near_double.
+//     by Ferrari's resolvent, y = -U(x) / V(x), each in the chart of P^2 where its largest
+//     depth is 1 (so a solution near infinity in (x, y) is not ill-conditioned), and
+//     complex Newton steps there.
+//  3. Each solution is proved over the whole box by a Krawczyk-type contraction in the
+//     polydisc B of radius rho about it in its chart's two free coordinates (prove_disc):
+//     with Y ~ J^-1 at the centre and, for every parameter in the box and z in B,
+//     |Y F(centre)| <= eta and ||I - Y J(z)|| <= k0 + k1 rho (max-norm),
+//     eta + (k0 + k1 rho) rho <= rho and k0 + k1 rho < 1 make z -> z - Y F(z) a
+//     contraction of B into itself: exactly one solution in B, simple (Y J invertible),
+//     for every instance of the box. A disc with a real centre is symmetric under
+//     conjugation, and the system is real: its one solution is real. A disc whose free
+//     coordinates' imaginary parts exceed rho in one of them holds a non-real solution, and
+//     the conjugate disc the conjugate one (only one of each pair is proved).
+//  4. Four pairwise disjoint proved discs (disjoint_discs, across charts) are four
+//     isolated solutions, so the conics share no component, and by Bezout they are all
+//     the solutions, for every instance of the box. The count is that of the real discs
+//     whose free coordinates are both > rho (the chart's own is 1). A real disc reaching
+//     0 in a free coordinate while no other is surely negative is depth_near_zero
+//     (near_infinity for the depth of C); a disc not proved, not disjoint, or neither
+//     real-centred nor clear of the real plane is near_double (where the leading forms'
+//     resultant (1-a-b)^2 - a b r^2 may vanish over the box, a solution may run to
+//     infinity: near_infinity).
 // Rounding (IEEE double, round to nearest; u = 2^-53, eps = 2u). No rounding-mode switch:
 // a bound is computed in round to nearest from non-negative terms and then widened
 // (up(), a relative 64 eps and an absolute DBL_MIN, far more than the at most 30
 // roundings of any bound, each relative u). The parameters of the given instance as
 // computed: p, q, r within 12 eps (certify.hpp's 12u per cosine, doubled), a, b within
 // 16u relative (differences, squares, sums, a division); 16 eps and 8 eps relative are
-// used. F and J at the centre: each a sum of at most 6 products of at most 3 complex
-// factors with at most 10 roundings (complex products within sqrt(5) u each), so within
-// 64 eps of the sum of the moduli of their terms (Fmag, Jmag). The point noise is scaled
+// used, and each conic entry carries 4 eps of its own rounding. F and J at the centre:
+// C v, then a dot with v (at most 9 complex products with real factors and sums), within
+// 64 eps of |v|^T |C| |v| and 2 |C| |v|. The point noise is scaled
 // by the exact power of two input.hpp scales the points by (normalized_instance).
 // Cost: about 1.5 certify() calls (bench/noise_bench.py measures it; docs/benchmarks.md).
 #pragma once
@@ -543,18 +548,17 @@ inline Certificate certify_under_noise(const std::array<Vec3<double>, 3>& bearin
     cert.reason = Critical::unverified;
     return cert;
   }
-  if (!no_solution_at_infinity(B)) {
-    const detail::NormalizedInstance<double> N = detail::normalized_instance(bearings_in_cam, points_in_world);
-    if (camera_on_circumcircle(N.bearings, N.points)) {
-      cert.status = Status::infinite_solutions;
-      cert.reason = Critical::near_circumcircle;
-    } else {
-      cert.reason = Critical::near_infinity;
-    }
-    return cert;
-  }
   Certificate counted = detail::count_over_box(B, S);
-  counted.status = Status::ok;
+  if (counted.certified() || counted.reason != Critical::near_double) return counted;
+  // Why no proof: an infinite solution set at the instance itself, a solution that may run
+  // to infinity, else a near-double pair (cold: critical instances only).
+  const detail::NormalizedInstance<double> N = detail::normalized_instance(bearings_in_cam, points_in_world);
+  if (camera_on_circumcircle(N.bearings, N.points)) {
+    counted.status = Status::infinite_solutions;
+    counted.reason = Critical::near_circumcircle;
+  } else if (!no_solution_at_infinity(B)) {
+    counted.reason = Critical::near_infinity;
+  }
   return counted;
 }
 

@@ -107,7 +107,25 @@ void sound_and_useful() {
   sound_on_random_scenes(120, 1e-4, 1000, certified);
   // Large noise near critical configurations: perturbations do cross the boundary here, so
   // the comparisons above do test something.
-  sound_on_random_scenes(20, 3e-2, 2000, certified);
+  sound_on_random_scenes(20, 3e-3, 2000, certified);
+  std::printf("20 deg, 3e-3 rad: %d of 2000 certified\n", certified);
+}
+
+// The comparison has teeth: perturbations 16 times larger than the certified noise do
+// change the count of some certified scenes (so the check above can fail).
+void larger_perturbations_change_counts() {
+  std::mt19937_64 rng(13);
+  int differ = 0;
+  for (int it = 0; it < 1000; ++it) {
+    const Scene s = random_scene(rng, 60);
+    const p3p::Certificate c = p3p::certify_under_noise(s.b, s.X, {1e-3, 0});
+    if (!c.certified()) continue;
+    for (int k = 0; k < 20; ++k) {
+      const p3p::Certificate e = p3p::certify(perturbed(s.b, 16e-3, k % 4, rng), s.X);
+      differ += e.certified() && e.count != c.count;
+    }
+  }
+  CHECK(differ > 0, "no perturbation 16 times the noise changed a count");
 }
 
 // The danger cylinder (README): camera at (3, -4, 7) above the circumcircle, R = I.
@@ -172,6 +190,7 @@ void discs_hold_the_truth() {
 int main() {
   zero_noise_is_certify();
   sound_and_useful();
+  larger_perturbations_change_counts();
   danger_cylinder();
   depth_near_zero();
   invalid_noise_and_input();
