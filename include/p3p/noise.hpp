@@ -122,6 +122,8 @@ namespace detail {
 // (Annex G), which costs more than the whole proof's arithmetic; every value here is finite.
 struct Cplx {
   double re, im;
+  Cplx() = default;
+  constexpr Cplx(double r, double i = 0) : re(r), im(i) {}
 };
 P3P_INLINE Cplx operator+(Cplx u, Cplx v) { return {u.re + v.re, u.im + v.im}; }
 P3P_INLINE Cplx operator-(Cplx u, Cplx v) { return {u.re - v.re, u.im - v.im}; }
@@ -129,6 +131,15 @@ P3P_INLINE Cplx operator*(Cplx u, Cplx v) { return {u.re * v.re - u.im * v.im, u
 P3P_INLINE Cplx operator*(double s, Cplx v) { return {s * v.re, s * v.im}; }
 P3P_INLINE Cplx operator+(Cplx u, double s) { return {u.re + s, u.im}; }
 P3P_INLINE double modulus(Cplx u) { return std::sqrt(u.re * u.re + u.im * u.im); }
+P3P_INLINE double modulus(double u) { return std::fabs(u); }
+P3P_INLINE double squared_modulus(Cplx u) { return u.re * u.re + u.im * u.im; }
+P3P_INLINE double squared_modulus(double u) { return u * u; }
+P3P_INLINE double divided(double u, double v) { return u / v; }
+P3P_INLINE Cplx real_part_if_real(Cplx y, Cplx) { return y; }
+P3P_INLINE double real_part_if_real(Cplx y, double) { return y.re; }
+P3P_INLINE Cplx operator-(Cplx u, double s) { return {u.re - s, u.im}; }
+P3P_INLINE bool all_finite(Cplx u) { return std::isfinite(u.re + u.im); }
+P3P_INLINE bool all_finite(double u) { return std::isfinite(u); }
 P3P_INLINE Cplx divided(Cplx u, Cplx v) {
   const double d = 1.0 / (v.re * v.re + v.im * v.im);
   return {(u.re * v.re + u.im * v.im) * d, (u.im * v.re - u.re * v.im) * d};
@@ -147,6 +158,9 @@ P3P_INLINE Cplx complex_sqrt(Cplx z) {
 
 constexpr double noise_eps = DBL_EPSILON;
 
+// max(a, b) that keeps a NaN of either (std::fmax drops it, and is a library call).
+P3P_INLINE double max_of(double a, double b) { return (a > b || a != a) ? a : b; }
+
 // A bound computed in round to nearest from non-negative terms, widened past its rounding.
 P3P_INLINE double up(double v) { return v * (1.0 + 64 * noise_eps) + DBL_MIN; }
 
@@ -157,6 +171,8 @@ P3P_INLINE double up(double v) { return v * (1.0 + 64 * noise_eps) + DBL_MIN; }
 // their variation over the box is bounded by d exactly.
 struct ConicBox {
   double c[2][3][3], d[2][3][3];
+  double ca[2][3][3];      // |c|
+  double lip_var[3][2];    // per chart k and conic m: sum over free (c, d) of 2 (d + 64 eps |c|)
 };
 
 P3P_INLINE ConicBox conics_of(const ParamBox& B) {
@@ -171,37 +187,54 @@ P3P_INLINE ConicBox conics_of(const ParamBox& B) {
   set(0, 1, 2, -B.p / 2, B.dp / 2), set(0, 2, 2, 1.0, 0.0);
   set(1, 0, 0, 1 - B.b, B.db), set(1, 0, 1, B.b * B.r / 2, dbr / 2), set(1, 0, 2, -B.q / 2, B.dq / 2);
   set(1, 1, 1, -B.b, B.db), set(1, 2, 2, 1.0, 0.0);
+  for (int m = 0; m < 2; ++m)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) K.ca[m][i][j] = std::fabs(K.c[m][i][j]);
+  for (int k = 0; k < 3; ++k) {
+    const int f[2] = {k == 0 ? 1 : 0, k == 2 ? 1 : 2};
+    for (int m = 0; m < 2; ++m) {
+      double sum = 0;
+      for (int c = 0; c < 2; ++c)
+        for (int d = 0; d < 2; ++d) sum += 2 * (K.d[m][f[c]][f[d]] + 64 * noise_eps * K.ca[m][f[c]][f[d]]);
+      K.lip_var[k][m] = sum;
+    }
+  }
   return K;
 }
 
-// A point of P^2 in the chart where coordinate k is 1; f: the two free coordinates.
+// A point of P^2 in the chart where coordinate k is 1; f: the two free coordinates. T is
+// double for a real candidate (a quarter of the complex arithmetic) or Cplx.
+template <class T>
 struct ChartPoint {
-  Cplx v[3];
+  T v[3];
   int k, f[2];
 };
 
-P3P_INLINE ChartPoint in_largest_chart(const Cplx v[3]) {
+template <class T>
+P3P_INLINE ChartPoint<T> in_largest_chart(const T v[3]) {
   int k = 0;
   double best = -1;
   for (int i = 0; i < 3; ++i) {
-    const double m = v[i].re * v[i].re + v[i].im * v[i].im;
+    const double m = squared_modulus(v[i]);
     if (m > best) best = m, k = i;
   }
-  ChartPoint P;
-  for (int i = 0; i < 3; ++i) P.v[i] = i == k ? Cplx{1.0, 0.0} : divided(v[i], v[k]);
+  ChartPoint<T> P;
+  for (int i = 0; i < 3; ++i) P.v[i] = i == k ? T(1.0) : divided(v[i], v[k]);
   P.k = k, P.f[0] = k == 0 ? 1 : 0, P.f[1] = k == 2 ? 1 : 2;
   return P;
 }
 
 // F_m and J[m][c] = dF_m / dv_{f[c]} = 2 (C_m v)_{f[c]} at the centre conics.
+template <class T>
 struct ChartSystem {
-  Cplx F[2], J[2][2];
+  T F[2], J[2][2];
 };
 
-P3P_INLINE ChartSystem chart_system(const ConicBox& K, const ChartPoint& P) {
-  ChartSystem s;
+template <class T>
+P3P_INLINE ChartSystem<T> chart_system(const ConicBox& K, const ChartPoint<T>& P) {
+  ChartSystem<T> s;
   for (int m = 0; m < 2; ++m) {
-    Cplx w[3];
+    T w[3];
     for (int i = 0; i < 3; ++i) w[i] = K.c[m][i][0] * P.v[0] + K.c[m][i][1] * P.v[1] + K.c[m][i][2] * P.v[2];
     s.F[m] = P.v[0] * w[0] + P.v[1] * w[1] + P.v[2] * w[2];
     s.J[m][0] = 2.0 * w[P.f[0]], s.J[m][1] = 2.0 * w[P.f[1]];
@@ -211,11 +244,12 @@ P3P_INLINE ChartSystem chart_system(const ConicBox& K, const ChartPoint& P) {
 
 // Newton steps in the chart (the candidates' accuracy matters for the proof's yield only:
 // the proof is of the disc about whatever centre it is given).
-P3P_INLINE void newton_steps(const ConicBox& K, ChartPoint& P, int steps) {
+template <class T>
+P3P_INLINE void newton_steps(const ConicBox& K, ChartPoint<T>& P, int steps) {
   for (int it = 0; it < steps; ++it) {
-    const ChartSystem s = chart_system(K, P);
-    const Cplx det = s.J[0][0] * s.J[1][1] - s.J[0][1] * s.J[1][0];
-    if (!(det.re * det.re + det.im * det.im > 0)) return;
+    const ChartSystem<T> s = chart_system(K, P);
+    const T det = s.J[0][0] * s.J[1][1] - s.J[0][1] * s.J[1][0];
+    if (!(squared_modulus(det) > 0)) return;
     P.v[P.f[0]] = P.v[P.f[0]] - divided(s.J[1][1] * s.F[0] - s.J[0][1] * s.F[1], det);
     P.v[P.f[1]] = P.v[P.f[1]] - divided(s.J[0][0] * s.F[1] - s.J[1][0] * s.F[0], det);
   }
@@ -226,18 +260,30 @@ P3P_INLINE void newton_steps(const ConicBox& K, ChartPoint& P, int steps) {
 // The parameter box of every instance within `noise` of the given one (step 1 of the
 // contract), on the exactly rescaled instance (input.hpp). Precondition: valid input
 // (input_status ok), noise finite and >= 0. False where a side may shrink to 0.
-inline bool noise_box(const std::array<Vec3<double>, 3>& bearings, const std::array<Vec3<double>, 3>& points,
+P3P_INLINE bool noise_box(const std::array<Vec3<double>, 3>& bearings, const std::array<Vec3<double>, 3>& points,
                       Noise noise, ParamBox& box) {
   using detail::up;
   constexpr double eps = detail::noise_eps;
-  const detail::NormalizedInstance<double> N = detail::normalized_instance(bearings, points);
+  // The exact power-of-two rescaling of input.hpp only where magnitudes are extreme (the
+  // parameters do not depend on the scale; the rounding analysis wants normal squares).
+  const auto normal = [](double m) { return m >= 0x1p-300 && m <= 0x1p300; };
+  bool in_range = true;
+  for (int i = 0; i < 3; ++i)
+    in_range = in_range && normal(max_abs3(bearings[i])) && max_abs3(points[i]) <= 0x1p300 &&
+               normal(max_abs3(points[(i + 1) % 3] - points[i]));
+  detail::NormalizedInstance<double> N;
+  if (in_range) {
+    N.bearings = bearings, N.points = points, N.exponent = 0;
+  } else {
+    N = detail::normalized_instance(bearings, points);
+  }
   const Params<double> c = params_from_correspondences(N.bearings, N.points);
   box.a = c.a, box.b = c.b, box.p = c.p, box.q = c.q, box.r = c.r;
   // The cosines: |d(2 cos)| <= 2 (|sin| h + h^2 / 2) for an angle moved by h = 2 sigma; |sin|
   // bounded from the rounded cosine (its error below 16 eps moves 1 - p^2/4 by < 16 eps).
   const double h = 2 * noise.bearing_angle;
   const auto cosine_width = [&](double v) {
-    const double sine = std::fmin(1.0, up(std::sqrt(std::fmax(0.0, 1 - v * v / 4) + 16 * eps)));
+    const double sine = std::min(1.0, up(std::sqrt(detail::max_of(0.0, 1 - v * v / 4) + 16 * eps)));
     return up(2 * h * sine + h * h + 16 * eps);
   };
   box.dp = cosine_width(c.p), box.dq = cosine_width(c.q), box.dr = cosine_width(c.r);
@@ -255,9 +301,9 @@ inline bool noise_box(const std::array<Vec3<double>, 3>& bearings, const std::ar
   const auto high = [&](double d) { return up(d * (1 + 8 * eps) + e); };
   if (!(low(ab) > 0)) return false;
   const auto ratio_width = [&](double num, double centre) {
-    const double lo = std::fmax(0.0, low(num)), hi = high(num), den_lo = low(ab), den_hi = high(ab);
+    const double lo = detail::max_of(0.0, low(num)), hi = high(num), den_lo = low(ab), den_hi = high(ab);
     const double r_lo = (lo * lo) / (den_hi * den_hi) * (1 - 8 * eps), r_hi = up((hi * hi) / (den_lo * den_lo));
-    return up(std::fmax(r_hi - centre, centre - r_lo));
+    return up(detail::max_of(r_hi - centre, centre - r_lo));
   };
   box.da = ratio_width(bc, c.a), box.db = ratio_width(ac, c.b);
   return std::isfinite(box.da) && std::isfinite(box.db);
@@ -279,7 +325,7 @@ inline bool no_solution_at_infinity(const ParamBox& B) {
 // The quartic Res_y(F1, F2) = U^2 - V W in x at the box's centre (step 3), coefficients of
 // x^4 ... x^0: with U = (1-a-b) x^2 - (1-a) q x + (1-a+b) and V = b (r x - p), the sum
 // b F1 + (1-a) F2 = V y + U has no y^2 term, and W = B G - E C is the third Sylvester minor.
-inline std::array<double, 5> quartic_in_x(const ParamBox& B) {
+P3P_INLINE std::array<double, 5> quartic_in_x(const ParamBox& B) {
   const double a = B.a, b = B.b, p = B.p, q = B.q, r = B.r;
   const double u2 = 1 - a - b, u1 = -(1 - a) * q, u0 = 1 - a + b;
   const double v1 = b * r, v0 = -b * p;
@@ -288,10 +334,32 @@ inline std::array<double, 5> quartic_in_x(const ParamBox& B) {
           2 * u1 * u0 - (v1 * w0 + v0 * w1), u0 * u0 - v0 * w0};
 }
 
+// The largest real root of t^3 + A t^2 + B t + C: with t = u - A/3, u^3 + p u + q = 0; one
+// real root (Cardano, the cube root of the cancellation-free sum) where 4 p^3 + 27 q^2 > 0,
+// else the largest of three, 2 sqrt(-p/3) cos(acos(z) / 3), z = (3q / 2p) sqrt(-3/p); one
+// Newton step. Only a candidate's accuracy depends on it.
+P3P_INLINE double largest_real_root_monic_cubic(double A, double B, double C) {
+  const double shift = A / 3, p = B - A * shift, q = C - shift * (B - 2 * shift * shift);
+  const double disc = q * q / 4 + p * p * p / 27;
+  double u;
+  if (disc > 0) {
+    const double w = std::cbrt(-q / 2 - std::copysign(std::sqrt(disc), q));
+    u = w != 0 ? w - p / (3 * w) : 0.0;
+  } else {
+    const double r = std::sqrt(-p / 3);
+    const double z = r > 0 ? std::min(1.0, std::max(-1.0, -q / (2 * r * r * r))) : 0.0;
+    u = 2 * r * std::cos(std::acos(z) / 3);
+  }
+  double t = u - shift;
+  const double f = ((t + A) * t + B) * t + C, df = (3 * t + 2 * A) * t + B;
+  if (df != 0) t -= f / df;
+  return t;
+}
+
 // The roots of c[0] x^4 + ... + c[4] (c[0] != 0) by Ferrari's resolvent: conjugate pairs
 // come out exactly conjugate (each of two real quadratics gives two real roots or a pair).
 // Accuracy is for Newton to finish; nothing is proved here. Writes 4 roots.
-inline void quartic_roots(const std::array<double, 5>& c, detail::Cplx roots[4]) {
+P3P_INLINE void quartic_roots(const std::array<double, 5>& c, detail::Cplx roots[4]) {
   const double A = c[1] / c[0], B = c[2] / c[0], C = c[3] / c[0], D = c[4] / c[0];
   const double shift = A / 4;
   const double P = B - 6 * shift * shift;
@@ -299,10 +367,7 @@ inline void quartic_roots(const std::array<double, 5>& c, detail::Cplx roots[4])
   const double R = D - C * shift + B * shift * shift - 3 * shift * shift * shift * shift;
   // m^3 + P m^2 + (P^2/4 - R) m - Q^2/8 = 0 makes (t^2 + P/2 + m)^2 - 2m (t - Q/(4m))^2 the
   // depressed quartic; its largest root is >= 0.
-  double m_roots[3];
-  const int n = real_roots_cubic(1.0, P, P * P / 4 - R, -Q * Q / 8, m_roots);
-  double m = m_roots[0];
-  for (int k = 1; k < n; ++k) m = std::fmax(m, m_roots[k]);
+  const double m = largest_real_root_monic_cubic(P, P * P / 4 - R, -Q * Q / 8);
   // The two quadratics t^2 + beta t + gamma.
   double beta[2], gamma[2];
   const double s = m > 0 ? std::sqrt(2 * m) : 0.0;
@@ -339,22 +404,24 @@ inline void quartic_roots(const std::array<double, 5>& c, detail::Cplx roots[4])
 }
 
 // y of the solution above x: -U(x) / V(x), or where V is near 0 the root of F2 (a
-// quadratic in y) with the smaller |F1|.
-inline detail::Cplx y_above(const ParamBox& B, detail::Cplx x) {
+// quadratic in y) with the smaller |F1| (for a real x, the real part of the roots).
+template <class T>
+P3P_INLINE T y_above(const ParamBox& B, T x) {
   using namespace detail;
-  const Cplx U = (1 - B.a - B.b) * (x * x) - ((1 - B.a) * B.q) * x + (1 - B.a + B.b);
-  const Cplx V = (B.b * B.r) * x + (-B.b * B.p);
-  if (modulus(V) > 1e-6 * (std::fabs(B.b) * (std::fabs(B.r) * modulus(x) + std::fabs(B.p)) + 1e-300)) {
-    const Cplx y = divided(U, V);
-    return {-y.re, -y.im};
-  }
+  const T U = (1 - B.a - B.b) * (x * x) - ((1 - B.a) * B.q) * x + (1 - B.a + B.b);
+  const T V = (B.b * B.r) * x + (-B.b * B.p);
+  if (modulus(V) > 1e-6 * (std::fabs(B.b) * (std::fabs(B.r) * modulus(x) + std::fabs(B.p)) + 1e-300))
+    return -1.0 * divided(U, V);
   // b y^2 - b r x y - G(x) = 0, G = (1-b) x^2 - q x + 1.
-  const Cplx G = (1 - B.b) * (x * x) - B.q * x + 1.0;
-  const Cplx brx = (B.b * B.r) * x;
-  const Cplx d = complex_sqrt(brx * brx + (4 * B.b) * G);
-  const Cplx y0 = divided(brx + d, {2 * B.b, 0.0}), y1 = divided(brx - d, {2 * B.b, 0.0});
-  const auto f1 = [&](Cplx y) { return modulus((1 - B.a) * (y * y) - B.a * (x * x) - B.p * y + (B.a * B.r) * (x * y) + 1.0); };
-  return f1(y0) <= f1(y1) ? y0 : y1;
+  const T G = (1 - B.b) * (x * x) - B.q * x + 1.0;
+  const T brx = (B.b * B.r) * x;
+  const Cplx d = complex_sqrt(Cplx(brx * brx + (4 * B.b) * G));
+  const Cplx y0 = divided(Cplx(brx) + d, Cplx(2 * B.b)), y1 = divided(Cplx(brx) - d, Cplx(2 * B.b));
+  const auto f1 = [&](Cplx y) {
+    return modulus((1 - B.a) * (y * y) - B.a * Cplx(x * x) - B.p * y + (B.a * B.r) * (Cplx(x) * y) + 1.0);
+  };
+  const Cplx y = f1(y0) <= f1(y1) ? y0 : y1;
+  return real_part_if_real(y, x);
 }
 
 // The radius of a polydisc about the chart point P holding exactly one solution of every
@@ -364,41 +431,39 @@ inline detail::Cplx y_above(const ParamBox& B, detail::Cplx x) {
 // sum_m |Y_im| G_m, E = I - Y J as computed, G_m the row sum of J's rounding and variation
 // at the centre; k1_i = sum_{d, c} |(Y J_d)_ic| + sum_m |Y_im| (the variation and rounding
 // of J_d's row m), with J_d = dJ / dv_{f[d]} = [2 C_m[f[c]][f[d]]]_{m, c} (J is linear in v).
-inline double prove_disc(const detail::ConicBox& K, const detail::ChartPoint& P) {
+template <class T>
+P3P_INLINE double prove_disc(const detail::ConicBox& K, const detail::ChartPoint<T>& P) {
   using namespace detail;
   constexpr double eps = noise_eps;
-  const ChartSystem s = chart_system(K, P);
+  const ChartSystem<T> s = chart_system(K, P);
   const double X[3] = {modulus(P.v[0]), modulus(P.v[1]), modulus(P.v[2])};
-  double e[2], g[2], lip_var[2];
+  double e[2], g[2];
+  const double* lip_var = K.lip_var[P.k];
   for (int m = 0; m < 2; ++m) {
     double cv[3], dv[3];
     for (int i = 0; i < 3; ++i) {
-      cv[i] = std::fabs(K.c[m][i][0]) * X[0] + std::fabs(K.c[m][i][1]) * X[1] + std::fabs(K.c[m][i][2]) * X[2];
+      cv[i] = K.ca[m][i][0] * X[0] + K.ca[m][i][1] * X[1] + K.ca[m][i][2] * X[2];
       dv[i] = K.d[m][i][0] * X[0] + K.d[m][i][1] * X[1] + K.d[m][i][2] * X[2];
     }
     e[m] = 64 * eps * (X[0] * cv[0] + X[1] * cv[1] + X[2] * cv[2]) + (X[0] * dv[0] + X[1] * dv[1] + X[2] * dv[2]);
     g[m] = 2 * (64 * eps * (cv[P.f[0]] + cv[P.f[1]]) + dv[P.f[0]] + dv[P.f[1]]);
-    lip_var[m] = 0;
-    for (int c = 0; c < 2; ++c)
-      for (int d = 0; d < 2; ++d)
-        lip_var[m] += 2 * (K.d[m][P.f[c]][P.f[d]] + 64 * eps * std::fabs(K.c[m][P.f[c]][P.f[d]]));
   }
-  const Cplx det = s.J[0][0] * s.J[1][1] - s.J[0][1] * s.J[1][0];
-  if (!(det.re * det.re + det.im * det.im > 0)) return -1;
-  const Cplx id = divided({1.0, 0.0}, det);
-  const Cplx Y[2][2] = {{s.J[1][1] * id, (-1.0) * (s.J[0][1] * id)}, {(-1.0) * (s.J[1][0] * id), s.J[0][0] * id}};
+  const T det = s.J[0][0] * s.J[1][1] - s.J[0][1] * s.J[1][0];
+  if (!(squared_modulus(det) > 0)) return -1;
+  const T id = divided(T(1.0), det);
+  const T Y[2][2] = {{s.J[1][1] * id, (-1.0) * (s.J[0][1] * id)}, {(-1.0) * (s.J[1][0] * id), s.J[0][0] * id}};
   double eta = 0, k0 = 0, k1 = 0;
   for (int i = 0; i < 2; ++i) {
     const double y0 = modulus(Y[i][0]), y1 = modulus(Y[i][1]);
-    const Cplx E0 = (Y[i][0] * s.J[0][0] + Y[i][1] * s.J[1][0]) + (i == 0 ? -1.0 : 0.0);
-    const Cplx E1 = (Y[i][0] * s.J[0][1] + Y[i][1] * s.J[1][1]) + (i == 1 ? -1.0 : 0.0);
+    const T E0 = (Y[i][0] * s.J[0][0] + Y[i][1] * s.J[1][0]) + (i == 0 ? -1.0 : 0.0);
+    const T E1 = (Y[i][0] * s.J[0][1] + Y[i][1] * s.J[1][1]) + (i == 1 ? -1.0 : 0.0);
     double lip = y0 * lip_var[0] + y1 * lip_var[1];
     for (int d = 0; d < 2; ++d)
       for (int c = 0; c < 2; ++c)
         lip += modulus(2 * K.c[0][P.f[c]][P.f[d]] * Y[i][0] + 2 * K.c[1][P.f[c]][P.f[d]] * Y[i][1]);
-    eta = std::fmax(eta, y0 * (modulus(s.F[0]) + e[0]) + y1 * (modulus(s.F[1]) + e[1]));
-    k0 = std::fmax(k0, modulus(E0) + modulus(E1) + y0 * g[0] + y1 * g[1]);
-    k1 = std::fmax(k1, lip);
+    eta = detail::max_of(eta, y0 * (modulus(s.F[0]) + e[0]) + y1 * (modulus(s.F[1]) + e[1]));
+    k0 = detail::max_of(k0, modulus(E0) + modulus(E1) + y0 * g[0] + y1 * g[1]);
+    k1 = detail::max_of(k1, lip);
   }
   eta = up(eta), k0 = up(k0), k1 = up(k1);
   if (!(k0 < 1) || !std::isfinite(eta + k1)) return -1;
@@ -415,7 +480,7 @@ namespace detail {
 
 // A proved disc: centre, radius, real centre or not.
 struct ProvedDisc {
-  ChartPoint P;
+  ChartPoint<Cplx> P;
   double rho;
 };
 
@@ -429,23 +494,43 @@ inline bool disjoint_discs(const ProvedDisc& D, const ProvedDisc& E, bool swappe
   constexpr double lo = 1 - 8 * noise_eps;
   const int k = D.P.k, l = E.P.k;
   if (k == l) {
-    const double dist = std::fmax(modulus(D.P.v[D.P.f[0]] - E.P.v[D.P.f[0]]), modulus(D.P.v[D.P.f[1]] - E.P.v[D.P.f[1]]));
+    const double dist = detail::max_of(modulus(D.P.v[D.P.f[0]] - E.P.v[D.P.f[0]]), modulus(D.P.v[D.P.f[1]] - E.P.v[D.P.f[1]]));
     return dist * lo > up(D.rho + E.rho);
   }
   if (up(up(modulus(D.P.v[l]) + D.rho) * up(modulus(E.P.v[k]) + E.rho)) < lo) return true;
   const double wk = modulus(E.P.v[k]) * lo;
   if (wk > up(E.rho) * 2) {
-    ChartPoint moved = D.P;
+    ChartPoint<Cplx> moved = D.P;
     for (int i = 0; i < 3; ++i) moved.v[i] = i == k ? Cplx{1.0, 0.0} : divided(E.P.v[i], E.P.v[k]);
-    const double size = std::fmax(modulus(moved.v[D.P.f[0]]), modulus(moved.v[D.P.f[1]]));
+    const double size = detail::max_of(modulus(moved.v[D.P.f[0]]), modulus(moved.v[D.P.f[1]]));
     const double rho = up(E.rho * (wk + 1) / ((wk - up(E.rho)) * wk) + 8 * noise_eps * size);
     return disjoint_discs(D, ProvedDisc{moved, rho});
   }
   return !swapped && disjoint_discs(E, D, true);
 }
 
-// Steps 3-5: the certificate and the discs.
-inline Certificate count_over_box(const ParamBox& B, NoiseSolutions& S) {
+// The candidate v refined in the chart of its largest coordinate and proved (the radius,
+// or -1), in P as a complex chart point.
+template <class T>
+P3P_INLINE double refined_and_proved(const ConicBox& K, const std::array<T, 3>& v, ChartPoint<Cplx>& P) {
+  ChartPoint<T> Q = in_largest_chart(v.data());
+  // Ferrari's candidates are mostly accurate enough for the proof, whose residual term is
+  // dominated by the noise: a Newton step only where the proof fails at them (or they are
+  // not finite), then the proof again.
+  double rho = -1;
+  for (int attempt = 0; attempt < 2 && rho < 0; ++attempt) {
+    if (attempt == 1) newton_steps(K, Q, 2);
+    bool finite = true;
+    for (int i = 0; i < 3; ++i) finite = finite && all_finite(Q.v[i]);
+    rho = finite ? prove_disc(K, Q) : -1;
+  }
+  for (int i = 0; i < 3; ++i) P.v[i] = Q.v[i];
+  P.k = Q.k, P.f[0] = Q.f[0], P.f[1] = Q.f[1];
+  return rho;
+}
+
+// Steps 2-4: the certificate and the discs.
+P3P_INLINE Certificate count_over_box(const ParamBox& B, NoiseSolutions& S) {
   Certificate cert;
   S.n = 0;
   const ConicBox K = conics_of(B);
@@ -458,17 +543,13 @@ inline Certificate count_over_box(const ParamBox& B, NoiseSolutions& S) {
   for (int j = 0; j < 4; ++j) {
     if (xs[j].im < 0) continue;
     const bool real = xs[j].im == 0;
-    const Cplx v[3] = {xs[j], y_above(B, xs[j]), {1.0, 0.0}};
-    ChartPoint P = in_largest_chart(v);
-    newton_steps(K, P, 3);
-    if (real)
-      for (Cplx& c : P.v) c.im = 0;
-    const bool finite = std::isfinite(P.v[0].re + P.v[0].im + P.v[1].re + P.v[1].im + P.v[2].re + P.v[2].im);
-    const double rho = finite ? prove_disc(K, P) : -1;
+    ChartPoint<Cplx> P;
+    const double rho = real ? refined_and_proved(K, std::array<double, 3>{xs[j].re, y_above(B, xs[j].re), 1.0}, P)
+                            : refined_and_proved(K, std::array<Cplx, 3>{xs[j], y_above(B, xs[j]), Cplx(1.0)}, P);
     NoiseDisc& d = S.disc[S.n++];
     for (int i = 0; i < 3; ++i) d.re[i] = P.v[i].re, d.im[i] = P.v[i].im;
     d.chart = P.k, d.radius = rho;
-    const double im_free = std::fmax(std::fabs(P.v[P.f[0]].im), std::fabs(P.v[P.f[1]].im));
+    const double im_free = detail::max_of(std::fabs(P.v[P.f[0]].im), std::fabs(P.v[P.f[1]].im));
     if (rho < 0 || (!real && !(im_free > rho))) {
       d.kind = rho < 0 ? DiscKind::unproved : DiscKind::near_real_pair;
       near_double = true;
@@ -517,10 +598,78 @@ inline Certificate count_over_box(const ParamBox& B, NoiseSolutions& S) {
 
 }  // namespace detail
 
+namespace detail {
+
+// Whether input_status (input.hpp) certainly accepts the instance, by its own tests with a
+// factor 2 to spare, on input of moderate magnitude (where input_status's exact rescaling
+// changes no rounding): finite; each pair of points apart by more than 2 coincident_ulps
+// eps of their largest coordinate (max-norm); the sine at A above 2 collinear_sine; two
+// bearings whose cosine is clear of +-1 by 1024 eps (a sine far above input_status's 8 eps).
+// Anything else takes input_status itself, so both judge every input alike.
+P3P_INLINE bool clearly_valid_instance(const std::array<Vec3<double>, 3>& b, const std::array<Vec3<double>, 3>& X) {
+  constexpr double eps = noise_eps;
+  double sum = 0, size = 0;
+  for (int i = 0; i < 3; ++i) {
+    sum += b[i].x + b[i].y + b[i].z + X[i].x + X[i].y + X[i].z;
+    size = max_of(size, max_abs3(X[i]));
+    const double m = max_abs3(b[i]);
+    if (!(m >= 0x1p-300 && m <= 0x1p300)) return false;
+  }
+  if (!std::isfinite(sum) || !(size <= 0x1p300)) return false;
+  const Vec3<double> ab = X[1] - X[0], ac = X[2] - X[0], bc = X[2] - X[1];
+  const double apart = 2 * coincident_ulps * eps * size;
+  if (!(max_abs3(ab) > apart && max_abs3(ac) > apart && max_abs3(bc) > apart && max_abs3(ab) >= 0x1p-300)) return false;
+  const double cr = dot(cross(ab, ac), cross(ab, ac)), sine = 2 * collinear_sine;
+  if (!(cr > sine * sine * dot(ab, ab) * dot(ac, ac))) return false;
+  const auto cosine = [&](int i, int j) { return std::fabs(dot(b[i], b[j])) / std::sqrt(dot(b[i], b[i]) * dot(b[j], b[j])); };
+  const double clear = 1 - 1024 * eps;
+  return cosine(0, 1) < clear || cosine(0, 2) < clear || cosine(1, 2) < clear;
+}
+
+// certify_under_noise for a valid instance and noise > 0: the box, then the proof.
+P3P_INLINE Certificate certify_box_body(const std::array<Vec3<double>, 3>& bearings_in_cam,
+                                        const std::array<Vec3<double>, 3>& points_in_world, Noise noise,
+                                        NoiseSolutions& S) {
+  Certificate cert;
+  ParamBox B;
+  if (!noise_box(bearings_in_cam, points_in_world, noise, B)) {
+    cert.reason = Critical::unverified;
+    return cert;
+  }
+  Certificate counted = count_over_box(B, S);
+  if (counted.certified() || counted.reason != Critical::near_double) return counted;
+  // Why no proof: an infinite solution set at the instance itself, a solution that may run
+  // to infinity, else a near-double pair (cold: critical instances only).
+  const NormalizedInstance<double> N = normalized_instance(bearings_in_cam, points_in_world);
+  if (camera_on_circumcircle(N.bearings, N.points)) {
+    counted.status = Status::infinite_solutions;
+    counted.reason = Critical::near_circumcircle;
+  } else if (!no_solution_at_infinity(B)) {
+    counted.reason = Critical::near_infinity;
+  }
+  return counted;
+}
+
+#ifdef P3P_FMA_DISPATCH
+// The same compiled for AVX2 and FMA (dispatch.hpp): a fused multiply-add only removes a
+// rounding, and the bounds count every operation as rounded.
+P3P_TARGET_AVX2_FMA inline Certificate certify_box_avx2_fma(const std::array<Vec3<double>, 3>& bearings,
+                                                            const std::array<Vec3<double>, 3>& points, Noise noise,
+                                                            NoiseSolutions& S) {
+  return certify_box_body(bearings, points, noise, S);
+}
+#endif
+
+inline Certificate certify_box_default(const std::array<Vec3<double>, 3>& bearings,
+                                       const std::array<Vec3<double>, 3>& points, Noise noise, NoiseSolutions& S) {
+  return certify_box_body(bearings, points, noise, S);
+}
+
+}  // namespace detail
+
 // The certificate of every instance within `noise` (see the contract at the top), with the
 // discs of the centre instance's solutions in `solutions` where given (not filled for
-// noise {0, 0}, invalid input, a side that may vanish or a solution that may reach
-// infinity).
+// noise {0, 0}, invalid input or a side that may vanish).
 inline Certificate certify_under_noise(const std::array<Vec3<double>, 3>& bearings_in_cam,
                                        const std::array<Vec3<double>, 3>& points_in_world, Noise noise,
                                        NoiseSolutions* solutions = nullptr) {
@@ -534,7 +683,8 @@ inline Certificate certify_under_noise(const std::array<Vec3<double>, 3>& bearin
     return cert;
   }
   if (noise.bearing_angle == 0 && noise.point_coordinate == 0) return certify(bearings_in_cam, points_in_world);
-  cert.status = input_status(bearings_in_cam, points_in_world);
+  cert.status = detail::clearly_valid_instance(bearings_in_cam, points_in_world) ? Status::ok
+                                                                                 : input_status(bearings_in_cam, points_in_world);
   if (cert.status != Status::ok) {
     cert.reason = Critical::invalid_input;
     return cert;
@@ -543,23 +693,10 @@ inline Certificate certify_under_noise(const std::array<Vec3<double>, 3>& bearin
   cert.reason = Critical::unverified;  // as certify(): nothing is proved under -ffast-math
   return cert;
 #endif
-  ParamBox B;
-  if (!noise_box(bearings_in_cam, points_in_world, noise, B)) {
-    cert.reason = Critical::unverified;
-    return cert;
-  }
-  Certificate counted = detail::count_over_box(B, S);
-  if (counted.certified() || counted.reason != Critical::near_double) return counted;
-  // Why no proof: an infinite solution set at the instance itself, a solution that may run
-  // to infinity, else a near-double pair (cold: critical instances only).
-  const detail::NormalizedInstance<double> N = detail::normalized_instance(bearings_in_cam, points_in_world);
-  if (camera_on_circumcircle(N.bearings, N.points)) {
-    counted.status = Status::infinite_solutions;
-    counted.reason = Critical::near_circumcircle;
-  } else if (!no_solution_at_infinity(B)) {
-    counted.reason = Critical::near_infinity;
-  }
-  return counted;
+#ifdef P3P_FMA_DISPATCH
+  if (detail::cpu_has_avx2_fma()) return detail::certify_box_avx2_fma(bearings_in_cam, points_in_world, noise, S);
+#endif
+  return detail::certify_box_default(bearings_in_cam, points_in_world, noise, S);
 }
 
 }  // namespace p3p
