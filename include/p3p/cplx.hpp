@@ -36,8 +36,6 @@ P3P_INLINE double modulus(double u) { return std::fabs(u); }
 P3P_INLINE double squared_modulus(Cplx u) { return u.re * u.re + u.im * u.im; }
 P3P_INLINE double squared_modulus(double u) { return u * u; }
 P3P_INLINE double divided(double u, double v) { return u / v; }
-P3P_INLINE Cplx real_part_if_real(Cplx y, Cplx) { return y; }
-P3P_INLINE double real_part_if_real(Cplx y, double) { return y.re; }
 P3P_INLINE Cplx operator-(Cplx u, double s) { return {u.re - s, u.im}; }
 P3P_INLINE bool all_finite(Cplx u) { return std::isfinite(u.re + u.im); }
 P3P_INLINE bool all_finite(double u) { return std::isfinite(u); }
