@@ -13,18 +13,29 @@ import pytest
 from flint import fmpq
 
 import p3p
-from p3p.certify import _turned, _witness_directions, stability_radius, stability_radius_pixels
+from p3p.certify import stability_radius, stability_radius_pixels
 from p3p.scenes.synthetic import random_scene
 
 from families import FAMILIES
 
 
+def turned(b: np.ndarray, directions: np.ndarray, angle: float) -> np.ndarray:
+    """Each unit bearing turned by ``angle`` towards its direction (made tangent)."""
+    u = b / np.linalg.norm(b, axis=1)[:, None]
+    w = directions - np.sum(directions * u, axis=1)[:, None] * u
+    return np.cos(angle) * u + np.sin(angle) * (w / np.linalg.norm(w, axis=1)[:, None])
+
+
 def perturbations(b: np.ndarray, sigma: float, rng: np.random.Generator, n_random: int = 2):
     """Bearings each turned by an angle just below sigma: towards and away from the other
-    two (the corners of the angles' box), and in random directions."""
+    two in all 8 sign patterns (the corners of the angles' box), and in random directions."""
     t = sigma * (1 - 1e-9)
-    for d in _witness_directions(b, rng, n_random):
-        yield _turned(b, d, t)
+    u = b / np.linalg.norm(b, axis=1)[:, None]
+    others = np.array([u[(i + 1) % 3] + u[(i + 2) % 3] for i in range(3)])
+    for signs in np.ndindex(2, 2, 2):
+        yield turned(b, (2 * np.array(signs)[:, None] - 1) * others, t)
+    for _ in range(n_random):
+        yield turned(b, rng.normal(size=(3, 3)), t)
 
 
 def check_sound(b, X, sigma, rng, n_random=2) -> int:

@@ -20,8 +20,10 @@ from p3p.exact import (
     classify,
     count_physical_solutions,
 )
-from p3p.solver import BatchSolution, Status, empty_batch_solution, solve, solve_batch, solve_batch_chunks, solve_pixels
-from p3p.certify import BatchCertificate, Certificate, CertifiedSolve, Critical, certify, certify_batch, solve_certified
+from p3p.solver import (BatchSolution, NoisePose, Status, empty_batch_solution, solve, solve_batch, solve_batch_chunks,
+                        solve_pixels)
+from p3p.certify import (BatchCertificate, Certificate, CertifiedSolve, Critical, StabilityRadius, certify, certify_batch,
+                         solve_certified, stability_radius, stability_radius_pixels)
 from p3p.absolute_pose import AbsolutePose, estimate_absolute_pose, refine_pose
 from p3p.camera import bearings_from_pixels
 from p3p.geometry import (
@@ -46,7 +48,11 @@ __all__ = [
     "certify",
     "certify_batch",
     "solve_certified",
+    "StabilityRadius",
+    "stability_radius",
+    "stability_radius_pixels",
     "BatchSolution",
+    "NoisePose",
     "Classification",
     "classify",
     "FloatParams",

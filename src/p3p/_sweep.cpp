@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "p3p/certify.hpp"
+#include "p3p/noise.hpp"
 #include "p3p/random.hpp"
 #include "p3p/ransac.hpp"
 #include "threads.hpp"
@@ -131,6 +132,44 @@ nb::tuple certify_random_chunk(std::uint64_t seed, std::int64_t start, std::int6
                         nb::ndarray<nb::numpy, std::int64_t>(ip, {critical.size()}, nb::capsule(ip, del)));
 }
 
+
+// Samples start .. start + n - 1 drawn and certified under noise (p3p::certify_under_noise,
+// bearings within `angle` radians): (counts (5,) int64 of certified 0..4 physical
+// solutions, reasons (7,) int64 per p3p::Critical code). A critical sample's count is
+// ambiguous within the noise (or the proof could not show otherwise).
+nb::tuple certify_noise_random_chunk(std::uint64_t seed, std::int64_t start, std::int64_t n, double fov_deg, double dmin,
+                                     double dmax, double angle, int threads) {
+  check_arguments(fov_deg, dmin, dmax, n);
+  if (!(angle >= 0 && std::isfinite(angle))) throw std::invalid_argument("the noise must be finite and >= 0");
+  const double cos_max = std::cos(fov_deg * M_PI / 360);
+  std::array<std::int64_t, 5> counts{};
+  std::array<std::int64_t, p3p::critical_count> reasons{};
+  std::mutex merge;
+  {
+    nb::gil_scoped_release release;
+    p3p_bindings::parallel_for(size_t(n), threads, [&](size_t begin, size_t end) {
+      std::array<std::int64_t, 5> c{};
+      std::array<std::int64_t, p3p::critical_count> r{};
+      for (size_t i = begin; i < end; ++i) {
+        const Scene s = draw(seed, std::uint64_t(start) + i, cos_max, dmin, dmax);
+        const p3p::Certificate cert = p3p::certify_under_noise(s.bearings, s.points, {angle, 0});
+        ++r[size_t(cert.reason)];
+        if (cert.certified()) ++c[size_t(cert.count)];
+      }
+      std::lock_guard<std::mutex> lock(merge);
+      for (int k = 0; k < 5; ++k) counts[k] += c[k];
+      for (int k = 0; k < p3p::critical_count; ++k) reasons[k] += r[k];
+    });
+  }
+  auto* cp = new std::int64_t[5];
+  std::copy(counts.begin(), counts.end(), cp);
+  auto* rp = new std::int64_t[p3p::critical_count];
+  std::copy(reasons.begin(), reasons.end(), rp);
+  auto del = [](void* p) noexcept { delete[] static_cast<std::int64_t*>(p); };
+  return nb::make_tuple(nb::ndarray<nb::numpy, std::int64_t>(cp, {5}, nb::capsule(cp, del)),
+                        nb::ndarray<nb::numpy, std::int64_t>(rp, {size_t(p3p::critical_count)}, nb::capsule(rp, del)));
+}
+
 }  // namespace
 
 void bind_sweep(nb::module_& m) {
@@ -141,4 +180,8 @@ void bind_sweep(nb::module_& m) {
         nb::arg("depth_min"), nb::arg("depth_max"), nb::arg("threads") = 0,
         "Samples start .. start+n-1 drawn and certified (p3p::certify): (counts (5,) of certified\n"
         "0..4 physical solutions, reasons (7,) per p3p::Critical code, indices of the critical samples).");
+  m.def("certify_noise_random_chunk", &certify_noise_random_chunk, nb::arg("seed"), nb::arg("start"), nb::arg("n"),
+        nb::arg("fov_deg"), nb::arg("depth_min"), nb::arg("depth_max"), nb::arg("angle"), nb::arg("threads") = 0,
+        "Samples start .. start+n-1 drawn and certified under a bearing noise (p3p::certify_under_noise):\n"
+        "(counts (5,) of certified 0..4 physical solutions, reasons (7,) per p3p::Critical code).");
 }

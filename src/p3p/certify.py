@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import enum
 import math
-import numbers
 import os
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, NamedTuple
@@ -24,12 +23,13 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from p3p import _core
+from p3p.camera import bearings_from_pixels
 from p3p.exact import InfiniteSolutions
 from p3p.geometry import Pose, batch_arguments, exact_pose_count, instance_arrays
-from p3p.solver import Status
+from p3p.solver import Status, noise_argument
 
 __all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "StabilityRadius", "certify", "certify_batch",
-           "noise_argument", "solve_certified", "stability_radius", "stability_radius_pixels"]
+           "solve_certified", "stability_radius", "stability_radius_pixels"]
 
 
 Critical = enum.IntEnum("Critical", {name.upper(): code for name, code in _core.critical_codes().items()},
@@ -166,17 +166,6 @@ def certify(bearings: Any, points: Any, *, exact_fallback: bool = False, noise: 
 _NEAR_CIRCUMCIRCLE = int(Critical.NEAR_CIRCUMCIRCLE)
 
 
-def noise_argument(name: str, value: Any) -> float:
-    """A noise level as a float >= 0 (TypeError for a non-number or a bool, ValueError for
-    a negative, NaN or infinite one)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
-    v = float(value)
-    if not (math.isfinite(v) and v >= 0):
-        raise ValueError(f"{name} must be finite and >= 0, got {value}")
-    return v
-
-
 def _certify_under_noise(bearings: Any, points: Any, noise: Any, point_noise: Any, exact_fallback: Any) -> Certificate:
     """:func:`certify` with noise: the core's certificate of every instance within it."""
     sigma, s = noise_argument("noise", noise), noise_argument("point_noise", point_noise)
@@ -297,3 +286,137 @@ def certify_batch(bearings: Any, points: Any, *, exact_fallback: bool = False, t
             exact[rows] = True
             status[rows[found < 0]] = Status.INFINITE_SOLUTIONS
     return BatchCertificate(counts, reasons, status, exact)
+
+
+class StabilityRadius(NamedTuple):
+    """:func:`stability_radius`: ``count`` holds for every instance whose bearings are each
+    within the angle ``lower`` (radians) of the given ones (certified, :func:`certify` with
+    ``noise=lower``); ``witness`` (bearings (3,3), with the same points) is within ``upper``
+    of them and has ``witness_count`` poses (decided exactly), another count; ``upper`` is
+    inf and ``witness`` None where the search found none. :func:`stability_radius_pixels`
+    gives ``lower`` and ``upper`` in pixels."""
+
+    lower: float
+    upper: float
+    count: int | None
+    witness: np.ndarray | None
+    witness_count: int | None
+
+
+def _exact_count(b: np.ndarray, X: np.ndarray) -> int | None:
+    """The exact count of a float instance (None for an infinite set)."""
+    return certify(b, X, exact_fallback=True).count
+
+
+def _angle(u: np.ndarray, v: np.ndarray) -> float:
+    """The largest angle between corresponding rows (radians)."""
+    u = u / np.linalg.norm(u, axis=1)[:, None]
+    v = v / np.linalg.norm(v, axis=1)[:, None]
+    return float(np.max(np.arctan2(np.linalg.norm(np.cross(u, v), axis=1), np.sum(u * v, axis=1))))
+
+
+def _turned(b: np.ndarray, directions: np.ndarray, angle: float) -> np.ndarray:
+    """Each unit bearing turned by ``angle`` towards its direction (made tangent)."""
+    u = b / np.linalg.norm(b, axis=1)[:, None]
+    w = directions - np.sum(directions * u, axis=1)[:, None] * u
+    w = w / np.linalg.norm(w, axis=1)[:, None]
+    return np.cos(angle) * u + np.sin(angle) * w
+
+
+def _witness_directions(b: np.ndarray, rng: np.random.Generator, n_random: int) -> list[np.ndarray]:
+    """Directions to push the bearings: each towards or away from the other two (the 8 sign
+    patterns, which move the three angles to the corners of their box), then random ones."""
+    u = b / np.linalg.norm(b, axis=1)[:, None]
+    mean_of_others = np.array([u[(i + 1) % 3] + u[(i + 2) % 3] for i in range(3)])
+    out = [(2 * np.array(s)[:, None] - 1) * mean_of_others for s in np.ndindex(2, 2, 2)]
+    return out + [rng.normal(size=(3, 3)) for _ in range(n_random)]
+
+
+def stability_radius(bearings: Any, points: Any, *, rel_tol: float = 0.05, n_random: int = 24,
+                     seed: int = 0) -> StabilityRadius:
+    """The bearing noise the instance's count survives: a certified lower bound (the
+    largest angle at which :func:`certify` with ``noise`` certifies the count, by bisection
+    in log scale to ``rel_tol``) and an upper bound with a witness: a perturbed instance
+    within ``upper`` whose exact count differs (found by pushing the bearings towards and
+    away from each other and in ``n_random`` random directions, at growing angles, then
+    bisected along the direction that changed the count). ValueError for input that is
+    not an instance."""
+    b, X = instance_arrays(bearings, points)
+    base = certify(b, X)
+    count = base.count if not base.critical else _exact_count(b, X)
+    lower = 0.0
+    if not base.critical:
+        lo, hi, s = 0.0, None, 1e-12
+        while s < 1.0:
+            if certify(b, X, noise=s).count == count:
+                lo, s = s, s * 10
+            else:
+                hi = s
+                break
+        while hi is not None and lo > 0 and hi / lo > 1 + rel_tol:
+            mid = math.sqrt(lo * hi)
+            if certify(b, X, noise=mid).count == count:
+                lo = mid
+            else:
+                hi = mid
+        lower = lo
+    rng = np.random.default_rng(seed)
+    directions = _witness_directions(b, rng, n_random)
+    t = max(lower, 1e-12)
+    while t < math.pi / 8:
+        for d in directions:
+            found = _exact_count(_turned(b, d, t), X)
+            if found != count:
+                return _bisected_witness(b, X, d, t, lower, count)
+        t *= 2
+    return StabilityRadius(lower, math.inf, count, None, None)
+
+
+def _bisected_witness(b, X, direction, t: float, lower: float, count) -> StabilityRadius:
+    """The smallest angle along ``direction`` (to 1%) at which the exact count differs."""
+    lo, hi = lower, t
+    witness = _turned(b, direction, t)
+    while hi - lo > 0.01 * hi:
+        mid = (lo + hi) / 2
+        cand = _turned(b, direction, mid)
+        if _exact_count(cand, X) != count:
+            hi, witness = mid, cand
+        else:
+            lo = mid
+    upper = _angle(b, witness) * (1 + 1e-9)
+    return StabilityRadius(lower, max(upper, lower), count, witness, _exact_count(witness, X))
+
+
+def stability_radius_pixels(uv: Any, points: Any, K: Any, dist: Any = None, **options) -> StabilityRadius:
+    """:func:`stability_radius` of pixels (3,2) with camera matrix K (and OpenCV distortion
+    ``dist``), ``lower`` and ``upper`` in pixels. Without distortion both are exact
+    conversions: a pixel moved by d moves its bearing by at most d / s_min(K[:2, :2]) (the
+    inverse gnomonic map is 1-Lipschitz), so ``lower`` pixels is certified; ``upper`` is
+    the largest pixel displacement of the witness. With ``dist`` they are first order:
+    each pixel's bearing Jacobian (by central differences) converts them."""
+    uv = np.asarray(uv, dtype=float).reshape(3, 2)
+    K = np.asarray(K, dtype=float)
+    b = bearings_from_pixels(uv, K, dist)
+    r = stability_radius(b, points, **options)
+    if dist is None:
+        s_min = float(np.linalg.svd(K[:2, :2], compute_uv=False)[-1])
+        upper = math.inf
+        if r.witness is not None:
+            w = r.witness
+            m = w[:, :2] / w[:, 2:3]
+            upper = float(np.max(np.linalg.norm(m @ K[:2, :2].T + K[:2, 2] - uv, axis=1)))
+        return r._replace(lower=r.lower * s_min * (1 - 1e-12), upper=upper)
+    h = 1e-3
+    gains = []
+    for i in range(3):
+        cols = []
+        for k in range(2):
+            e = np.zeros(2)
+            e[k] = h
+            plus = bearings_from_pixels(uv[i:i + 1] + e, K, dist)[0]
+            minus = bearings_from_pixels(uv[i:i + 1] - e, K, dist)[0]
+            cols.append((plus - minus) / (2 * h))
+        gains.append(np.linalg.svd(np.array(cols).T, compute_uv=False))
+    largest = max(g[0] for g in gains)
+    smallest = min(g[-1] for g in gains)
+    return r._replace(lower=r.lower / largest, upper=r.upper / smallest)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import os
 import sys
 from pathlib import Path
@@ -209,9 +210,33 @@ def _count_arg(text: str) -> int:
     raise argparse.ArgumentTypeError(f"not a count: {text!r} (write e.g. 1000000, 10**6 or 1e6)")
 
 
+def _noise_sweep(args) -> int:
+    from p3p.scale.sweep import run_noise_sweep
+
+    # A pixel moved by d turns its bearing by at most d / f (the inverse gnomonic map is
+    # 1-Lipschitz): the noise in radians that holds every pixel noise of d.
+    sigmas = [s / args.focal for s in args.noise] if args.focal else list(args.noise)
+    rows = run_noise_sweep(args.fov, sigmas, args.n, depth=tuple(args.depth), seed=args.seed, chunk=args.chunk)
+    if args.json:
+        print(json.dumps(rows, indent=1))
+    else:
+        unit = f" (σ px / f = {args.focal:g})" if args.focal else ""
+        print(f"{'fov':>5} {'sigma rad':>10} {'n':>12}  ambiguous share{unit}")
+        for r in rows:
+            lo, hi = r["interval"]
+            print(f"{r['fov']:>5g} {r['sigma']:>10.3g} {r['n']:>12,}  {r['share']:.5f} [{lo:.5f}, {hi:.5f}]")
+    if args.plot:
+        from p3p.plots import plot_noise_sweep
+
+        print(f"wrote {plot_noise_sweep(rows, args.plot)}", file=sys.stderr)
+    return 0
+
+
 def _sweep(args) -> int:
     from p3p.scale.sweep import SweepSpec, run_sweep
 
+    if args.noise:
+        return _noise_sweep(args)
     results = []
     for fov in args.fov:
         spec = SweepSpec(n=args.n, fov=fov, depth=tuple(args.depth), layout=args.layout, delta=args.delta, seed=args.seed,
@@ -306,7 +331,9 @@ EXAMPLES = {
     "sweep": "examples:\n  p3p sweep --n 10**6 --fov 60\n  p3p sweep --n 10**8 --fov 60 120 --json > sweep.json\n"
     "  p3p sweep --n 10**6 --cluster local 2            # the same aggregates on a Dask LocalCluster\n"
     "  p3p sweep --n 10**5 --layout danger_cylinder --delta 1e-6 --chunk 10**4\n"
-    "  p3p sweep --n 10**6 --fov 10 30 50 70 90 110 130 150 170 --plot fov.png",
+    "  p3p sweep --n 10**6 --fov 10 30 50 70 90 110 130 150 170 --plot fov.png\n"
+    "  p3p sweep --n 10**6 --fov 30 60 90 --noise 1e-5 1e-4 1e-3    # ambiguous within the noise (radians)\n"
+    "  p3p sweep --n 10**6 --noise 0.5 1 2 --focal 800                # the same in pixels",
     "reproduce": "example:\n  p3p reproduce --quick --out repro   # report.md, claims.json and the figures in repro/",
 }
 
@@ -406,6 +433,9 @@ def _parser() -> argparse.ArgumentParser:
     _where_options(sw, "chunks")
     sw.add_argument("--json", action="store_true", help="JSON output")
     sw.add_argument("--plot", help="with several --fov: the count distribution against the field of view, as PNG")
+    sw.add_argument("--noise", type=float, nargs="+", help="bearing noise(s) σ: the share of scenes whose count is ambiguous "
+                    "within σ (radians, or pixels with --focal); random scenes, local cores")
+    sw.add_argument("--focal", type=float, help="with --noise: σ in pixels of a camera of this focal length (pixels)")
     dm = sub.add_parser("demo", help="classify the papers' examples and solve a random scene", epilog=EXAMPLES["demo"],
                         formatter_class=fmt)
     dm.add_argument("--plot", help="where to write the 3-D view of the random scene (default: the temporary directory)")
@@ -475,6 +505,12 @@ def _check_sweep_options(parser, args) -> None:
         parser.error(f"--fov and --depth draw random scenes; the layout {args.layout} has its own geometry")
     if not 0 <= args.delta < 1:
         parser.error(f"--delta is a relative perturbation in [0, 1), got {args.delta:g}")
+    if args.noise and (args.layout != "random" or args.scheduler or args.cluster or args.resume):
+        parser.error("--noise sweeps random scenes on this machine's cores (no --layout, Dask or --resume)")
+    if args.noise and not all(s >= 0 and math.isfinite(s) for s in args.noise):
+        parser.error("--noise must be finite and >= 0")
+    if args.focal is not None and not (args.noise and args.focal > 0):
+        parser.error("--focal (> 0) converts --noise from pixels")
 
 
 VERBS = {"classify": _classify, "solve": _solve, "map": _map, "sweep": _sweep, "reproduce": _reproduce,

@@ -8,7 +8,7 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["require_matplotlib", "saved", "plot_count_map", "plot_count_histogram", "plot_scene"]
+__all__ = ["require_matplotlib", "saved", "plot_count_map", "plot_count_histogram", "plot_noise_sweep", "plot_scene"]
 
 # One colour per count, ordered light to dark along viridis (readable with every common colour
 # vision deficiency, and in grey): 0 near white, 4 darkest; infinitely many black.
@@ -154,6 +154,27 @@ def plot_count_distribution(results: Sequence, path: Path) -> Path:
     ax.set_title(f"How many poses a camera sees: certified counts, {n:,} scenes per field of view", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
+    return saved(fig, path)
+
+
+def plot_noise_sweep(rows: Sequence[dict], path: Path) -> Path:
+    """PNG of a noise sweep (p3p.scale.sweep.run_noise_sweep): the share of random scenes
+    whose count is ambiguous within the bearing noise sigma, against sigma (log scale), one
+    line per field of view, the 95% intervals as bands."""
+    plt = require_matplotlib()
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
+    for fov in sorted({r["fov"] for r in rows}):
+        sel = sorted((r for r in rows if r["fov"] == fov), key=lambda r: r["sigma"])
+        sig = np.array([r["sigma"] for r in sel])
+        ax.plot(sig, [r["share"] for r in sel], "o-", label=f"{fov:g}°")
+        ax.fill_between(sig, [r["interval"][0] for r in sel], [r["interval"][1] for r in sel], alpha=0.25)
+    ax.set_xscale("log")
+    ax.set_xlabel("bearing noise σ (radians)")
+    ax.set_ylabel("share of scenes with an ambiguous count")
+    n = sum(r["n"] for r in rows)
+    ax.set_title(f"P3P counts that the noise can change: {n:,} certified samples", fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(title="field of view", fontsize=8)
     return saved(fig, path)
 
 

@@ -10,6 +10,8 @@ True
 from __future__ import annotations
 
 import enum
+import math
+import numbers
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -18,7 +20,8 @@ from p3p import _core
 from p3p.camera import bearings_from_pixels
 from p3p.geometry import Pose, batch_arguments, instance_arrays, int_argument
 
-__all__ = ["BatchSolution", "Status", "empty_batch_solution", "solve", "solve_batch", "solve_batch_chunks", "solve_pixels"]
+__all__ = ["BatchSolution", "NoisePose", "Status", "empty_batch_solution", "noise_argument", "solve", "solve_batch", "solve_batch_chunks",
+           "solve_pixels", "solve_within_noise"]
 
 _NO_DISTORTION = np.zeros(8)  # solve_pixels' dist=None, as the core's per-call path takes it
 _NO_DISTORTION.flags.writeable = False
@@ -26,20 +29,105 @@ _NO_DISTORTION.flags.writeable = False
 _core.set_pose_type(Pose)  # solve_one builds p3p.Pose results itself (the cheap path per call)
 
 
-def solve(bearings: Any, points: Any) -> list[Pose]:
+def solve(bearings: Any, points: Any, *, noise: float = 0.0, point_noise: float = 0.0) -> list[Pose]:
     """All poses (cam_from_world) of one instance: bearings (3,3) in the camera frame and
     world points (3,3), rows A, B, C. Bearings are normalised (any non-zero length is
     fine); zero, NaN or inf vectors and coincident or collinear points raise ValueError.
     A multiple (tangent) solution is returned once with ``multiplicity == 2`` (meaning
     "at least 2"; ``p3p.count_physical_solutions`` gives exact multiplicities).
 
+    With ``noise`` (radians) or ``point_noise`` (world units), as in :func:`p3p.certify`:
+    the poses of the instance, then those that may exist for another instance within the
+    noise (:func:`solve_within_noise`, each a :class:`NoisePose`).
+
     :func:`p3p.solve_certified` gives the poses with the instance's certified count (or why
     it is critical) and each pose's flags."""
+    if noise != 0 or point_noise != 0:
+        return solve_within_noise(bearings, points, noise, point_noise)
     try:  # float64 arrays of shape (3, 3) go straight to the core, which validates them
         return _core.solve_one(bearings, points)
     except TypeError:
         pass  # anything else (lists, other dtypes or shapes) is converted and checked here
     return _core.solve_one(*instance_arrays(bearings, points))
+
+
+def noise_argument(name: str, value: Any) -> float:
+    """A noise level as a float >= 0 (TypeError for a non-number or a bool, ValueError for
+    a negative, NaN or infinite one)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
+    v = float(value)
+    if not (math.isfinite(v) and v >= 0):
+        raise ValueError(f"{name} must be finite and >= 0, got {value}")
+    return v
+
+
+class NoisePose(Pose):
+    """A pose that exists not for the instance as given but for some instance within the
+    noise (:func:`solve_within_noise`): ``near_double`` for the real part of a complex pair
+    that the noise can make real (on the instance where the pair is double, to first order
+    in the pair's imaginary part), ``boundary`` for a solution whose depth of A or B the
+    noise can bring from below 0 to above (clipped at 0). ``within_noise`` is True (a
+    :class:`p3p.Pose` has no such attribute: ``getattr(pose, "within_noise", False)``)."""
+
+    __slots__ = ()
+    within_noise = True
+
+
+_NEAR_REAL, _UNPROVED, _DEPTH_NEAR_ZERO = 4, 5, 2  # p3p::DiscKind codes (include/p3p/noise.hpp)
+
+
+def solve_within_noise(bearings: Any, points: Any, noise: float, point_noise: float = 0.0) -> list[Pose]:
+    """The poses of the instance (:func:`solve`), then a :class:`NoisePose` for each solution
+    of the instance that the noise can make physical: a complex pair that the proof of
+    :func:`p3p.certify` under this noise cannot keep off the real plane (its real part, if
+    its depths then have one sign), and a real solution with a negative depth that the
+    noise can bring to 0 (the depth clipped at 0). On a certified instance there are none.
+    These are poses that *may* exist within the noise (the proof could not exclude them),
+    not proved ones."""
+    sigma, s = noise_argument("noise", noise), noise_argument("point_noise", point_noise)
+    b, X = instance_arrays(bearings, points)
+    poses = list(solve(b, X))
+    count, _reason, status, discs = _core.noise_discs_one(b, X, sigma, s)
+    if count >= 0 or status != 0:
+        return poses
+    units = b / np.linalg.norm(b, axis=1)[:, None]
+    extra: list[Pose] = []
+    for re, im, chart, _radius, kind in discs:
+        depths = np.array(re)
+        imag = max(abs(v) for i, v in enumerate(im) if i != chart)
+        if kind == _NEAR_REAL or (kind == _UNPROVED and imag <= _NEAR_REAL_IMAG):
+            if np.all(depths > 0):
+                extra.append(_noise_pose(units, X, depths, near_double=True))
+        elif kind == _DEPTH_NEAR_ZERO and np.any(depths < 0) and np.all(depths > -_NEAR_REAL_IMAG):
+            extra.append(_noise_pose(units, X, np.maximum(depths, 0.0), boundary=True))
+    for P in extra:  # a candidate of a near pair may be a pose of the instance, or the other's twin
+        if not any(_same_pose(P, Q, X) for Q in poses):
+            poses.append(P)
+    return poses
+
+
+def _same_pose(P: Pose, Q: Pose, X: np.ndarray) -> bool:
+    """Two poses equal to 1e-6 of the points' size (rotation and camera centre)."""
+    size = float(np.max(np.linalg.norm(X - X.mean(axis=0), axis=1)))
+    return bool(np.max(np.abs(P.R - Q.R)) <= 1e-6 and np.linalg.norm(P.camera_center - Q.camera_center) <= 1e-6 * size)
+
+
+_NEAR_REAL_IMAG = 1e-2  # an unproved complex candidate this close to the real plane (chart units) is reported
+
+
+def _noise_pose(units: np.ndarray, X: np.ndarray, depths: np.ndarray, **flags) -> NoisePose:
+    """The rigid motion best taking the world points to the camera points depth_i * unit_i
+    (scaled to the world triangle's size; Kabsch's least squares rotation)."""
+    cam = depths[:, None] * units
+    dc = [np.linalg.norm(cam[i] - cam[j]) for i, j in ((0, 1), (1, 2), (0, 2))]
+    dw = [np.linalg.norm(X[i] - X[j]) for i, j in ((0, 1), (1, 2), (0, 2))]
+    cam = cam * (np.dot(dc, dw) / np.dot(dc, dc))
+    mc, mw = cam.mean(axis=0), X.mean(axis=0)
+    U, _, Vt = np.linalg.svd((cam - mc).T @ (X - mw))
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
+    R = U @ D @ Vt
+    return NoisePose(R, mc - R @ mw, 1, **flags)
 
 
 def solve_pixels(pixels: Any, points: Any, K: Any, dist: Any = None) -> list[Pose]:

@@ -38,7 +38,7 @@ import numpy as np
 
 from p3p import _core
 
-__all__ = ["SweepResult", "SweepSpec", "run_grid_sweep", "run_sweep", "wilson_interval"]
+__all__ = ["SweepResult", "SweepSpec", "run_grid_sweep", "run_noise_sweep", "run_sweep", "wilson_interval"]
 
 MAX_COUNT = 4  #: at most four physical solutions
 MAX_SAMPLES = 2**63 - 1  #: a sample's index is a 64-bit int in the C++ draw (_sweep.cpp)
@@ -409,3 +409,33 @@ def _dask_tasks(function: Callable, arguments: list[tuple], scheduler: Optional[
         client.close()
         if local is not None:
             local.close()
+
+
+def run_noise_sweep(fovs: Iterable[float], sigmas: Iterable[float], n: int, *, depth: tuple = (1.0, 10.0), seed: int = 0,
+                    chunk: int = 1_000_000, threads: int = 0) -> list[dict]:
+    """How often the count of a random scene is ambiguous within a bearing noise: for each
+    field of view and noise sigma (radians), ``n`` scenes of :class:`SweepSpec`'s
+    distribution certified under noise in C++ (p3p::certify_under_noise, all cores); a
+    scene is ambiguous when the certificate is critical (the noise may reach a double root,
+    a complex pair turning real or a zero depth; or the proof could not show otherwise, so
+    the share is an upper bound of the truly ambiguous one). Rows: fov, sigma, n,
+    ambiguous (count and share with its 95% Wilson interval), counts (certified 0..4) and
+    reasons (per p3p.Critical code). Local backend only; a sample depends on (seed, index)."""
+    rows = []
+    for fov in fovs:
+        for sigma in sigmas:
+            counts = np.zeros(MAX_COUNT + 1, dtype=np.int64)
+            reasons = np.zeros(N_REASONS, dtype=np.int64)
+            t0 = time.perf_counter()
+            for start in range(0, n, chunk):
+                c, r = _core.certify_noise_random_chunk(seed, start, min(chunk, n - start), float(fov), depth[0], depth[1],
+                                                        float(sigma), threads)
+                counts += c
+                reasons += r
+            ambiguous = int(n - counts.sum())
+            lo, hi = wilson_interval(ambiguous, n)
+            rows.append({"fov": float(fov), "sigma": float(sigma), "n": int(n), "ambiguous": ambiguous,
+                         "share": ambiguous / n, "interval": [lo, hi], "counts": counts.tolist(),
+                         "reasons": reasons.tolist(), "seconds": time.perf_counter() - t0})
+    return rows
+
