@@ -209,3 +209,30 @@ def test_stability_radius_pixels():
     r = stability_radius(p3p.bearings_from_pixels(uv, K), s.points)
     assert r_px.lower == pytest.approx(r.lower * 700, rel=1e-9)
     assert r_px.lower <= r_px.upper
+
+
+def test_noise_sweep_matches_the_batch_certificate(tmp_path):
+    from p3p import _core
+    from p3p.scale.sweep import run_noise_sweep
+
+    rows = run_noise_sweep([60.0], [1e-4], 3000, chunk=1000)
+    B, X = _core.random_scenes(0, 0, 3000, 60.0, 1.0, 10.0)
+    batch = p3p.certify_batch(B, X, noise=1e-4)
+    assert rows[0]["ambiguous"] == int(np.sum(batch.counts < 0))
+    assert rows[0]["counts"] == [int(np.sum(batch.counts == k)) for k in range(5)]
+    assert rows[0]["interval"][0] <= rows[0]["share"] <= rows[0]["interval"][1]
+    assert run_noise_sweep([60.0], [1e-4], 3000, chunk=700)[0]["counts"] == rows[0]["counts"]  # chunking changes nothing
+
+
+def test_sweep_command_with_noise(capsys, tmp_path):
+    from p3p.cli import main
+
+    assert main(["sweep", "--n", "2000", "--fov", "60", "--noise", "0.5", "--focal", "800", "--json"]) == 0
+    rows = __import__("json").loads(capsys.readouterr().out)
+    assert rows[0]["sigma"] == pytest.approx(0.5 / 800) and rows[0]["n"] == 2000
+    with pytest.raises(SystemExit):
+        main(["sweep", "--n", "100", "--noise", "-1"])
+    pytest.importorskip("matplotlib")
+    from p3p.plots import plot_noise_sweep
+
+    assert plot_noise_sweep(rows, tmp_path / "noise.png").stat().st_size > 0
