@@ -28,9 +28,10 @@
 //     The conics' entries are then intervals c +- d (F and J are linear in them).
 //  2. The four solutions of the centre instance: the quartic Res_y(F1, F2) = U^2 - V W in x
 //     (U = b F1 + (1-a) F2 without its y term, V its y coefficient, quartic_in_x), its roots
-//     by Ferrari's resolvent, y = -U(x) / V(x), each in the chart of P^2 where its largest
-//     depth is 1 (so a solution near infinity in (x, y) is not ill-conditioned), and
-//     complex Newton steps there.
+//     by Ferrari's resolvent, y = -U(x) / V(x) (both roots of F2 in y where V(x) ~ 0: two
+//     solutions share x), each in the chart of P^2 where its largest depth is 1 (so a
+//     solution near infinity in (x, y) is not ill-conditioned); Newton steps there only
+//     where the proof fails at Ferrari's point.
 //  3. Each solution is proved over the whole box by a Krawczyk-type contraction in the
 //     polydisc B of radius rho about it in its chart's two free coordinates (prove_disc):
 //     with Y ~ J^-1 at the centre and, for every parameter in the box and z in B,
@@ -58,9 +59,10 @@
 // 16u relative (differences, squares, sums, a division); 16 eps and 8 eps relative are
 // used, and each conic entry carries 4 eps of its own rounding. F and J at the centre:
 // C v, then a dot with v (at most 9 complex products with real factors and sums), within
-// 64 eps of |v|^T |C| |v| and 2 |C| |v|. The point noise is scaled
-// by the exact power of two input.hpp scales the points by (normalized_instance).
-// Cost: about 1.5 certify() calls (bench/noise_bench.py measures it; docs/benchmarks.md).
+// 64 eps of |v|^T |C| |v| and 2 |C| |v|. Input of extreme magnitude is rescaled exactly
+// by powers of two first (input.hpp's normalized_instance; the point noise with it), and
+// validity is input_status's (clearly_valid_instance only skips it where it must accept).
+// Cost against certify(): bench/noise_bench.py (docs/benchmarks.md).
 #pragma once
 
 #include <algorithm>
