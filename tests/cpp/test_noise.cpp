@@ -139,10 +139,8 @@ void danger_cylinder() {
         cert.count, int(cert.reason));
 }
 
-// A camera close to the plane through A perpendicular to the bearing of A is not the
-// case here; a camera near the line through A and B behind... simplest: a point's depth
-// ratio x near 0 is a camera near A: critical with depth_near_zero at a noise that
-// reaches it, certified at a much smaller one.
+// A camera next to A (its depth near 0): point noise larger than that distance reaches a
+// zero depth (or a double root on the way), so the certificate is critical.
 void depth_near_zero() {
   const Rows X = {V{0, 0, 0}, V{1, 0, 0}, V{0, 1, 0}};
   const V c{1e-7, 2e-7, -1e-7};  // next to A
