@@ -137,11 +137,8 @@ P3P_COLD bool non_real_pair_proved(const Pencil<T>& P, const LineConic<T>& K, co
   const T eta = up * T(0.5) * adj * (std::max(abs1(J.F1), abs1(J.F2)) + E_F);
   // D = |det|^2 / |det|_1, rounded down (a few roundings: 1 - 8 eps covers them).
   const T D = (det.re * det.re + det.im * det.im) / abs1(det) * (T(1) - T(8) * eps);
-  const T gap = (D - kappa) * (T(1) - T(4) * eps);
-  if (!(gap > T(0) && T(16) * adj * eta * up < gap * gap * (T(1) - T(4) * eps))) return false;
-  const T rho = up * T(2) * eta / gap;
-  if (!(rho < T(1))) return false;  // (NaN fails too)
-  return fabs(zi.im) > rho * up || fabs(zj.im) > rho * up;
+  const T rho = proved_radius(adj, eta, D, kappa);
+  return rho >= T(0) && (fabs(zi.im) > rho * up || fabs(zj.im) > rho * up);
 }
 
 }  // namespace p3p::detail

@@ -456,10 +456,7 @@ P3P_INLINE Certificate certify_box_body(const std::array<Vec3<double>, 3>& beari
   // Why no proof: an infinite solution set at the instance itself, a solution that may run
   // to infinity, else a near-double pair (cold: critical instances only).
   const NormalizedInstance<double> N = normalized_instance(bearings_in_cam, points_in_world);
-  if (camera_on_circumcircle(N.bearings, N.points)) {
-    counted.status = Status::infinite_solutions;
-    counted.reason = Critical::near_circumcircle;
-  } else if (!no_solution_at_infinity(B)) {
+  if (!marked_on_circumcircle(N, counted) && !no_solution_at_infinity(B)) {
     counted.reason = Critical::near_infinity;
   }
   return counted;

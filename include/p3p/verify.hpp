@@ -62,6 +62,19 @@ P3P_INLINE void wide_residual(const Pencil<ddouble>& W, const Vec3<T>& z, T Z, T
   E = eps * std::max(std::fabs(F1), std::fabs(F2)) + T(128) * eps_dd * Z * Z;
 }
 
+// The radius of the box that the test 16 |adj| eta < (det - kappa)^2 proves (certify.hpp's
+// step 2: rho = 2 eta / (det - kappa), below 1), from |adj V|, eta, a lower bound on |det V|
+// (or its complex analogue, complex_box.hpp) and kappa; -1 where the test fails (NaN too).
+template <class T>
+P3P_INLINE T proved_radius(T adj, T eta, T det, T kappa) {
+  const T eps = certified_epsilon<T>();
+  const T up = T(1) + T(16) * eps;  // the bounds' own rounding
+  const T gap = (det - kappa) * (T(1) - T(4) * eps);
+  if (!(gap > T(0) && T(16) * adj * eta * up < gap * gap * (T(1) - T(4) * eps))) return T(-1);
+  const T rho = up * T(2) * eta / gap;
+  return rho < T(1) ? rho : T(-1);
+}
+
 // The existence and uniqueness test of step 2 (the contract comment) for the candidate L,
 // after `newton` Newton steps on the two conics in its chart (the double-double retry's
 // candidates come from a cubic root of long double accuracy). `wide` (T = double): F and
@@ -139,10 +152,8 @@ P3P_INLINE Enclosure<T> enclose_point(const Pencil<T>& P, const Vec3<T>& L, cons
   const T kappa = up * (eps * (fabs(t1) + fabs(t2)) + T(72) * eps * Z * adj);
   // |adj(V) F*(z)| / 2 <= |adj| (|F| + E_F) / 2.
   const T eta = up * T(0.5) * adj * (std::max(fabs(F1), fabs(F2)) + E_F);
-  const T gap = (det - kappa) * (T(1) - T(4) * eps);
-  if (!(gap > T(0) && T(16) * adj * eta * up < gap * gap * (T(1) - T(4) * eps))) return e;
-  const T rho = up * T(2) * eta / gap;
-  if (!(rho < T(1))) return e;  // (NaN fails too)
+  const T rho = proved_radius(adj, eta, det, kappa);
+  if (!(rho >= T(0))) return e;
   e.verified = true;
   e.radius = rho;
   if (zi < -rho || zj < -rho) {
