@@ -304,3 +304,23 @@ def test_an_initial_pose_seeds_the_sampling():
     wrong = (rotation_from_quaternion([0, 1, 0, 0]) @ R, t + 5)
     est = p3p.estimate_absolute_pose(px, X, K=K, threshold=1.0, initial_pose=wrong, seed=3)
     assert est.found and est.sample is not None and np.abs(est.R - R).max() < 1e-9
+
+
+def test_the_winning_sample_reports_its_certified_stability_radius():
+    rng = np.random.default_rng(5)
+    X = rng.uniform(-1, 1, (60, 3)) + [0, 0, 6]
+    K = np.array([[500.0, 0, 320], [0, 400, 240], [0, 0, 1]])
+    px = (X / X[:, 2:]) @ K.T
+    px = px[:, :2] + rng.normal(0, 0.3, (60, 2))
+    est = p3p.estimate_absolute_pose(px, X, K=K, threshold=2.0, seed=3)
+    assert est.found and est.sample is not None and est.sample_stability > 0
+    rows = list(est.sample)
+    b = p3p.bearings_from_pixels(px[rows], K)
+    count = p3p.certify(b, X[rows]).count
+    # Pixels to radians by the smaller focal length: certified at that noise, not far beyond.
+    assert p3p.certify(b, X[rows], noise=est.sample_stability / 400).count == count
+    assert est.sample_stability == pytest.approx(p3p.certified_noise_radius(b, X[rows]) * 400, rel=1e-6)
+    bearings = X / np.linalg.norm(X, axis=1)[:, None]
+    est_b = p3p.estimate_absolute_pose(bearings, X, threshold=1e-3, seed=3)
+    rows = list(est_b.sample)
+    assert est_b.sample_stability == pytest.approx(p3p.certified_noise_radius(bearings[rows], X[rows]))

@@ -23,8 +23,8 @@ from p3p.exact import (
 from p3p.solver import (BatchSolution, NoisePose, Status, empty_batch_solution, solve, solve_batch, solve_batch_chunks,
                         solve_pixels)
 from p3p.certify import (BatchCertificate, Certificate, CertifiedSolve, Critical, StabilityRadius, certify, certify_batch,
-                         solve_certified, stability_radius, stability_radius_pixels)
-from p3p.absolute_pose import AbsolutePose, estimate_absolute_pose, refine_pose
+                         solve_certified, stability_radius, stability_radius_pixels, certified_noise_radius)
+from p3p.absolute_pose import AbsolutePose, PoseStatistics, estimate_absolute_pose, refine_pose
 from p3p.camera import bearings_from_pixels
 from p3p.geometry import (
     FloatParams,
@@ -41,6 +41,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "AbsolutePose",
+    "PoseStatistics",
     "BatchCertificate",
     "Certificate",
     "CertifiedSolve",
@@ -49,6 +50,7 @@ __all__ = [
     "certify_batch",
     "solve_certified",
     "StabilityRadius",
+    "certified_noise_radius",
     "stability_radius",
     "stability_radius_pixels",
     "BatchSolution",

@@ -22,7 +22,8 @@ from typing import Any, Optional
 import numpy as np
 
 from p3p import _core
-from p3p.camera import camera_model, intrinsics, is_camera_dict, pixel_rows, undistorted_normalized
+from p3p.camera import bearings_from_pixels, camera_model, intrinsics, is_camera_dict, pixel_rows, undistorted_normalized
+from p3p.certify import certified_noise_radius
 from p3p.geometry import int_argument
 
 __all__ = ["AbsolutePose", "PoseStatistics", "estimate_absolute_pose", "refine_pose"]
@@ -71,7 +72,14 @@ class AbsolutePose:
     normal equations at the refined pose on its inliers, ``sigma`` (pixels, radians for
     bearings) given or estimated from the inliers' residuals (``include/p3p/covariance.hpp``).
     The camera centre's covariance follows from ``c = -Rᵀ t``. ``statistics``: a
-    :class:`PoseStatistics`.
+    :class:`PoseStatistics`. ``sample_stability``: the stability radius of the winning
+    minimal sample (:func:`p3p.certified_noise_radius`): every observation of the
+    sample may move by this much and the sample keeps its number of poses — in pixels for
+    pixel observations (certified for a pinhole camera, whose bearings move by at most a
+    pixel step over the smaller focal length; to first order with distortion), in radians
+    for bearings; 0.0 where the sample's own count is critical, None without a sample.
+    A small value says the winning model came from a sample near a configuration where
+    P3P's solutions merge or vanish (the danger cylinder).
     """
 
     found: bool
@@ -90,6 +98,7 @@ class AbsolutePose:
     covariance: Optional[np.ndarray] = None
     sigma: Optional[float] = None
     statistics: Optional[PoseStatistics] = None
+    sample_stability: Optional[float] = None
 
 
 def _observations(observations: Any, K: Any, dist: Any, camera: Any = None):
@@ -260,7 +269,39 @@ def estimate_absolute_pose(
     return AbsolutePose(True, r["R"], r["t"], mask, int(r["num_inliers"]), stats.iterations, stats.score, sample, excluded,
                         inlier_indices=keep[r["inlier_indices"]], quaternion=r["quaternion"],
                         camera_centre=r["camera_centre"], rvec=r["rvec"], covariance=r["covariance"],
-                        sigma=float(r["sigma"]) if r["covariance"] is not None else None, statistics=stats)
+                        sigma=float(r["sigma"]) if r["covariance"] is not None else None, statistics=stats,
+                        sample_stability=None if sample is None else _sample_stability(observations, obs, X, sample, K, dist))
+
+
+def _sample_stability(observations: Any, obs, X: np.ndarray, sample: tuple[int, int, int], K: Any, dist: Any) -> float:
+    """The winning sample's certified noise radius, in the observations' unit (see
+    AbsolutePose.sample_stability)."""
+    rows = list(sample)
+    if obs[0] == "bearings":
+        return certified_noise_radius(obs[1][rows], X[rows])
+    if obs[0] == "image" and dist is None:
+        # A pixel step d moves a pinhole bearing by at most d / min(fx, fy) radians (the
+        # inverse gnomonic map is 1-Lipschitz), so the radius in pixels is certified.
+        b = np.column_stack([obs[1][rows], np.ones(3)])
+        return certified_noise_radius(b, X[rows]) * min(obs[2], obs[3]) * (1 - 1e-12)
+    # With distortion: the bearings' largest first-order move per pixel, by central differences.
+    px = pixel_rows(observations)[rows]
+    if obs[0] == "image":
+        rays = lambda p: bearings_from_pixels(p, K, dist)  # noqa: E731
+        b = rays(px)
+    else:
+        rays = lambda p: _core.camera_bearings(np.ascontiguousarray(p), obs[3], obs[4])[0]  # noqa: E731
+        b = obs[2][rows]
+    h = 1e-3
+    gain = 0.0
+    for k in range(2):
+        step = np.zeros((3, 2))
+        step[:, k] = h
+        plus, minus = rays(px + step), rays(px - step)
+        plus = plus / np.linalg.norm(plus, axis=1)[:, None]
+        minus = minus / np.linalg.norm(minus, axis=1)[:, None]
+        gain = max(gain, float(np.max(np.linalg.norm(plus - minus, axis=1))) / (2 * h))
+    return certified_noise_radius(b, X[rows]) / gain if gain > 0 else 0.0
 
 
 def refine_pose(

@@ -28,7 +28,7 @@ from p3p.exact import InfiniteSolutions
 from p3p.geometry import Pose, batch_arguments, exact_pose_count, instance_arrays
 from p3p.solver import Status, noise_argument
 
-__all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "StabilityRadius", "certify", "certify_batch",
+__all__ = ["BatchCertificate", "Certificate", "CertifiedSolve", "Critical", "StabilityRadius", "certified_noise_radius", "certify", "certify_batch",
            "solve_certified", "stability_radius", "stability_radius_pixels"]
 
 
@@ -340,6 +340,31 @@ def _witness_directions(b: np.ndarray, rng: np.random.Generator, n_random: int) 
     return out + [rng.normal(size=(3, 3)) for _ in range(n_random)]
 
 
+def certified_noise_radius(bearings: Any, points: Any, *, rel_tol: float = 0.05) -> float:
+    """The largest bearing noise (radians, to ``rel_tol`` by bisection in log scale from
+    1e-12) at which :func:`certify` with ``noise`` certifies the instance's count: a certified
+    lower bound of its stability radius (:func:`stability_radius` adds the upper bound and
+    its witness). 0.0 where the instance itself is critical."""
+    b, X = instance_arrays(bearings, points)
+    base = certify(b, X)
+    if base.critical:
+        return 0.0
+    lo, hi, s = 0.0, None, 1e-12
+    while s < 1.0:
+        if certify(b, X, noise=s).count == base.count:
+            lo, s = s, s * 10
+        else:
+            hi = s
+            break
+    while hi is not None and lo > 0 and hi / lo > 1 + rel_tol:
+        mid = math.sqrt(lo * hi)
+        if certify(b, X, noise=mid).count == base.count:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
 def stability_radius(bearings: Any, points: Any, *, rel_tol: float = 0.05, n_random: int = 24,
                      seed: int = 0) -> StabilityRadius:
     """The bearing noise the instance's count survives: a certified lower bound (the
@@ -352,22 +377,7 @@ def stability_radius(bearings: Any, points: Any, *, rel_tol: float = 0.05, n_ran
     b, X = instance_arrays(bearings, points)
     base = certify(b, X)
     count = base.count if not base.critical else _exact_count(b, X)
-    lower = 0.0
-    if not base.critical:
-        lo, hi, s = 0.0, None, 1e-12
-        while s < 1.0:
-            if certify(b, X, noise=s).count == count:
-                lo, s = s, s * 10
-            else:
-                hi = s
-                break
-        while hi is not None and lo > 0 and hi / lo > 1 + rel_tol:
-            mid = math.sqrt(lo * hi)
-            if certify(b, X, noise=mid).count == count:
-                lo = mid
-            else:
-                hi = mid
-        lower = lo
+    lower = certified_noise_radius(b, X, rel_tol=rel_tol)
     rng = np.random.default_rng(seed)
     directions = _witness_directions(b, rng, n_random)
     t = max(lower, 1e-12)
