@@ -22,8 +22,8 @@ from p3p.papers.claims import readable
 __all__ = ["reproduce"]
 
 SIZES = {  # quick: a first look; full: a few minutes (both timed in docs/benchmarks.md)
-    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150, zw_n=20, slice_n=2000, slice_scenes=200),
-    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000, zw_n=300, slice_n=8000, slice_scenes=2000),
+    True: dict(fig2_res=100, fig3a_trials=10, fig3a_sets=100, fig3b_n=200, thm41_samples=10, residual_n=100, sec34_n=4000, geometric_n=5000, criteria_n=2000, cassc_n=500, margin_n=150, zw_n=20, slice_n=2000, slice_scenes=200, noise_n=20000),
+    False: dict(fig2_res=400, fig3a_trials=100, fig3a_sets=100, fig3b_n=1000, thm41_samples=50, residual_n=100, sec34_n=40000, geometric_n=50000, criteria_n=4000, cassc_n=2000, margin_n=10000, zw_n=300, slice_n=8000, slice_scenes=2000, noise_n=1000000),
 }
 _EXPERIMENTS = "p3p.papers.experiments."
 # The longest steps start first, so that the side-by-side run ends soonest (their order in
@@ -63,6 +63,8 @@ def _steps(z: dict, out: Path) -> list[tuple[tuple[str, ...], str, str, dict]]:
         (("gao2003.cassc", "gao2003.S1.", "gao2003.S2.", "gao2003.S3."),
          "Gao CASSC (Section 4): float rules, stable or critical", "cassc.run", {"n": z["cassc_n"]}),
         (("p3p.margin",), "The certified stability margin", "stability_margin.run", {"n": z["margin_n"]}),
+        (("p3p.noise",), "Certified under noise: how often noise can change the count", "noise_sweep.run",
+         {"n": z["noise_n"], "out_dir": out}),
     ]
 
 
