@@ -45,6 +45,28 @@ def saved(fig, path, bottom: float = 0.0) -> Path:
     return path
 
 
+def _count_map_axes(cmap, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]], size: tuple[float, float],
+                    lw: float):
+    """(figure, axes) with the count map's cells drawn (pale where no real camera has the
+    parameters) and ``curves`` (label, y = f(x)) on top."""
+    plt = require_matplotlib()
+    from matplotlib.colors import to_rgb
+
+    s = cmap.slice
+    x0, x1 = (float(v) for v in s.x_range)
+    y0, y1 = (float(v) for v in s.y_range)
+    rgb = np.array([[to_rgb(COUNT_COLOURS.get(int(c), "#777777")) for c in row] for row in cmap.counts])
+    rgb[~cmap.realizable] = PALE + (1 - PALE) * rgb[~cmap.realizable]
+    fig, ax = plt.subplots(figsize=size, dpi=120)
+    ax.imshow(rgb, origin="lower", extent=(x0, x1, y0, y1), aspect="auto", interpolation="nearest")
+    xs = np.linspace(x0, x1, 800)
+    for (label, f), style in zip(curves, ["-", "--", ":", "-."]):
+        with np.errstate(all="ignore"):
+            ys = f(xs)
+        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#222222", lw=lw, label=label)
+    return fig, ax
+
+
 def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.ndarray], np.ndarray]]] = (),
                    note: str = "", marks: Sequence[tuple[float, float]] = (), marks_label: str = "") -> Path:
     """PNG of a :class:`p3p.scale.countmap.CountMap`: one colour per count (black: infinitely
@@ -52,23 +74,12 @@ def plot_count_map(cmap, path: Path, curves: Sequence[tuple[str, Callable[[np.nd
     system's); ``curves`` are (label, y = f(x)) drawn on top; ``marks`` (x, y) points drawn as
     crosses, labelled ``marks_label``; ``note`` is printed under the axes. The legend stands
     beside the map, not on it."""
-    plt = require_matplotlib()
     from matplotlib.colors import to_rgb
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
     s = cmap.slice
-    x0, x1 = (float(v) for v in s.x_range)
-    y0, y1 = (float(v) for v in s.y_range)
-    rgb = np.array([[to_rgb(COUNT_COLOURS.get(int(c), "#777777")) for c in row] for row in cmap.counts])
-    rgb[~cmap.realizable] = PALE + (1 - PALE) * rgb[~cmap.realizable]
-    fig, ax = plt.subplots(figsize=(8.6, 6), dpi=120)
-    ax.imshow(rgb, origin="lower", extent=(x0, x1, y0, y1), aspect="auto", interpolation="nearest")
-    xs = np.linspace(x0, x1, 800)
-    for (label, f), style in zip(curves, ["-", "--", ":", "-."]):
-        with np.errstate(all="ignore"):
-            ys = f(xs)
-        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#222222", lw=1.2, label=label)
+    fig, ax = _count_map_axes(cmap, curves, (8.6, 6), 1.2)
     if len(marks):
         mx, my = zip(*marks)
         ax.plot(mx, my, "x", color="#d62728", ms=5, mew=1.2, label=marks_label or "marked points")
@@ -95,21 +106,8 @@ def plot_region_labels(cmap, path: Path, regions: Sequence[tuple[str, float, flo
     at each region: ``regions`` are (label, x, y, component) — e.g. ("2", 1.5, 1.9, "(17)") —
     drawn as "label: component" at (x, y); ``reading`` (the source's own table, say) is
     printed beside the map, so that the two can be read side by side."""
-    plt = require_matplotlib()
-    from matplotlib.colors import to_rgb
-
     s = cmap.slice
-    x0, x1 = (float(v) for v in s.x_range)
-    y0, y1 = (float(v) for v in s.y_range)
-    rgb = np.array([[to_rgb(COUNT_COLOURS.get(int(c), "#777777")) for c in row] for row in cmap.counts])
-    rgb[~cmap.realizable] = PALE + (1 - PALE) * rgb[~cmap.realizable]
-    fig, ax = plt.subplots(figsize=(9.6, 6), dpi=120)
-    ax.imshow(rgb, origin="lower", extent=(x0, x1, y0, y1), aspect="auto", interpolation="nearest")
-    xs = np.linspace(x0, x1, 800)
-    for (label, f), style in zip(curves, ["-", "--", ":", "-."]):
-        with np.errstate(all="ignore"):
-            ys = f(xs)
-        ax.plot(xs, np.where((ys >= y0) & (ys <= y1), ys, np.nan), style, color="#222222", lw=1.0, label=label)
+    fig, ax = _count_map_axes(cmap, curves, (9.6, 6), 1.0)
     for label, x, y, component in regions:
         ax.annotate(f"{label}: {component}", (x, y), fontsize=8, ha="center", va="center",
                     bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="#444444", lw=0.6, alpha=0.9))
