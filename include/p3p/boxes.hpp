@@ -46,7 +46,13 @@ P3P_INLINE int physical_depths(const Verified<T>& found, std::array<Vec3<T>, 4>&
 template <class T>
 P3P_INLINE int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, const std::array<Vec3<T>, 3>& bearings,
                    const std::array<Vec3<T>, 3>& points, std::array<Pose<T>, 4>& cam_from_world) {
+  using std::sqrt;
   const T rotation_residual = residual_for_rotation(P, rotation_tolerance<T>());
+  // As in the lean path (lean::far_coordinates): beyond 1e8 scene sizes the depths may sink
+  // below the rounding of R X + t, and only the whole invariant says whether they do
+  // (found by the fuzzer: points 7e-9 from the origin and 1.6e-23 apart,
+  // tests/fuzz/regressions/boxes_of_far_coordinates).
+  const bool near_coordinates = max_abs3(points[0]) <= T(lean::far_coordinates) * sqrt(P.scale);
   std::array<Vec3<T>, 4> depths;
   physical_depths(found, depths);
   int n = 0;
@@ -55,7 +61,8 @@ P3P_INLINE int poses_of_boxes(const Pencil<T>& P, const Verified<T>& found, cons
     if (e.sign != 1) continue;
     const Vec3<T>& u = depths[n];
     const T u_min = std::min(u.x, std::min(u.y, u.z)), u_max = std::max(u.x, std::max(u.y, u.z));
-    const bool cheap = e.refined_err + rounding_floor(T(1) + dot(u, u)) <= rotation_residual && u_min >= T(lean::depth_near_zero) * u_max;
+    const bool cheap = near_coordinates && e.refined_err + rounding_floor(T(1) + dot(u, u)) <= rotation_residual &&
+                       u_min >= T(lean::depth_near_zero) * u_max;
     const bool ok = u_min > T(0) && pose_from_depths(P, u, points[0], cam_from_world[n]) &&
                     (cheap || satisfies_pose_invariant(cam_from_world[n], bearings, points));
     if (!ok) return -1;

@@ -261,12 +261,13 @@ P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::a
 template <class T>
 int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points, const Answer<T>& out);
 
-// Whether |AC| is the shortest side of the world triangle (max-norms: no square overflows;
-// the choice only conditions the pencil's basis, never the answer).
+// Whether |AC| is below 1/100 of the other sides (max-norms: no square overflows): there the
+// pencil's basis starts to lose what the instance holds (d_AC / d_AB below 1e-4); above it
+// the labels as given serve as well as any.
 template <class T>
-bool ac_is_shortest(const std::array<Vec3<T>, 3>& points) {
+bool ac_far_shorter(const std::array<Vec3<T>, 3>& points) {
   const T ab = max_abs3(points[1] - points[0]), ac = max_abs3(points[2] - points[0]), bc = max_abs3(points[2] - points[1]);
-  return ac < ab && ac < bc;
+  return T(100) * ac < std::min(ab, bc);
 }
 
 // solve() with the reason when there is no pose: a dispatcher over named stages, each
@@ -289,8 +290,8 @@ bool ac_is_shortest(const std::array<Vec3<T>, 3>& points) {
 //   more or fewer poses than proved after that       poses of the proof:               fuzz regressions
 //                                                      poses_of_proof                   more_poses_than_the_certificate,
 //                                                                                       repeated_pose_of_a_far_camera*
-//   A and C nearly coincident (|AC| the shortest     complete, B and C relabelled      test_certify.py nearly_coincident
-//     side: an ill-conditioned basis of the pencil)
+//   A and C nearly coincident (|AC| < 1/100 of the   complete, B and C relabelled      test_certify.py nearly_coincident
+//     others: an ill-conditioned basis of the pencil)
 //   no proof in either precision (two world points  complete in double-double         test_certify.py nearly_coincident
 //     1e-7 of the scene apart, exact double roots)
 //   a proved pose with a depth below 1e-12 of the    any of the above, flagged         test_boundary.cpp
@@ -321,7 +322,7 @@ int solve_with_status(const std::array<Vec3<T>, 3>& bearings_in_cam, const std::
     status = input_status(bearings_in_cam, points_in_world);
     if (status != Status::ok) return 0;
     const Answer<T> out{cam_from_world, tangent, boundary, status};
-    if (ac_is_shortest(points_in_world)) {
+    if (ac_far_shorter(points_in_world)) {
       // The pencil's conics are d_AC M_AB - d_AB M_AC and d_BC M_AC - d_AC M_BC: with A and
       // C nearly coincident both are nearly multiples of M_AC, a basis too ill-conditioned
       // for the complete solver (at |AC| = 1e-5 of the scene it found 26 of 191 poses).
