@@ -197,9 +197,9 @@ def test_the_posebench_benchmark_runs(tmp_path):
     pytest.importorskip("poselib")
     pytest.importorskip("cv2")
     root = Path(__file__).resolve().parents[1]
-    env = dict(os.environ, PYTHONPATH=str(root / "src"))
+    # (The p3p this interpreter imports, installed or on PYTHONPATH, as the other tests.)
     out = subprocess.run([sys.executable, str(root / "bench" / "posebench_bench.py"), "--quick", "--json", str(tmp_path / "r.json")],
-                         capture_output=True, text=True, env=env, timeout=300)
+                         capture_output=True, text=True, env=dict(os.environ), timeout=300)
     assert out.returncode == 0, out.stderr
     rows = [line.split(" | ")[1] for line in out.stdout.splitlines() if line.startswith("| ") and " cm) | " in line]
     assert sorted(rows) == sorted(["p3p", "poselib", "opencv AP3P"] * 4)
