@@ -459,7 +459,7 @@ P3P_COLD Certificate certify_in_double_double(const std::array<Vec3<T>, 3>& bear
     // pencil too ill-conditioned for its line pairs (nearly coincident A and C: every
     // cubic coefficient near 0). Relabelling B and C changes no count and gives the basis
     // the other sides make.
-    if (W.P.a13 < W.P.a12 && W.P.a13 < W.P.d23 * W.P.scale) {
+    if (ac_far_shorter(points)) {
       const std::array<Vec3<T>, 3> b{bearings[0], bearings[2], bearings[1]}, X{points[0], points[2], points[1]};
       certify_widened<false>(normalized_instance(b, X), W);
       if (W.cert.certified()) return W.cert;

@@ -359,6 +359,16 @@ P3P_INLINE Vec3<T> line_conic_times(const Pencil<T>& P, const Vec3<T>& w, bool u
   return use_d1 ? D1_times(P, w) : D2_times(P, w);
 }
 
+// Whether |AC| is below 1/100 of the other sides (max-norms: no square overflows): there the
+// pencil's basis (D1 and D2 both nearly multiples of M_AC) starts to lose what the instance
+// holds; solve and certify then take the instance with B and C relabelled, which changes
+// no pose and no count. Above it the labels as given serve as well as any.
+template <class T>
+bool ac_far_shorter(const std::array<Vec3<T>, 3>& points) {
+  const T ab = max_abs3(points[1] - points[0]), ac = max_abs3(points[2] - points[0]), bc = max_abs3(points[2] - points[1]);
+  return T(100) * ac < std::min(ab, bc);
+}
+
 // The quadratic on line `which` of the pair: qb, qc and disc.
 template <class T>
 struct LineQuadratic {

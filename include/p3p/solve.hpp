@@ -261,14 +261,6 @@ P3P_COLD int solve_by_boxes(const std::array<Vec3<T>, 3>& bearings, const std::a
 template <class T>
 int solve_in_double(const std::array<Vec3<T>, 3>& bearings, const std::array<Vec3<T>, 3>& points, const Answer<T>& out);
 
-// Whether |AC| is below 1/100 of the other sides (max-norms: no square overflows): there the
-// pencil's basis starts to lose what the instance holds (d_AC / d_AB below 1e-4); above it
-// the labels as given serve as well as any.
-template <class T>
-bool ac_far_shorter(const std::array<Vec3<T>, 3>& points) {
-  const T ab = max_abs3(points[1] - points[0]), ac = max_abs3(points[2] - points[0]), bc = max_abs3(points[2] - points[1]);
-  return T(100) * ac < std::min(ab, bc);
-}
 
 // solve() with the reason when there is no pose: a dispatcher over named stages, each
 // entered where the one before it does not answer, Answer::put the one writer of poses.
